@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because VTK's MPI probe needs it (see third_party/README.md).
+project(untangle VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(UNTANGLE_SANITIZE "Build with -fsanitize=<value> (address,undefined or thread)" "")
+if(UNTANGLE_SANITIZE)
+  add_compile_options(-fsanitize=${UNTANGLE_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${UNTANGLE_SANITIZE})
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+# The Khronos validator runs from node; tests that need it are skipped (not failed) without it.
+find_program(NODE_PROGRAM node)
+
+add_subdirectory(src)
+
+enable_testing()
+add_subdirectory(tests)

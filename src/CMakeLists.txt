@@ -1,0 +1,21 @@
+# One target per module; dependencies only point down (see README.md, "Module map").
+set(UNTANGLE_WARNINGS -Wall -Wextra -Wpedantic)
+
+add_library(untangle_core INTERFACE)
+target_include_directories(untangle_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(untangle_core INTERFACE Eigen3::Eigen)
+
+add_library(untangle_rig STATIC
+  rig/body.cc
+  rig/euler.cc
+  rig/forward_kinematics.cc
+  rig/segment_distance.cc
+  rig/skeleton.cc)
+target_link_libraries(untangle_rig PUBLIC untangle_core)
+target_compile_options(untangle_rig PRIVATE ${UNTANGLE_WARNINGS})
+
+add_subdirectory(solver)
+add_subdirectory(mesh)
+add_subdirectory(io)
+add_subdirectory(cli)
+add_subdirectory(bench)

@@ -1,0 +1,75 @@
+#include "rig/forward_kinematics.h"
+
+#include <cmath>
+
+#include "rig/euler.h"
+
+namespace untangle::rig {
+
+namespace {
+// m <- m * R, where R turns by `angle` about the axis completing (a, b) to a right-handed frame:
+// column a becomes cos a + sin b, column b becomes -sin a + cos b.
+inline void turn_columns(Mat3& m, int a, int b, double angle) {
+  if (angle == 0.0) return;
+  const double c = std::cos(angle), s = std::sin(angle);
+  const Vec3 ca = m.col(a), cb = m.col(b);
+  m.col(a) = c * ca + s * cb;
+  m.col(b) = c * cb - s * ca;
+}
+}  // namespace
+
+void forward_kinematics(const Skeleton& skeleton, const VecX& q, JointFrames& out) {
+  const int n = skeleton.joint_count();
+  out.position.resize(n);
+  out.rotation.resize(n);
+  out.axes.resize(n);
+  const Mat3 frame_rotation = skeleton.root_frame().linear();
+  const Vec3 frame_origin = skeleton.root_frame().translation();
+  for (int j = 0; j < n; ++j) {
+    const Joint& joint = skeleton.joint(j);
+    const double x = q[3 * j], y = q[3 * j + 1], z = q[3 * j + 2];
+    const Mat3 parent_rotation = joint.parent < 0 ? frame_rotation : out.rotation[joint.parent];
+    out.position[j] = joint.parent < 0 ? Vec3(frame_origin + frame_rotation * joint.offset)
+                                       : Vec3(out.position[joint.parent] + parent_rotation * joint.offset);
+    // Turn the frame about its z, then y, then x axis: each turn mixes two columns, which is
+    // cheaper than building and multiplying three rotation matrices.
+    Mat3 m = parent_rotation * joint.rest.toRotationMatrix();
+    out.axes[j].col(2) = m.col(2);
+    turn_columns(m, 0, 1, z);
+    out.axes[j].col(1) = m.col(1);
+    turn_columns(m, 2, 0, y);
+    out.axes[j].col(0) = m.col(0);
+    turn_columns(m, 1, 2, x);
+    out.rotation[j] = m;
+  }
+}
+
+Quat local_rotation(const Joint& joint, const Vec3& e) { return (joint.rest * euler_to_quat(e)).normalized(); }
+
+namespace {
+// How far outside the limits a coordinate triple lies (0 when inside).
+double limit_violation(const Joint& joint, const Vec3& e) {
+  double v = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const AngleRange& r = joint.limits[a];
+    if (e[a] < r.lo) v += r.lo - e[a];
+    if (e[a] > r.hi) v += e[a] - r.hi;
+  }
+  return v;
+}
+}  // namespace
+
+Vec3 coordinates_from_local_rotation(const Joint& joint, const Quat& local) {
+  const Quat relative = joint.rest.conjugate() * local.normalized();
+  const auto pair = matrix_to_euler_pair(relative.toRotationMatrix());
+  // Prefer the solution inside the limits; among equals, the one with |y| <= 90°.
+  return limit_violation(joint, pair[1]) + 1e-12 < limit_violation(joint, pair[0]) ? pair[1] : pair[0];
+}
+
+std::vector<Vec3> joint_positions(const Skeleton& skeleton, const VecX& q) {
+  JointFrames frames;
+  forward_kinematics(skeleton, q, frames);
+  return frames.position;
+}
+
+}  // namespace untangle::rig

@@ -1,0 +1,30 @@
+#pragma once
+// Forward kinematics: world frames of every joint for a pose q, and the world axes about which
+// each joint coordinate turns (what the analytic gradient and the IK Jacobian need).
+#include <vector>
+
+#include "core/types.h"
+#include "rig/skeleton.h"
+
+namespace untangle::rig {
+
+struct JointFrames {
+  std::vector<Vec3> position;  // #joints world origins
+  std::vector<Mat3> rotation;  // #joints world rotations (after the joint's own rotation)
+  std::vector<Mat3> axes;      // #joints; column a = world axis of coordinate a (x, y, z)
+};
+
+// q  #coordinates joint coordinates (skeleton.h). Reuses out's storage.
+void forward_kinematics(const Skeleton& skeleton, const VecX& q, JointFrames& out);
+
+// Local rotation of joint j at coordinates e = (x, y, z): rest · Rz · Ry · Rx.
+Quat local_rotation(const Joint& joint, const Vec3& e);
+
+// Coordinates of joint j for a local rotation, picking of the two Euler solutions the one inside
+// the joint's limits (or nearest to them).
+Vec3 coordinates_from_local_rotation(const Joint& joint, const Quat& local);
+
+// World position of every joint; convenience for tests and tools.
+std::vector<Vec3> joint_positions(const Skeleton& skeleton, const VecX& q);
+
+}  // namespace untangle::rig

@@ -1,0 +1,73 @@
+#pragma once
+// The skeleton: joints in topological order (a parent always comes before its children), their
+// rest frames, and which of the three Euler coordinates of each joint may move.
+//
+// A pose is the vector q of all joint coordinates, 3 per joint in the order (x, y, z) of
+// euler.h: q.segment<3>(3 * j) belongs to joint j. Locked axes stay in q (with the value the
+// pose gave them); the solver simply never moves them. The root never moves: self-collision does
+// not depend on where the whole body stands.
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+
+namespace untangle::rig {
+
+struct AngleRange {
+  double lo = -std::numeric_limits<double>::infinity();  // radians
+  double hi = std::numeric_limits<double>::infinity();
+  bool locked() const { return lo == hi; }
+};
+
+struct Joint {
+  std::string name;
+  int parent = -1;                // index of the parent joint, -1 for the root
+  Vec3 offset = Vec3::Zero();     // origin in the parent's frame, metres
+  Quat rest = Quat::Identity();   // local rotation at q = 0
+  std::array<AngleRange, 3> limits;  // of the x, y, z coordinates; infinite when free
+  bool has_limits = false;        // false: a free ball joint
+  double radius = -1.0;           // capsule radius of the segment parent -> this joint; < 0: not given
+};
+
+class Skeleton {
+ public:
+  Skeleton() = default;
+  // joints must be in topological order with exactly one root at index 0.
+  // root_frame places the root's parent frame in the world (folded non-joint ancestors).
+  Skeleton(std::vector<Joint> joints, const Eigen::Isometry3d& root_frame);
+
+  int joint_count() const { return static_cast<int>(joints_.size()); }
+  int coordinate_count() const { return 3 * joint_count(); }
+  const Joint& joint(int j) const { return joints_[j]; }
+  const std::vector<Joint>& joints() const { return joints_; }
+  const std::vector<int>& children(int j) const { return children_[j]; }
+  const Eigen::Isometry3d& root_frame() const { return root_frame_; }
+  int find(const std::string& name) const;  // -1 when absent
+
+  // Whether coordinate k of q may move (root and locked axes may not).
+  bool is_free(int k) const { return free_[k]; }
+  // Box limits of coordinate k (infinite when free of limits).
+  double lower(int k) const { return joints_[k / 3].limits[k % 3].lo; }
+  double upper(int k) const { return joints_[k / 3].limits[k % 3].hi; }
+  int free_count() const { return free_count_; }
+
+  // True when `ancestor` lies on the path from `j` to the root (j itself included).
+  bool is_ancestor_or_self(int ancestor, int j) const;
+
+ private:
+  std::vector<Joint> joints_;
+  std::vector<std::vector<int>> children_;
+  std::vector<bool> free_;
+  int free_count_ = 0;
+  Eigen::Isometry3d root_frame_ = Eigen::Isometry3d::Identity();
+};
+
+// The pose in which every coordinate is zero (the rest pose).
+inline VecX rest_pose(const Skeleton& s) { return VecX::Zero(s.coordinate_count()); }
+
+// Clamps q into the joint limits (coordinate by coordinate).
+VecX clamp_to_limits(const Skeleton& s, const VecX& q);
+
+}  // namespace untangle::rig

@@ -1,0 +1,11 @@
+add_library(untangle_solver STATIC
+  certify.cc
+  constraints.cc
+  energy.cc
+  interpolate.cc
+  path_metrics.cc
+  smooth.cc
+  unfold.cc)
+target_include_directories(untangle_solver PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(untangle_solver PUBLIC untangle_rig)
+target_compile_options(untangle_solver PRIVATE ${UNTANGLE_WARNINGS})

@@ -1,0 +1,220 @@
+#include "solver/certify.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "rig/euler.h"
+#include "rig/forward_kinematics.h"
+
+namespace untangle::solver {
+
+namespace {
+
+// Chain length from joint `from` down to joint `to` (from must be an ancestor of to).
+double chain_length(const rig::Skeleton& skeleton, int from, int to) {
+  double length = 0.0;
+  for (int j = to; j != from; j = skeleton.joint(j).parent) length += skeleton.joint(j).offset.norm();
+  return length;
+}
+
+int lowest_common_ancestor(const rig::Skeleton& skeleton, int a, int b) {
+  for (int j = a; j >= 0; j = skeleton.joint(j).parent)
+    if (skeleton.is_ancestor_or_self(j, b)) return j;
+  return 0;
+}
+
+}  // namespace
+
+ClearanceBound::ClearanceBound(const rig::Skeleton& skeleton, const rig::Body& body) {
+  offsets_.push_back(0);
+  for (const rig::SegmentPair& pair : body.pairs) {
+    const rig::Segment& s = body.segments[pair.a];
+    const rig::Segment& t = body.segments[pair.b];
+    const int lca = lowest_common_ancestor(skeleton, s.joint, t.joint);
+    for (const rig::Segment* seg : {&s, &t}) {
+      for (int j = seg->joint; j != lca && j >= 0; j = skeleton.joint(j).parent) {
+        joints_.push_back(j);
+        levers_.push_back(chain_length(skeleton, j, seg->child));
+      }
+    }
+    offsets_.push_back(static_cast<int>(joints_.size()));
+  }
+}
+
+double ClearanceBound::pair_bound(int p, const std::vector<double>& turn) const {
+  double b = 0.0;
+  for (int i = offsets_[p]; i < offsets_[p + 1]; ++i) b += turn[joints_[i]] * levers_[i];
+  return b;
+}
+
+std::vector<double> turn_of_step(const rig::Skeleton& skeleton, const VecX& dq) {
+  std::vector<double> turn(skeleton.joint_count());
+  for (int j = 0; j < skeleton.joint_count(); ++j)
+    turn[j] = std::abs(dq[3 * j]) + std::abs(dq[3 * j + 1]) + std::abs(dq[3 * j + 2]);
+  return turn;
+}
+
+double certified_fraction(const ClearanceBound& bound, const rig::Skeleton& skeleton,
+                          const std::vector<double>& clearances, const VecX& dq, double keep) {
+  const std::vector<double> turn = turn_of_step(skeleton, dq);
+  double s = 1.0;
+  for (int p = 0; p < bound.pair_count(); ++p) {
+    const double b = bound.pair_bound(p, turn);
+    if (b <= 0.0) continue;
+    s = std::min(s, std::max(0.0, keep * clearances[p]) / b);
+  }
+  return s;
+}
+
+namespace {
+
+// Bisection of one interval [u0, u1] of a motion, given how to pose it at a fraction u and how far
+// each joint turns between two fractions.
+struct Interval {
+  std::function<VecX(double)> pose_at;
+  std::function<std::vector<double>(double, double)> turn_between;
+  double t0 = 0.0, t1 = 1.0;  // times reported for u = 0 and u = 1
+};
+
+constexpr int kMaxDepth = 40;
+
+void note(MotionCheck& result, const EnergySample& s, double t) {
+  ++result.checked_instants;
+  if (s.min_clearance < result.min_clearance) {
+    result.min_clearance = s.min_clearance;
+    result.min_clearance_time = t;
+  }
+}
+
+void mark_contact(MotionCheck& result, const EnergySample& s, double t) {
+  result.intersection_free = false;
+  result.first_contact_time = t;
+  result.contact_pair = s.closest_pair;
+}
+
+// Returns false (result filled) when some instant has clearance at or below the margin.
+bool bisect(const RepulsiveEnergy& energy, const ClearanceBound& bound, const Interval& iv, double margin,
+            double u0, double u1, const std::vector<double>& c0, const std::vector<double>& c1,
+            const std::vector<int>& pending, int depth, MotionCheck& result) {
+  const std::vector<double> turn = iv.turn_between(u0, u1);
+  std::vector<int> open;
+  for (int p : pending)
+    if (c0[p] + c1[p] - bound.pair_bound(p, turn) <= 2.0 * margin) open.push_back(p);
+  if (open.empty()) return true;
+  const double um = 0.5 * (u0 + u1);
+  const double tm = iv.t0 + um * (iv.t1 - iv.t0);
+  std::vector<double> cm;
+  const EnergySample s = energy.evaluate(iv.pose_at(um), &cm);
+  note(result, s, tm);
+  if (s.min_clearance <= margin || depth >= kMaxDepth) {
+    mark_contact(result, s, tm);
+    return false;
+  }
+  return bisect(energy, bound, iv, margin, u0, um, c0, cm, open, depth + 1, result) &&
+         bisect(energy, bound, iv, margin, um, u1, cm, c1, open, depth + 1, result);
+}
+
+std::vector<int> all_pairs(const rig::Body& body) {
+  std::vector<int> all(body.pairs.size());
+  for (size_t p = 0; p < all.size(); ++p) all[p] = static_cast<int>(p);
+  return all;
+}
+
+// Evaluates every key, then certifies each interval (make_interval(k) spans keys k and k + 1).
+MotionCheck check_keys(const RepulsiveEnergy& energy, const ClearanceBound& bound, const rig::Body& body,
+                       const std::vector<double>& times, double margin, const std::function<VecX(int)>& key_pose,
+                       const std::function<Interval(int)>& make_interval) {
+  MotionCheck result;
+  result.min_clearance = std::numeric_limits<double>::infinity();
+  const std::vector<int> all = all_pairs(body);
+  std::vector<double> prev, next;
+  for (size_t k = 0; k < times.size(); ++k) {
+    const EnergySample s = energy.evaluate(key_pose(static_cast<int>(k)), &next);
+    note(result, s, times[k]);
+    if (s.min_clearance <= margin) {
+      mark_contact(result, s, times[k]);
+      return result;
+    }
+    if (k > 0) {
+      Interval iv = make_interval(static_cast<int>(k) - 1);
+      iv.t0 = times[k - 1];
+      iv.t1 = times[k];
+      if (!bisect(energy, bound, iv, margin, 0.0, 1.0, prev, next, all, 0, result)) return result;
+    }
+    prev.swap(next);
+  }
+  return result;
+}
+
+VecX pose_from_rotations(const rig::Skeleton& skeleton, const std::vector<Quat>& local) {
+  VecX q(skeleton.coordinate_count());
+  for (int j = 0; j < skeleton.joint_count(); ++j)
+    q.segment<3>(3 * j) = rig::coordinates_from_local_rotation(skeleton.joint(j), local[j]);
+  return q;
+}
+
+Interval straight_interval(const rig::Skeleton& skeleton, const VecX& a, const VecX& b) {
+  Interval iv;
+  const VecX d = b - a;
+  iv.pose_at = [a, d](double u) { return VecX(a + u * d); };
+  iv.turn_between = [&skeleton, d](double u0, double u1) { return turn_of_step(skeleton, (u1 - u0) * d); };
+  return iv;
+}
+
+}  // namespace
+
+MotionChecker::MotionChecker(const rig::Skeleton& skeleton, const rig::Body& body)
+    : skeleton_(skeleton), body_(body), energy_(skeleton, body), bound_(skeleton, body) {}
+
+MotionCheck MotionChecker::check_keyed(const rig::KeyedMotion& motion, double margin) const {
+  const int n = skeleton_.joint_count();
+  const bool hold = motion.interpolation == rig::KeyInterpolation::kStep;
+  auto key_pose = [&](int k) { return pose_from_rotations(skeleton_, motion.rotation[k]); };
+  auto make_interval = [&](int k) {
+    const std::vector<Quat>& a = motion.rotation[k];
+    const std::vector<Quat>& b = motion.rotation[hold ? k : k + 1];
+    Interval iv;
+    iv.pose_at = [this, &a, &b, n](double u) {
+      std::vector<Quat> local(n);
+      for (int j = 0; j < n; ++j) local[j] = a[j].slerp(u, b[j]);
+      return pose_from_rotations(skeleton_, local);
+    };
+    iv.turn_between = [&a, &b, n](double u0, double u1) {
+      std::vector<double> turn(n);
+      for (int j = 0; j < n; ++j) turn[j] = std::abs(u1 - u0) * rig::rotation_angle_between(a[j], b[j]);
+      return turn;
+    };
+    return iv;
+  };
+  return check_keys(energy_, bound_, body_, motion.times, margin, key_pose, make_interval);
+}
+
+MotionCheck MotionChecker::check_path(const std::vector<VecX>& path, double margin) const {
+  std::vector<double> times(path.size());
+  for (size_t k = 0; k < path.size(); ++k) times[k] = static_cast<double>(k);
+  auto key_pose = [&](int k) { return path[k]; };
+  auto make_interval = [&](int k) { return straight_interval(skeleton_, path[k], path[k + 1]); };
+  return check_keys(energy_, bound_, body_, times, margin, key_pose, make_interval);
+}
+
+bool MotionChecker::step_clear(const VecX& a, const std::vector<double>& clearance_a, const VecX& b,
+                               const std::vector<double>& clearance_b, double margin) const {
+  MotionCheck result;
+  result.min_clearance = std::numeric_limits<double>::infinity();
+  return bisect(energy_, bound_, straight_interval(skeleton_, a, b), margin, 0.0, 1.0, clearance_a, clearance_b,
+                all_pairs(body_), 0, result);
+}
+
+MotionCheck check_keyed_motion(const rig::Skeleton& skeleton, const rig::Body& body,
+                               const rig::KeyedMotion& motion, double margin) {
+  return MotionChecker(skeleton, body).check_keyed(motion, margin);
+}
+
+MotionCheck check_path(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& path,
+                       double margin) {
+  return MotionChecker(skeleton, body).check_path(path, margin);
+}
+
+}  // namespace untangle::solver

@@ -1,0 +1,88 @@
+#pragma once
+// Certified motion: a bound on how much any pair's clearance can change over a motion, so that no
+// two limbs can pass through each other between two checked states, not only at them.
+//
+// If every joint j turns (about any axes through its origin) through at most phi_j, a point carried
+// by segment s moves at most sum_j phi_j * R_j(s), where R_j(s) is the length of the bone chain
+// from joint j to the far end of s. Rotations above the lowest common ancestor of a pair move both
+// segments rigidly together and leave their clearance alone, so only joints below it count. The
+// clearance of a pair therefore changes by at most B = sum over both chains of phi_j * R_j.
+//
+// phi_j for a straight step dq in joint coordinates is at most |dx| + |dy| + |dz| (the rotation
+// metric is bi-invariant), and for a slerp between two local rotations it is their angle; the
+// same bound covers both, so a certified solver step is also certified as glTF plays it back.
+#include <vector>
+
+#include "core/types.h"
+#include "rig/body.h"
+#include "rig/motion.h"
+#include "rig/skeleton.h"
+#include "solver/energy.h"
+
+namespace untangle::solver {
+
+class ClearanceBound {
+ public:
+  ClearanceBound(const rig::Skeleton& skeleton, const rig::Body& body);
+
+  // turn  #joints bound on each joint's rotation angle. Returns the bound B of pair p.
+  double pair_bound(int p, const std::vector<double>& turn) const;
+
+  int pair_count() const { return static_cast<int>(offsets_.size()) - 1; }
+
+ private:
+  // Flattened per-pair lists of (joint, lever arm).
+  std::vector<int> offsets_;
+  std::vector<int> joints_;
+  std::vector<double> levers_;
+};
+
+// Per-joint turn bound of a straight step in joint coordinates: |dx| + |dy| + |dz|.
+std::vector<double> turn_of_step(const rig::Skeleton& skeleton, const VecX& dq);
+
+// Largest s in [0, 1] such that for every pair B(s * dq) <= keep * clearance: the step s * dq
+// cannot bring any pair closer than (1 - keep) of its current clearance.
+double certified_fraction(const ClearanceBound& bound, const rig::Skeleton& skeleton,
+                          const std::vector<double>& clearances, const VecX& dq, double keep = 0.5);
+
+struct MotionCheck {
+  bool intersection_free = true;     // no clearance at or below the margin anywhere
+  double min_clearance = 0.0;        // smallest clearance seen at any checked instant (metres)
+  double min_clearance_time = 0.0;   // seconds (or pose index for paths)
+  double first_contact_time = -1.0;  // when not intersection-free: first instant found at/below the margin
+  int contact_pair = -1;             // index into Body::pairs
+  int checked_instants = 0;
+};
+
+// Checks motions at every instant: keys are evaluated, and each interval between them is accepted
+// once (D(start) + D(end) - B) / 2 > margin for every pair, which rules out any clearance at or
+// below `margin` inside it; otherwise it is bisected. With margin 0, a failed check means contact.
+// Holds scratch buffers: one instance per thread.
+class MotionChecker {
+ public:
+  MotionChecker(const rig::Skeleton& skeleton, const rig::Body& body);
+
+  // A keyed motion as glTF plays it: per-joint slerp (or hold) between keys.
+  MotionCheck check_keyed(const rig::KeyedMotion& motion, double margin = 0.0) const;
+  // A polyline of poses joined by straight steps in joint coordinates.
+  MotionCheck check_path(const std::vector<VecX>& path, double margin = 0.0) const;
+  // One straight step whose endpoint clearances (#pairs) are already known; cheap when certified at once.
+  bool step_clear(const VecX& a, const std::vector<double>& clearance_a, const VecX& b,
+                  const std::vector<double>& clearance_b, double margin) const;
+
+  const RepulsiveEnergy& energy() const { return energy_; }
+
+ private:
+  const rig::Skeleton& skeleton_;
+  const rig::Body& body_;
+  RepulsiveEnergy energy_;
+  ClearanceBound bound_;
+};
+
+// Convenience wrappers that build a MotionChecker.
+MotionCheck check_keyed_motion(const rig::Skeleton& skeleton, const rig::Body& body,
+                               const rig::KeyedMotion& motion, double margin = 0.0);
+MotionCheck check_path(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& path,
+                       double margin = 0.0);
+
+}  // namespace untangle::solver

@@ -1,0 +1,163 @@
+#include "solver/interpolate.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace untangle::solver {
+
+const char* route_name(Route route) {
+  switch (route) {
+    case Route::kDirect: return "direct";
+    case Route::kThroughUnfolded: return "through unfolded poses";
+    case Route::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+Interpolator::Interpolator(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& a, const VecX& b,
+                           InterpolateOptions options)
+    : skeleton_(skeleton), body_(body), energy_(skeleton, body), bound_(skeleton, body), options_(std::move(options)) {
+  fronts_[0].trajectory.push_back(a);
+  fronts_[1].trajectory.push_back(b);
+  evaluate(fronts_[0]);
+  evaluate(fronts_[1]);
+  best_gap_ = gap();
+  if (!std::isfinite(fronts_[0].sample.energy) || !std::isfinite(fronts_[1].sample.energy)) stuck_ = true;
+}
+
+void Interpolator::evaluate(Front& f) {
+  f.sample = energy_.evaluate_with_gradient(f.trajectory.back(), f.gradient, &f.clearances);
+  f.frames = energy_.frames();
+}
+
+VecX Interpolator::free_part(const VecX& v) const {
+  VecX out = v;
+  for (int k = 0; k < skeleton_.coordinate_count(); ++k)
+    if (!skeleton_.is_free(k)) out[k] = 0.0;
+  return out;
+}
+
+double Interpolator::gap() const { return free_part(front(1) - front(0)).norm(); }
+
+double Interpolator::min_clearance() const {
+  return std::min(fronts_[0].sample.min_clearance, fronts_[1].sample.min_clearance);
+}
+
+bool Interpolator::step() {
+  if (met_ || stuck_) return false;
+  if (iterations_ >= options_.max_iterations) {
+    stuck_ = true;
+    return false;
+  }
+  ++iterations_;
+  const int h = fronts_[0].sample.energy > fronts_[1].sample.energy ? 0 : 1;
+  Front& mover = fronts_[h];
+  const VecX& target = front(1 - h);
+  const VecX& q = mover.trajectory.back();
+  const VecX delta = free_part(target - q);
+  const double distance = delta.norm();
+
+  // Close enough: join by one straight step if it is certified.
+  if (distance < 1e-12 || (distance < options_.meet_tolerance && check_path(skeleton_, body_, {q, target}).intersection_free)) {
+    met_ = true;
+    return false;
+  }
+
+  Projection projected = project_step(skeleton_, mover.frames, q, delta, options_.pins, &mover.gradient, options_.projection);
+  if (projected.energy_row_singular || projected.step.norm() < 1e-12)
+    projected = project_step(skeleton_, mover.frames, q, -mover.gradient, options_.pins, nullptr, options_.projection);
+  const double norm = projected.step.norm();
+  if (norm > 1e-12) {
+    VecX dq = projected.step * (std::min(options_.step, distance) / norm);
+    dq *= limit_fraction(skeleton_, q, dq);
+    dq *= certified_fraction(bound_, skeleton_, mover.clearances, dq, options_.keep_clearance);
+    if (dq.norm() > 0.0) {
+      mover.trajectory.push_back(q + dq);
+      evaluate(mover);
+    }
+  }
+  const double g = gap();
+  if (g < best_gap_ * 0.99) {
+    best_gap_ = g;
+    best_gap_iteration_ = iterations_;
+  } else if (iterations_ - best_gap_iteration_ > options_.stall_window) {
+    stuck_ = true;
+    return false;
+  }
+  return true;
+}
+
+std::vector<VecX> Interpolator::joined_path() const {
+  std::vector<VecX> path = fronts_[0].trajectory;
+  path.insert(path.end(), fronts_[1].trajectory.rbegin(), fronts_[1].trajectory.rend());
+  return path;
+}
+
+void blend_fixed_coordinates(const rig::Skeleton& skeleton, const VecX& a, const VecX& b, std::vector<VecX>& path) {
+  if (path.size() < 2) return;
+  std::vector<double> arc(path.size(), 0.0);
+  for (size_t k = 1; k < path.size(); ++k) arc[k] = arc[k - 1] + (path[k] - path[k - 1]).norm();
+  for (size_t k = 0; k < path.size(); ++k) {
+    const double u = arc.back() > 0.0 ? arc[k] / arc.back() : static_cast<double>(k) / (path.size() - 1);
+    for (int c = 0; c < skeleton.coordinate_count(); ++c)
+      if (!skeleton.is_free(c)) path[k][c] = a[c] + u * (b[c] - a[c]);
+  }
+  path.front() = a;
+  path.back() = b;
+}
+
+namespace {
+
+InterpolateResult run_direct(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& a, const VecX& b,
+                             const InterpolateOptions& options) {
+  Interpolator walk(skeleton, body, a, b, options);
+  while (walk.step()) {
+  }
+  InterpolateResult result;
+  result.iterations = walk.iterations();
+  result.gap = walk.gap();
+  result.success = walk.met();
+  result.route = walk.met() ? Route::kDirect : Route::kFailed;
+  if (walk.met()) result.path = walk.joined_path();
+  return result;
+}
+
+}  // namespace
+
+InterpolateResult interpolate(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& a, const VecX& b,
+                              const InterpolateOptions& options) {
+  InterpolateResult result = run_direct(skeleton, body, a, b, options);
+  std::ostringstream detail;
+  if (!result.success && options.allow_fallback) {
+    detail << "the direct walk stalled " << result.gap << " rad apart after " << result.iterations
+           << " iterations; ";
+    UnfoldOptions unfold_options = options.unfold;
+    unfold_options.pins = options.pins;
+    const UnfoldResult ua = unfold(skeleton, body, a, unfold_options);
+    const UnfoldResult ub = unfold(skeleton, body, b, unfold_options);
+    InterpolateOptions inner = options;
+    inner.allow_fallback = false;
+    InterpolateResult middle = run_direct(skeleton, body, ua.path.back(), ub.path.back(), inner);
+    result.iterations += middle.iterations;
+    if (middle.success) {
+      result.path = ua.path;
+      result.path.insert(result.path.end(), middle.path.begin() + 1, middle.path.end() - 1);
+      result.path.insert(result.path.end(), ub.path.rbegin(), ub.path.rend());
+      result.route = Route::kThroughUnfolded;
+      result.success = true;
+      detail << "went through both unfolded poses (" << ua.path.size() + ub.path.size() << " unfolding steps)";
+    } else {
+      result.gap = middle.gap;
+      detail << "the unfolded poses could not be joined either (" << middle.gap << " rad apart)";
+    }
+  } else if (result.success) {
+    detail << "the fronts met after " << result.iterations << " iterations";
+  } else {
+    detail << "the walk stalled " << result.gap << " rad apart after " << result.iterations << " iterations";
+  }
+  if (result.success) blend_fixed_coordinates(skeleton, a, b, result.path);
+  result.detail = detail.str();
+  return result;
+}
+
+}  // namespace untangle::solver

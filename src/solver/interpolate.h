@@ -1,0 +1,96 @@
+#pragma once
+// Interpolation (section 4.1): two fronts start at poses A and B; each iteration moves the one
+// with the higher energy toward the other, projected onto the constraints (eq. 4) and, when that
+// would raise its energy, re-projected (eq. 6-8); when no such direction exists it descends the
+// energy instead. Every step is certified. The motion is A's trajectory followed by B's reversed.
+//
+// When the fronts stop getting closer, the walk is stuck: the fallback unfolds both poses and
+// interpolates between the unfolded forms, so the route goes A -> unfold(A) -> unfold(B) -> B.
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "rig/body.h"
+#include "rig/skeleton.h"
+#include "solver/certify.h"
+#include "solver/constraints.h"
+#include "solver/energy.h"
+#include "solver/unfold.h"
+
+namespace untangle::solver {
+
+struct InterpolateOptions {
+  double step = 0.05;            // beta, radians (joint-coordinate norm)
+  double meet_tolerance = 0.05;  // fronts this close try to join by one certified straight step
+  int max_iterations = 20000;
+  int stall_window = 400;        // iterations without the gap shrinking by 1% mean stuck
+  double keep_clearance = 0.5;
+  bool allow_fallback = true;
+  std::vector<Pin> pins;
+  ProjectionOptions projection;
+  UnfoldOptions unfold;  // for the fallback route
+};
+
+enum class Route { kDirect, kThroughUnfolded, kFailed };
+const char* route_name(Route route);
+
+// One front pair, steppable for the editor's solver thread.
+class Interpolator {
+ public:
+  Interpolator(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& a, const VecX& b,
+               InterpolateOptions options);
+
+  // One iteration; false once the fronts met, or the walk is stuck or out of iterations.
+  bool step();
+
+  bool met() const { return met_; }
+  bool stuck() const { return stuck_; }
+  int iterations() const { return iterations_; }
+  double gap() const;  // joint-coordinate distance between the fronts (free coordinates)
+  const VecX& front(int i) const { return fronts_[i].trajectory.back(); }
+  double energy(int i) const { return fronts_[i].sample.energy; }
+  double min_clearance() const;
+  // A's trajectory then B's reversed (complete once met()).
+  std::vector<VecX> joined_path() const;
+
+ private:
+  struct Front {
+    std::vector<VecX> trajectory;
+    EnergySample sample;
+    VecX gradient;
+    std::vector<double> clearances;
+    rig::JointFrames frames;
+  };
+  void evaluate(Front& f);
+  VecX free_part(const VecX& v) const;
+
+  const rig::Skeleton& skeleton_;
+  const rig::Body& body_;
+  RepulsiveEnergy energy_;
+  ClearanceBound bound_;
+  InterpolateOptions options_;
+  Front fronts_[2];
+  int iterations_ = 0;
+  bool met_ = false;
+  bool stuck_ = false;
+  double best_gap_;
+  int best_gap_iteration_ = 0;
+};
+
+struct InterpolateResult {
+  std::vector<VecX> path;  // front() == a and back() == b exactly, when success
+  Route route = Route::kFailed;
+  bool success = false;
+  int iterations = 0;
+  double gap = 0.0;         // what was left between the fronts when it failed
+  std::string detail;       // a sentence on what happened
+};
+
+InterpolateResult interpolate(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& a, const VecX& b,
+                              const InterpolateOptions& options = {});
+
+// Coordinates that never move (root, locked axes) blended from path.front() to path.back()
+// along the path's arc length, so that a motion between poses whose roots differ ends on both.
+void blend_fixed_coordinates(const rig::Skeleton& skeleton, const VecX& a, const VecX& b, std::vector<VecX>& path);
+
+}  // namespace untangle::solver

@@ -1,0 +1,19 @@
+#pragma once
+// How a motion reads: its length in joint space and its sharpest corner.
+#include <vector>
+
+#include "core/types.h"
+#include "rig/skeleton.h"
+
+namespace untangle::solver {
+
+struct PathMetrics {
+  double length = 0.0;          // sum over steps of the L2 norm over joints of each joint's rotation angle (rad)
+  double sharpest_corner = 0.0;  // largest angle between consecutive steps (degrees)
+};
+
+// path  #poses x #coordinates. Steps are compared as per-joint rotation vectors (local frames),
+// so the figures do not depend on the Euler coordinates.
+PathMetrics measure_path(const rig::Skeleton& skeleton, const std::vector<VecX>& path);
+
+}  // namespace untangle::solver

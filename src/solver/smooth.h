@@ -1,0 +1,35 @@
+#pragma once
+// Smooth output motion. The raw solver path is jagged (the paper says its motions look
+// unnatural); this straightens it while keeping it certified intersection-free:
+//   1. shortcut: replace runs of the path by straight segments wherever they are certified;
+//   2. round the corners that leaves by certified Chaikin cuts;
+//   3. resample at the output spacing (a chord that is not certified keeps the corner poses).
+// The result's poses are the output frames: every step between them is certified, and poses stay
+// within the joint limits (each lies on a straight step between poses that are).
+#include <vector>
+
+#include "core/types.h"
+#include "rig/body.h"
+#include "rig/motion.h"
+#include "rig/skeleton.h"
+
+namespace untangle::solver {
+
+struct SmoothOptions {
+  double margin = 0.01;  // clearance kept (metres) where the raw path had more
+  int corner_cuts = 5;   // Chaikin rounds
+  double corner_threshold_deg = 8.0;  // frames turning more than this are relaxed afterwards
+  int relax_iterations = 150;
+};
+
+// Poses about `spacing` radians apart (joint-coordinate norm); endpoints kept exactly.
+std::vector<VecX> smooth_path(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& path,
+                              double spacing, const SmoothOptions& options = {});
+
+// Poses spaced evenly by arc length along the polyline, first and last kept exactly; count >= 2.
+std::vector<VecX> resample_path(const std::vector<VecX>& path, int count);
+
+// Number of frames that cover `path` at `spacing` radians per frame (at least 2).
+int frames_for_spacing(const std::vector<VecX>& path, double spacing);
+
+}  // namespace untangle::solver

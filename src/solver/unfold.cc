@@ -1,0 +1,99 @@
+#include "solver/unfold.h"
+
+#include <cmath>
+
+namespace untangle::solver {
+
+const char* stop_reason_name(StopReason reason) {
+  switch (reason) {
+    case StopReason::kRunning: return "running";
+    case StopReason::kConverged: return "converged";
+    case StopReason::kLimitsReached: return "limits reached";
+    case StopReason::kStuck: return "stuck";
+    case StopReason::kIterationCap: return "iteration cap";
+    case StopReason::kTouching: return "start pose intersects";
+  }
+  return "unknown";
+}
+
+Unfolder::Unfolder(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& start, UnfoldOptions options)
+    : skeleton_(skeleton),
+      energy_(skeleton, body),
+      bound_(skeleton, body),
+      options_(std::move(options)),
+      q_(start),
+      step_length_(options_.step) {
+  sample_ = energy_.evaluate_with_gradient(q_, gradient_, &clearances_);
+  if (!std::isfinite(sample_.energy)) reason_ = StopReason::kTouching;
+  history_.push_back(sample_.energy);
+}
+
+bool Unfolder::step() {
+  if (reason_ != StopReason::kRunning) return false;
+  if (steps_ >= options_.max_steps) {
+    reason_ = StopReason::kIterationCap;
+    return false;
+  }
+  const Projection projected =
+      project_step(skeleton_, energy_.frames(), q_, -gradient_, options_.pins, nullptr, options_.projection);
+  active_limits_ = projected.active_limits;
+  const double norm = projected.step.norm();
+  if (norm < 1e-12 || projected.step.dot(gradient_) >= 0.0) {
+    reason_ = active_limits_ > 0 ? StopReason::kLimitsReached : StopReason::kConverged;
+    return false;
+  }
+  // Try the current step length; halve until the energy drops (the step is always certified).
+  const RepulsiveEnergy& e = energy_;
+  for (;;) {
+    VecX dq = projected.step * (step_length_ / norm);
+    dq *= limit_fraction(skeleton_, q_, dq);
+    dq *= certified_fraction(bound_, skeleton_, clearances_, dq, options_.keep_clearance);
+    const VecX candidate = q_ + dq;
+    VecX gradient;
+    std::vector<double> clearances;
+    const EnergySample trial = e.evaluate_with_gradient(candidate, gradient, &clearances);
+    if (trial.energy < sample_.energy && dq.norm() > 0.0) {
+      q_ = candidate;
+      clearances_.swap(clearances);
+      gradient_.swap(gradient);
+      sample_ = trial;
+      step_length_ = std::min(options_.step, step_length_ * 1.25);
+      break;
+    }
+    step_length_ *= 0.5;
+    if (step_length_ < options_.min_step) {
+      reason_ = active_limits_ > 0 ? StopReason::kLimitsReached : StopReason::kConverged;
+      return false;
+    }
+  }
+  ++steps_;
+  history_.push_back(sample_.energy);
+  const int w = options_.settle_window;
+  if (static_cast<int>(history_.size()) > w) {
+    const double before = history_[history_.size() - 1 - w];
+    const double drop = (before - sample_.energy) / (before * w);
+    if (drop < options_.settle_tolerance) {
+      reason_ = active_limits_ > 0 ? StopReason::kLimitsReached : StopReason::kConverged;
+      return false;
+    }
+  }
+  return true;
+}
+
+UnfoldResult unfold(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& start,
+                    const UnfoldOptions& options) {
+  Unfolder unfolder(skeleton, body, start, options);
+  UnfoldResult result;
+  result.path.push_back(unfolder.pose());
+  result.energy.push_back(unfolder.energy());
+  result.clearance.push_back(unfolder.min_clearance());
+  while (unfolder.step()) {
+    result.path.push_back(unfolder.pose());
+    result.energy.push_back(unfolder.energy());
+    result.clearance.push_back(unfolder.min_clearance());
+  }
+  result.reason = unfolder.reason();
+  return result;
+}
+
+}  // namespace untangle::solver

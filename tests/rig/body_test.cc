@@ -1,0 +1,51 @@
+#include "rig/body.h"
+
+#include <gtest/gtest.h>
+
+#include "support/test_rig.h"
+
+namespace untangle::rig {
+namespace {
+
+TEST(Body, HumanoidHasTheBenchmarkPairCount) {
+  // ../shared/bench/README.md: 177 pairs for this rig (21 segments, shared-joint and rest-overlap
+  // pairs left out).
+  const Body body = build_body(testing::make_humanoid());
+  EXPECT_EQ(body.segments.size(), 21u);
+  EXPECT_EQ(body.pairs.size(), 177u);
+  EXPECT_GT(body.rest_overlap_pairs, 0);
+}
+
+TEST(Body, NoPairSharesAJointAndNoneOverlapsAtRest) {
+  const Skeleton s = testing::make_humanoid();
+  const Body body = build_body(s);
+  JointFrames rest;
+  forward_kinematics(s, rest_pose(s), rest);
+  for (const SegmentPair& p : body.pairs) {
+    const Segment& a = body.segments[p.a];
+    const Segment& b = body.segments[p.b];
+    EXPECT_NE(a.joint, b.joint);
+    EXPECT_NE(a.joint, b.child);
+    EXPECT_NE(a.child, b.joint);
+    EXPECT_GT(pair_clearance(body, rest, p), 0.0);
+  }
+}
+
+TEST(Body, TinyBonesAndBonesWithoutRadiusAreSkippedWithAReason) {
+  std::vector<Joint> joints = testing::make_humanoid().joints();
+  Joint finger;
+  finger.name = "LeftFingerTip";
+  finger.parent = static_cast<int>(joints.size()) - 1;  // below RightToeEnd: any leaf will do
+  finger.offset = Vec3(0.01, 0, 0);
+  finger.radius = 0.01;
+  joints.push_back(finger);
+  joints[1].radius = -1.0;  // Spine: no radius
+  const Body body = build_body(Skeleton(joints, Eigen::Isometry3d::Identity()));
+  EXPECT_EQ(body.segments.size(), 20u);
+  ASSERT_EQ(body.skipped.size(), 2u);
+  EXPECT_NE(body.skipped[0].reason.find("radius"), std::string::npos);
+  EXPECT_NE(body.skipped[1].reason.find("2%"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace untangle::rig

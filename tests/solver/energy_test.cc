@@ -1,0 +1,80 @@
+#include "solver/energy.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "support/test_rig.h"
+
+namespace untangle::solver {
+namespace {
+
+class EnergyTest : public ::testing::Test {
+ protected:
+  rig::Skeleton skeleton_ = testing::make_humanoid();
+  rig::Body body_ = rig::build_body(skeleton_);
+};
+
+TEST_F(EnergyTest, EnergyIsTheSumOfInverseClearances) {
+  std::mt19937 rng(6);
+  const VecX q = testing::random_clear_pose(skeleton_, body_, rng);
+  rig::JointFrames frames;
+  rig::forward_kinematics(skeleton_, q, frames);
+  double expected = 0.0, least = 1e9;
+  for (const rig::SegmentPair& p : body_.pairs) {
+    const double d = rig::pair_clearance(body_, frames, p);
+    expected += 1.0 / d;
+    least = std::min(least, d);
+  }
+  const EnergySample s = RepulsiveEnergy(skeleton_, body_).evaluate(q);
+  EXPECT_NEAR(s.energy, expected, 1e-9 * expected);
+  EXPECT_DOUBLE_EQ(s.min_clearance, least);
+}
+
+void expect_gradient_matches_finite_differences(const RepulsiveEnergy& energy, const rig::Skeleton& skeleton,
+                                                const VecX& q, double h = 1e-6) {
+  VecX gradient;
+  energy.evaluate_with_gradient(q, gradient);
+  for (int k = 0; k < skeleton.coordinate_count(); ++k) {
+    if (!skeleton.is_free(k)) {
+      EXPECT_EQ(gradient[k], 0.0);
+      continue;
+    }
+    VecX qp = q, qm = q;
+    qp[k] += h;
+    qm[k] -= h;
+    const double fd = (energy.evaluate(qp).energy - energy.evaluate(qm).energy) / (2 * h);
+    EXPECT_NEAR(gradient[k], fd, 1e-5 * std::max(1.0, std::abs(fd))) << "coordinate " << k;
+  }
+}
+
+TEST_F(EnergyTest, AnalyticGradientMatchesCentralDifferencesOnRandomPoses) {
+  std::mt19937 rng(7);
+  const RepulsiveEnergy energy(skeleton_, body_);
+  for (int i = 0; i < 8; ++i) expect_gradient_matches_finite_differences(energy, skeleton_, testing::random_clear_pose(skeleton_, body_, rng, 0.01));
+}
+
+TEST_F(EnergyTest, AnalyticGradientMatchesNearParallelLimbs) {
+  // Both arms reaching forward side by side, and the legs hanging straight: left and right limbs
+  // run 1 mrad off parallel, where the closest points slide along the segments. (Exactly parallel
+  // segments make the distance a kink; there any closest pair gives a valid subgradient.)
+  VecX q = rig::rest_pose(skeleton_);
+  q[3 * skeleton_.find("LeftArm") + 1] = -90.0 * kDegToRad + 0.001;
+  q[3 * skeleton_.find("RightArm") + 1] = 90.0 * kDegToRad;
+  q[3 * skeleton_.find("LeftUpLeg") + 2] = 0.001;
+  const RepulsiveEnergy energy(skeleton_, body_);
+  ASSERT_GT(energy.evaluate(q).min_clearance, 0.0);
+  // Near parallel the distance curves sharply: a shorter difference step keeps truncation small.
+  expect_gradient_matches_finite_differences(energy, skeleton_, q, 1e-7);
+}
+
+TEST_F(EnergyTest, TouchingPoseHasInfiniteEnergy) {
+  VecX q = rig::rest_pose(skeleton_);
+  q[3 * skeleton_.find("LeftArm") + 2] = kPi;  // the left arm turned back through the neck
+  const EnergySample s = RepulsiveEnergy(skeleton_, body_).evaluate(q);
+  EXPECT_LE(s.min_clearance, 0.0);
+  EXPECT_TRUE(std::isinf(s.energy));
+}
+
+}  // namespace
+}  // namespace untangle::solver
