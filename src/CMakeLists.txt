@@ -9,6 +9,7 @@ add_library(untangle_rig STATIC
   rig/body.cc
   rig/euler.cc
   rig/forward_kinematics.cc
+  rig/motion.cc
   rig/segment_distance.cc
   rig/skeleton.cc)
 target_link_libraries(untangle_rig PUBLIC untangle_core)

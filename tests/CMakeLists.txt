@@ -23,3 +23,27 @@ untangle_test_module(solver_tests
   SOURCES solver/certify_test.cc solver/constraints_test.cc solver/energy_test.cc solver/interpolate_test.cc
           solver/path_metrics_test.cc solver/smooth_test.cc solver/unfold_test.cc
   LIBS untangle_solver untangle_test_support)
+
+# --- io (glTF) tests: block owned by the io work ---
+untangle_test_module(mesh_tests
+  SOURCES mesh/capsule_fit_test.cc
+  LIBS untangle_mesh)
+
+# nlohmann-json only for the test helper that edits glTF files (glb_edit.cc); io's own use stays private.
+untangle_test_module(io_tests
+  SOURCES io/glb_edit.cc io/atomic_file_test.cc io/character_read_test.cc io/load_errors_test.cc
+          io/gltf_write_test.cc io/validator_test.cc
+  LIBS untangle_io nlohmann_json::nlohmann_json)
+# The export tests run the Khronos validator (tests/tools, installed by third_party/install-deps.sh);
+# an empty NODE_PROGRAM makes them skip.
+target_compile_definitions(io_tests PRIVATE
+  NODE_PROGRAM="${NODE_PROGRAM}"
+  UNTANGLE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tests/tools")
+
+# End to end through the built untangle-cli on the real benchmark (../shared/bench).
+untangle_test_module(cli_tests
+  SOURCES cli/cli_runner.cc cli/inspect_commands_test.cc cli/solve_commands_test.cc io/glb_edit.cc
+  LIBS untangle_io nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE UNTANGLE_CLI="$<TARGET_FILE:untangle-cli>")
+target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(cli_tests untangle-cli)

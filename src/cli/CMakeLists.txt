@@ -1,1 +1,12 @@
-# placeholder until the module lands
+add_library(untangle_cli_commands STATIC
+  inspect_commands.cc
+  motion_output.cc
+  options.cc
+  report.cc
+  solve_commands.cc)
+target_link_libraries(untangle_cli_commands PUBLIC untangle_io untangle_solver PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(untangle_cli_commands PRIVATE ${UNTANGLE_WARNINGS})
+
+add_executable(untangle-cli main.cc)
+target_link_libraries(untangle-cli PRIVATE untangle_cli_commands)
+set_target_properties(untangle-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

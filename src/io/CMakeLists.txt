@@ -1,1 +1,17 @@
-# placeholder until the module lands
+# glTF in and out. tinygltf and nlohmann-json stay PRIVATE: no header outside io sees them
+# (document.h, accessor.h, node_transform.h, buffer_pack.h and read_parts.h are private to io).
+add_library(untangle_io STATIC
+  accessor.cc
+  animation_read.cc
+  atomic_file.cc
+  buffer_pack.cc
+  character_read.cc
+  document_read.cc
+  gltf_write.cc
+  match_pose.cc
+  node_transform.cc
+  skin_read.cc)
+target_link_libraries(untangle_io
+  PUBLIC untangle_rig untangle_mesh
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+target_compile_options(untangle_io PRIVATE ${UNTANGLE_WARNINGS})

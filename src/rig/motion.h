@@ -23,3 +23,9 @@ struct KeyedMotion {
 };
 
 }  // namespace untangle::rig
+
+namespace untangle::rig {
+class Skeleton;
+// The keys a motion becomes when written: each frame's local joint rotations at k / fps.
+KeyedMotion keyed_from_motion(const Skeleton& skeleton, const Motion& motion);
+}  // namespace untangle::rig

@@ -1,0 +1,135 @@
+// untangle-bench: the speed and quality figures of the solver on ../shared/bench, as a table.
+// Not a test: targets are printed beside the measurements, never asserted.
+//   untangle-bench [BENCH_DIR]    (default ../shared/bench, from the project root)
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "io/character.h"
+#include "rig/body.h"
+#include "rig/motion.h"
+#include "solver/certify.h"
+#include "solver/interpolate.h"
+#include "solver/path_metrics.h"
+#include "solver/smooth.h"
+#include "solver/unfold.h"
+
+using namespace untangle;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+}
+
+io::Character load_or_die(const std::string& path) {
+  StatusOr<io::Character> c = io::load_character(path);
+  if (!c.is_ok()) {
+    std::fprintf(stderr, "untangle-bench: %s\n", c.status().message().c_str());
+    std::exit(2);
+  }
+  return std::move(c.value());
+}
+
+std::string pose_file(const std::string& dir, const char* folder, int i) {
+  char name[64];
+  std::snprintf(name, sizeof name, "/%s/pose_%03d.glb", folder, i);
+  return dir + name;
+}
+
+struct Row {
+  int steps = 0;
+  double solve_ms = 0, smooth_ms = 0, clearance = 0, length = 0, corner = 0;
+  bool verified = false;
+};
+
+// Smooths like the CLI (30 fps at 1.5 rad/s) and checks the motion as glTF plays it.
+Row finish(const rig::Skeleton& s, const rig::Body& body, const std::vector<VecX>& path, Row row) {
+  const auto t = Clock::now();
+  rig::Motion motion;
+  motion.frames = solver::smooth_path(s, body, path, 1.5 / 30.0);
+  row.smooth_ms = ms_since(t);
+  const solver::MotionCheck check = solver::check_keyed_motion(s, body, rig::keyed_from_motion(s, motion));
+  const solver::PathMetrics m = solver::measure_path(s, motion.frames);
+  row.verified = check.intersection_free;
+  row.clearance = check.min_clearance;
+  row.length = m.length;
+  row.corner = m.sharpest_corner;
+  return row;
+}
+
+void print_row(const char* label, const Row& r, const char* route) {
+  std::printf("%-10s %6d %9.2f %9.2f %10.2f %9.2f %9.1f  %-8s %s\n", label, r.steps, r.solve_ms, r.smooth_ms,
+              r.clearance * 1000.0, r.length, r.corner, r.verified ? "yes" : "NO", route);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string dir = argc > 1 ? argv[1] : "../shared/bench";
+  const io::Character rig_file = load_or_die(dir + "/rig.glb");
+  const rig::Skeleton& skeleton = rig_file.skeleton;
+  const rig::Body body = rig::build_body(skeleton);
+
+  // Energy + gradient, on a tangled pose.
+  {
+    const VecX q = *io::match_pose(rig_file, load_or_die(pose_file(dir, "unfold", 0)));
+    const solver::RepulsiveEnergy energy(skeleton, body);
+    VecX g;
+    const int n = 20000;
+    const auto t = Clock::now();
+    for (int i = 0; i < n; ++i) energy.evaluate_with_gradient(q, g);
+    std::printf("energy + gradient: %.2f us per evaluation (%zu pairs; target <= 5 us)\n\n", ms_since(t) * 1000.0 / n,
+                body.pairs.size());
+  }
+
+  std::printf("%-10s %6s %9s %9s %10s %9s %9s  %-8s %s\n", "case", "steps", "solve ms", "smooth ms", "min clr mm",
+              "path rad", "corner °", "verified", "route");
+  std::vector<double> unfold_ms, pair_ms, pair_length, pair_corner;
+  for (int i = 0; i < 12; ++i) {
+    const VecX q = *io::match_pose(rig_file, load_or_die(pose_file(dir, "unfold", i)));
+    const auto t = Clock::now();
+    const solver::UnfoldResult r = solver::unfold(skeleton, body, q);
+    Row row;
+    row.solve_ms = ms_since(t);
+    row.steps = static_cast<int>(r.path.size()) - 1;
+    unfold_ms.push_back(row.solve_ms);
+    char label[32];
+    std::snprintf(label, sizeof label, "unfold %02d", i);
+    print_row(label, finish(skeleton, body, r.path, row), solver::stop_reason_name(r.reason));
+  }
+  for (int i = 0; i < 6; ++i) {
+    const VecX a = *io::match_pose(rig_file, load_or_die(pose_file(dir, "pairs", 2 * i)));
+    const VecX b = *io::match_pose(rig_file, load_or_die(pose_file(dir, "pairs", 2 * i + 1)));
+    const auto t = Clock::now();
+    const solver::InterpolateResult r = solver::interpolate(skeleton, body, a, b);
+    Row row;
+    row.solve_ms = ms_since(t);
+    row.steps = r.iterations;
+    pair_ms.push_back(row.solve_ms);
+    char label[32];
+    std::snprintf(label, sizeof label, "pair %02d", i);
+    if (!r.success) {
+      print_row(label, row, "failed");
+      continue;
+    }
+    row = finish(skeleton, body, r.path, row);
+    pair_length.push_back(row.length);
+    pair_corner.push_back(row.corner);
+    print_row(label, row, solver::route_name(r.route));
+  }
+  std::printf("\nunfold median %.2f ms (target <= 20 ms)\n", median(unfold_ms));
+  std::printf("pairs: %zu/6 interpolated, median %.2f ms (target <= 10 ms)\n", pair_length.size(), median(pair_ms));
+  if (!pair_length.empty())
+    std::printf("pairs: path %.2f-%.2f rad (RRT-Connect + simplifier: 8.3-13.8), sharpest corner %.1f° (target <= 20°)\n",
+                *std::min_element(pair_length.begin(), pair_length.end()),
+                *std::max_element(pair_length.begin(), pair_length.end()),
+                *std::max_element(pair_corner.begin(), pair_corner.end()));
+  return 0;
+}

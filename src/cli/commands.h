@@ -1,0 +1,12 @@
+#pragma once
+// The subcommands of untangle-cli. Each returns the process exit code (report.h).
+#include "cli/options.h"
+
+namespace untangle::cli {
+
+int run_unfold(const Options& options);
+int run_interpolate(const Options& options);
+int run_verify(const Options& options);
+int run_info(const Options& options);
+
+}  // namespace untangle::cli

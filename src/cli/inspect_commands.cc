@@ -1,0 +1,106 @@
+// untangle-cli verify and info.
+#include <sstream>
+
+#include "cli/commands.h"
+#include "cli/motion_output.h"
+#include "cli/report.h"
+#include "solver/certify.h"
+#include "solver/energy.h"
+
+namespace untangle::cli {
+
+namespace {
+StatusOr<LoadedPose> load_one_input(const Options& options) {
+  if (options.inputs.size() != 1) return invalid_input(options.command + " takes one file; see untangle-cli --help");
+  return load_pose(options.inputs[0]);
+}
+}  // namespace
+
+int run_verify(const Options& options) {
+  StatusOr<LoadedPose> loaded = load_one_input(options);
+  if (!loaded.is_ok()) return report_error(loaded.status(), options.json);
+  const std::string& path = options.inputs[0];
+  const io::Character* character = &loaded->character;
+  const rig::Skeleton& skeleton = character->skeleton;
+  const rig::Body& body = loaded->body;
+  const solver::MotionChecker checker(skeleton, body);
+
+  Summary s;
+  s.set("command", std::string("verify"));
+  s.set("animations", static_cast<int>(character->animations.size()));
+  double least = solver::RepulsiveEnergy(skeleton, body).evaluate(character->pose).min_clearance;
+  int instants = 1;
+  std::ostringstream human;
+  for (const io::NamedAnimation& animation : character->animations) {
+    const solver::MotionCheck check = checker.check_keyed(animation.keys);
+    instants += check.checked_instants;
+    least = std::min(least, check.min_clearance);
+    if (!check.intersection_free) {
+      human << path << ": animation '" << animation.name << "' penetrates at t = " << check.first_contact_time
+            << " s: " << pair_name(body, check.contact_pair) << " touch or pass through each other";
+      s.set("ok", false);
+      s.set("intersection_free", false);
+      s.set("animation", animation.name);
+      s.set("time", check.first_contact_time);
+      s.set("segments", pair_name(body, check.contact_pair));
+      s.set("checked_instants", instants);
+      return report(s, human.str(), options.json, kExitPenetration);
+    }
+  }
+  if (least <= 0.0) {
+    human << path << ": the pose itself has capsules touching or overlapping (" << least * 1000.0 << " mm)";
+    s.set("ok", false);
+    s.set("intersection_free", false);
+    return report(s, human.str(), options.json, kExitPenetration);
+  }
+  s.set("ok", true);
+  s.set("intersection_free", true);
+  s.set("min_clearance", least);
+  s.set("checked_instants", instants);
+  human << path << ": intersection-free at every instant of " << character->animations.size()
+        << " animation(s); min clearance " << least * 1000.0 << " mm (" << instants << " instants evaluated)";
+  return report(s, human.str(), options.json, kExitOk);
+}
+
+int run_info(const Options& options) {
+  StatusOr<LoadedPose> loaded = load_one_input(options);
+  if (!loaded.is_ok()) return report_error(loaded.status(), options.json);
+  const std::string& path = options.inputs[0];
+  const io::Character* character = &loaded->character;
+  const rig::Skeleton& skeleton = character->skeleton;
+  const rig::Body& body = loaded->body;
+  const solver::EnergySample e = solver::RepulsiveEnergy(skeleton, body).evaluate(character->pose);
+
+  std::ostringstream human;
+  human << path << "\n  joints: " << skeleton.joint_count() << " (root " << skeleton.joint(0).name << ", "
+        << skeleton.free_count() << " free coordinates)\n  capsules: " << body.segments.size() << "\n";
+  int fitted = 0;
+  for (const rig::Segment& seg : body.segments) {
+    const bool was_fitted = character->radius_fitted.size() > static_cast<size_t>(seg.child) &&
+                            character->radius_fitted[seg.child];
+    fitted += was_fitted ? 1 : 0;
+    human << "    " << seg.name << "  radius " << seg.radius * 1000.0 << " mm" << (was_fitted ? " (fitted)" : "")
+          << "\n";
+  }
+  for (const rig::SkippedBone& skipped : body.skipped) human << "    skipped " << skipped.name << ": " << skipped.reason << "\n";
+  human << "  pairs: " << body.pairs.size() << " (" << body.rest_overlap_pairs << " left out as overlapping at rest)\n"
+        << "  energy: " << e.energy << "\n  min clearance: " << e.min_clearance * 1000.0 << " mm between "
+        << pair_name(body, e.closest_pair) << "\n  animations: " << character->animations.size();
+  for (const std::string& note : character->notes) human << "\n  note: " << note;
+
+  Summary s;
+  s.set("command", std::string("info"));
+  s.set("ok", true);
+  s.set("joints", skeleton.joint_count());
+  s.set("capsules", static_cast<int>(body.segments.size()));
+  s.set("fitted_capsules", fitted);
+  s.set("skipped_bones", static_cast<int>(body.skipped.size()));
+  s.set("pairs", static_cast<int>(body.pairs.size()));
+  s.set("energy", e.energy);
+  s.set("min_clearance", e.min_clearance);
+  s.set("closest_pair", pair_name(body, e.closest_pair));
+  s.set("animations", static_cast<int>(character->animations.size()));
+  return report(s, human.str(), options.json, kExitOk);
+}
+
+}  // namespace untangle::cli

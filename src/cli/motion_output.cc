@@ -1,0 +1,87 @@
+#include "cli/motion_output.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "rig/forward_kinematics.h"
+#include "solver/certify.h"
+#include "solver/energy.h"
+#include "solver/smooth.h"
+
+namespace untangle::cli {
+
+std::string pair_name(const rig::Body& body, int pair) {
+  if (pair < 0 || pair >= static_cast<int>(body.pairs.size())) return "(no pair)";
+  return body.segments[body.pairs[pair].a].name + " and " + body.segments[body.pairs[pair].b].name;
+}
+
+Status require_clear(const LoadedPose& loaded, const VecX& q, const std::string& path) {
+  const solver::EnergySample s = solver::RepulsiveEnergy(loaded.character.skeleton, loaded.body).evaluate(q);
+  if (s.min_clearance > 0.0) return Status::ok();
+  std::ostringstream m;
+  m << path << ": the pose already intersects: " << pair_name(loaded.body, s.closest_pair) << " overlap by "
+    << -s.min_clearance * 1000.0 << " mm; untangling starts from an intersection-free pose";
+  return invalid_input(m.str());
+}
+
+StatusOr<LoadedPose> load_pose(const std::string& path) {
+  StatusOr<io::Character> character = io::load_character(path);
+  if (!character.is_ok()) return character.status();
+  LoadedPose loaded{std::move(character.value()), {}};
+  loaded.body = rig::build_body(loaded.character.skeleton);
+  return loaded;
+}
+
+StatusOr<LoadedPose> load_clear_pose(const std::string& path) {
+  StatusOr<LoadedPose> read = load_pose(path);
+  if (!read.is_ok()) return read.status();
+  LoadedPose& loaded = read.value();
+  if (loaded.body.pairs.empty())
+    return invalid_input(path + ": the skeleton gives no pair of capsules that could collide");
+  const Status clear = require_clear(loaded, loaded.character.pose, path);
+  if (!clear.is_ok()) return clear;
+  return read;
+}
+
+StatusOr<std::vector<solver::Pin>> pins_from_names(const LoadedPose& loaded, const std::vector<std::string>& names,
+                                                  const VecX& q) {
+  std::vector<solver::Pin> pins;
+  const std::vector<Vec3> positions = rig::joint_positions(loaded.character.skeleton, q);
+  for (const std::string& name : names) {
+    const int j = loaded.character.skeleton.find(name);
+    if (j < 0) return invalid_input("--pin " + name + ": " + loaded.character.path + " has no joint of that name");
+    pins.push_back({j, positions[j]});
+  }
+  return pins;
+}
+
+StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector<VecX>& raw_path,
+                                     const Options& options, bool has_pins, const std::string& animation_name) {
+  const rig::Skeleton& skeleton = loaded.character.skeleton;
+  const double spacing = options.speed / options.fps;
+  WrittenMotion written;
+  rig::Motion motion;
+  motion.fps = options.fps;
+  // Smoothing straightens the path, which would walk pinned joints off their pins.
+  written.smoothed = options.smooth && !has_pins;
+  motion.frames = written.smoothed ? solver::smooth_path(skeleton, loaded.body, raw_path, spacing)
+                                   : solver::resample_path(raw_path, solver::frames_for_spacing(raw_path, spacing));
+  solver::MotionCheck check = solver::check_keyed_motion(skeleton, loaded.body, rig::keyed_from_motion(skeleton, motion));
+  if (!check.intersection_free) {
+    // Resampling cut a corner of the raw path too close: fall back to the raw states, each certified.
+    motion.frames = raw_path;
+    written.smoothed = false;
+    check = solver::check_keyed_motion(skeleton, loaded.body, rig::keyed_from_motion(skeleton, motion));
+    if (!check.intersection_free)
+      return Status(StatusCode::kInternal, "the solver path failed its own check at frame time " +
+                                               std::to_string(check.first_contact_time) + "; please report this");
+  }
+  const Status saved = io::save_motion(loaded.character, motion, animation_name, options.output);
+  if (!saved.is_ok()) return saved;
+  written.frames = static_cast<int>(motion.frames.size());
+  written.min_clearance = check.min_clearance;
+  written.metrics = solver::measure_path(skeleton, motion.frames);
+  return written;
+}
+
+}  // namespace untangle::cli

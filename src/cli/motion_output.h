@@ -1,0 +1,49 @@
+#pragma once
+// Shared by the solving subcommands: load a pose and make sure it is clear, turn a raw solver
+// path into the written motion (smoothed, checked as glTF plays it), and write it.
+#include <string>
+#include <vector>
+
+#include "cli/options.h"
+#include "core/status.h"
+#include "io/character.h"
+#include "rig/body.h"
+#include "solver/constraints.h"
+#include "solver/path_metrics.h"
+
+namespace untangle::cli {
+
+struct LoadedPose {
+  io::Character character;
+  rig::Body body;
+};
+
+// Loads `path` and builds its body; fails naming the file when it cannot be read.
+StatusOr<LoadedPose> load_pose(const std::string& path);
+
+// As load_pose; also fails when the body has no pair or the pose already has two capsules touching
+// or overlapping.
+StatusOr<LoadedPose> load_clear_pose(const std::string& path);
+
+// Checks that `q` of `path` is clear, naming the two closest segments if not.
+Status require_clear(const LoadedPose& loaded, const VecX& q, const std::string& path);
+
+// --pin names as pins at each joint's position in pose q.
+StatusOr<std::vector<solver::Pin>> pins_from_names(const LoadedPose& loaded, const std::vector<std::string>& names,
+                                                  const VecX& q);
+
+struct WrittenMotion {
+  int frames = 0;
+  double min_clearance = 0.0;  // along the written motion, every instant (certified check)
+  bool smoothed = false;
+  solver::PathMetrics metrics;
+};
+
+// Smooths (unless --no-smooth or pins), checks the motion as it will play, writes it atomically.
+StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector<VecX>& raw_path,
+                                     const Options& options, bool has_pins, const std::string& animation_name);
+
+// "LeftForeArm and RightHand"
+std::string pair_name(const rig::Body& body, int pair);
+
+}  // namespace untangle::cli

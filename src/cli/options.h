@@ -1,0 +1,26 @@
+#pragma once
+// Command-line words of untangle-cli: positional arguments and the flags every subcommand shares.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace untangle::cli {
+
+struct Options {
+  std::string command;
+  std::vector<std::string> inputs;  // positional arguments after the command
+  std::string output;               // -o / --output
+  bool json = false;                // --json: one-line JSON summary on stdout
+  bool smooth = true;               // --no-smooth keeps the raw solver path
+  double fps = 30.0;                // --fps
+  double speed = 1.5;               // --speed, radians per second of joint-space motion
+  int max_steps = 0;                // --max-steps, 0 = the solver's default
+  std::vector<std::string> pins;    // --pin JOINT (repeatable): hold that joint where it starts
+};
+
+// Parses argv; on a bad word returns nullopt and fills `error` with a sentence.
+std::optional<Options> parse_options(int argc, char** argv, std::string& error);
+
+const char* usage();
+
+}  // namespace untangle::cli

@@ -1,0 +1,136 @@
+// untangle-cli unfold and interpolate.
+#include <chrono>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "cli/motion_output.h"
+#include "cli/report.h"
+#include "solver/interpolate.h"
+#include "solver/unfold.h"
+
+namespace untangle::cli {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Status require_output(const Options& options, int inputs) {
+  if (static_cast<int>(options.inputs.size()) != inputs)
+    return invalid_input(std::string(options.command) + " takes " + std::to_string(inputs) +
+                         (inputs == 1 ? " input file" : " input files") + "; see untangle-cli --help");
+  if (options.output.empty()) return invalid_input(options.command + ": say where to write the motion with -o FILE");
+  return Status::ok();
+}
+
+void describe_motion(Summary& s, const WrittenMotion& w) {
+  s.set("frames", w.frames);
+  s.set("min_clearance", w.min_clearance);
+  s.set("path_length", w.metrics.length);
+  s.set("sharpest_corner_deg", w.metrics.sharpest_corner);
+  s.set("smoothed", w.smoothed);
+}
+
+}  // namespace
+
+int run_unfold(const Options& options) {
+  if (Status s = require_output(options, 1); !s.is_ok()) return report_error(s, options.json);
+  const auto start = std::chrono::steady_clock::now();
+  StatusOr<LoadedPose> loaded = load_clear_pose(options.inputs[0]);
+  if (!loaded.is_ok()) return report_error(loaded.status(), options.json);
+  const io::Character& character = loaded->character;
+
+  solver::UnfoldOptions unfold_options;
+  if (options.max_steps > 0) unfold_options.max_steps = options.max_steps;
+  StatusOr<std::vector<solver::Pin>> pins = pins_from_names(*loaded, options.pins, character.pose);
+  if (!pins.is_ok()) return report_error(pins.status(), options.json);
+  unfold_options.pins = *pins;
+
+  const solver::UnfoldResult result = solver::unfold(character.skeleton, loaded->body, character.pose, unfold_options);
+  const double solve_seconds = seconds_since(start);
+  Summary s;
+  s.set("command", std::string("unfold"));
+  s.set("steps", static_cast<int>(result.path.size()) - 1);
+  s.set("energy_first", result.energy.front());
+  s.set("energy_last", result.energy.back());
+  s.set("stop_reason", std::string(solver::stop_reason_name(result.reason)));
+  s.set("route", std::string("unfold"));
+  if (result.reason == solver::StopReason::kStuck || result.reason == solver::StopReason::kIterationCap) {
+    s.set("ok", false);
+    s.set("seconds", solve_seconds);
+    std::ostringstream m;
+    m << options.inputs[0] << ": unfolding stopped (" << solver::stop_reason_name(result.reason) << ") after "
+      << result.path.size() - 1 << " steps with the energy at " << result.energy.back() << " (from "
+      << result.energy.front() << "); nothing was written";
+    s.set("error", m.str());
+    std::fprintf(stderr, "untangle-cli: %s\n", m.str().c_str());
+    return report(s, m.str(), options.json, kExitSolverFailed);
+  }
+  StatusOr<WrittenMotion> written = write_motion(*loaded, result.path, options, !unfold_options.pins.empty(), "unfold");
+  if (!written.is_ok()) return report_error(written.status(), options.json);
+  s.set("ok", true);
+  s.set("seconds", seconds_since(start));
+  s.set("solver_seconds", solve_seconds);
+  describe_motion(s, *written);
+  std::ostringstream human;
+  human << "unfolded " << options.inputs[0] << " in " << result.path.size() - 1 << " steps ("
+        << solver::stop_reason_name(result.reason) << "): energy " << result.energy.front() << " -> "
+        << result.energy.back() << ", min clearance " << written->min_clearance * 1000.0 << " mm; wrote "
+        << written->frames << " frames to " << options.output;
+  return report(s, human.str(), options.json, kExitOk);
+}
+
+int run_interpolate(const Options& options) {
+  if (Status s = require_output(options, 2); !s.is_ok()) return report_error(s, options.json);
+  const auto start = std::chrono::steady_clock::now();
+  StatusOr<LoadedPose> a = load_clear_pose(options.inputs[0]);
+  if (!a.is_ok()) return report_error(a.status(), options.json);
+  StatusOr<io::Character> b = io::load_character(options.inputs[1]);
+  if (!b.is_ok()) return report_error(b.status(), options.json);
+  StatusOr<VecX> qb = io::match_pose(a->character, *b);
+  if (!qb.is_ok()) return report_error(qb.status(), options.json);
+  if (Status clear = require_clear(*a, *qb, options.inputs[1]); !clear.is_ok()) return report_error(clear, options.json);
+
+  solver::InterpolateOptions interpolate_options;
+  if (options.max_steps > 0) interpolate_options.max_iterations = options.max_steps;
+  StatusOr<std::vector<solver::Pin>> pins = pins_from_names(*a, options.pins, a->character.pose);
+  if (!pins.is_ok()) return report_error(pins.status(), options.json);
+  interpolate_options.pins = *pins;
+
+  const solver::InterpolateResult result =
+      solver::interpolate(a->character.skeleton, a->body, a->character.pose, *qb, interpolate_options);
+  const double solve_seconds = seconds_since(start);
+  Summary s;
+  s.set("command", std::string("interpolate"));
+  s.set("steps", result.iterations);
+  s.set("route", std::string(solver::route_name(result.route)));
+  s.set("detail", result.detail);
+  if (!result.success) {
+    s.set("ok", false);
+    s.set("seconds", solve_seconds);
+    s.set("gap", result.gap);
+    const std::string m = options.inputs[0] + " -> " + options.inputs[1] + ": no collision-free motion found: " +
+                          result.detail + "; nothing was written";
+    s.set("error", m);
+    std::fprintf(stderr, "untangle-cli: %s\n", m.c_str());
+    return report(s, m, options.json, kExitSolverFailed);
+  }
+  StatusOr<WrittenMotion> written = write_motion(*a, result.path, options, !interpolate_options.pins.empty(), "interpolate");
+  if (!written.is_ok()) return report_error(written.status(), options.json);
+  const solver::RepulsiveEnergy energy(a->character.skeleton, a->body);
+  s.set("ok", true);
+  s.set("seconds", seconds_since(start));
+  s.set("solver_seconds", solve_seconds);
+  s.set("energy_first", energy.evaluate(a->character.pose).energy);
+  s.set("energy_last", energy.evaluate(*qb).energy);
+  describe_motion(s, *written);
+  std::ostringstream human;
+  human << "interpolated " << options.inputs[0] << " -> " << options.inputs[1] << " (" << solver::route_name(result.route)
+        << ", " << result.iterations << " iterations): " << written->frames << " frames, path "
+        << written->metrics.length << " rad, sharpest corner " << written->metrics.sharpest_corner
+        << " deg, min clearance " << written->min_clearance * 1000.0 << " mm; wrote " << options.output;
+  return report(s, human.str(), options.json, kExitOk);
+}
+
+}  // namespace untangle::cli

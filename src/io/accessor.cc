@@ -1,0 +1,183 @@
+#include "io/accessor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include "io/document.h"
+
+namespace untangle::io {
+
+int type_components(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return 1;
+    case TINYGLTF_TYPE_VEC2: return 2;
+    case TINYGLTF_TYPE_VEC3: return 3;
+    case TINYGLTF_TYPE_VEC4: return 4;
+    case TINYGLTF_TYPE_MAT2: return 4;
+    case TINYGLTF_TYPE_MAT3: return 9;
+    case TINYGLTF_TYPE_MAT4: return 16;
+    default: return 0;
+  }
+}
+
+int component_bytes(int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_INT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+    default: return 0;  // DOUBLE is not glTF 2.0
+  }
+}
+
+namespace {
+
+const char* type_name(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
+    case TINYGLTF_TYPE_VEC2: return "VEC2";
+    case TINYGLTF_TYPE_VEC3: return "VEC3";
+    case TINYGLTF_TYPE_VEC4: return "VEC4";
+    case TINYGLTF_TYPE_MAT2: return "MAT2";
+    case TINYGLTF_TYPE_MAT3: return "MAT3";
+    case TINYGLTF_TYPE_MAT4: return "MAT4";
+    default: return "an unknown type";
+  }
+}
+
+const char* component_name(int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: return "byte";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return "unsigned byte";
+    case TINYGLTF_COMPONENT_TYPE_SHORT: return "short";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return "unsigned short";
+    case TINYGLTF_COMPONENT_TYPE_INT: return "int";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "unsigned int";
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return "float";
+    default: return "an unknown component type";
+  }
+}
+
+bool contains(const std::vector<int>& list, int value) {
+  return list.empty() || std::find(list.begin(), list.end(), value) != list.end();
+}
+
+// One component at p (little-endian, as glTF stores it), normalized if asked.
+double read_component(const unsigned char* p, int component_type, bool normalized) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+      int8_t v;
+      std::memcpy(&v, p, 1);
+      return normalized ? std::max(v / 127.0, -1.0) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+      uint8_t v;
+      std::memcpy(&v, p, 1);
+      return normalized ? v / 255.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      int16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? std::max(v / 32767.0, -1.0) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      uint16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? v / 65535.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_INT: {
+      int32_t v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+      uint32_t v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+    default: {
+      float v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+  }
+}
+
+}  // namespace
+
+StatusOr<AccessorData> read_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
+                                     const std::string& path, const std::string& what) {
+  const std::string label = "accessor " + std::to_string(index) + " (" + what + ")";
+  if (index < 0 || index >= static_cast<int>(model.accessors.size()))
+    return file_error(path, label + " does not exist (the file has " + std::to_string(model.accessors.size()) +
+                                " accessors)");
+  const tinygltf::Accessor& a = model.accessors[index];
+  if (a.sparse.isSparse) return file_error(path, label + " is sparse, which Untangle does not read");
+  const int components = type_components(a.type);
+  const int bytes = component_bytes(a.componentType);
+  if (components == 0 || bytes == 0)
+    return file_error(path, label + " has an invalid type or component type");
+  if (!contains(spec.types, a.type) || !contains(spec.component_types, a.componentType))
+    return file_error(path, label + " is " + type_name(a.type) + " of " + component_name(a.componentType) +
+                                ", which is not allowed here");
+  const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  if (spec.require_normalized_integers && !is_float && !a.normalized)
+    return file_error(path, label + " holds integers that are not marked normalized");
+  // Matrix columns of 1- and 2-byte components are padded to 4 bytes; no glTF data Untangle reads uses them.
+  if (components >= 4 && a.type != TINYGLTF_TYPE_VEC4 && bytes < 4)
+    return file_error(path, label + " is a matrix of " + component_name(a.componentType) + ", which is not supported");
+
+  AccessorData out;
+  out.components = components;
+  out.count = a.count;
+  const uint64_t element = static_cast<uint64_t>(components) * bytes;
+  if (a.bufferView < 0) {
+    // The spec: an accessor without a buffer view is all zeros (only sparse data would change that).
+    if (a.count > (uint64_t(1) << 28)) return file_error(path, label + " has an implausible count");
+    out.values.assign(a.count * components, 0.0);
+    return out;
+  }
+  if (a.bufferView >= static_cast<int>(model.bufferViews.size()))
+    return file_error(path, label + " refers to buffer view " + std::to_string(a.bufferView) + ", which does not exist");
+  const tinygltf::BufferView& view = model.bufferViews[a.bufferView];
+  const std::string view_label = "buffer view " + std::to_string(a.bufferView);
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size()))
+    return file_error(path, label + ": " + view_label + " refers to a buffer that does not exist");
+  const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
+  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
+    return file_error(path, label + ": " + view_label + " reaches past the end of buffer " + std::to_string(view.buffer) +
+                                " (" + std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
+                                " > " + std::to_string(data.size()) + " bytes)");
+  const uint64_t stride = view.byteStride == 0 ? element : view.byteStride;
+  if (stride < element || stride % bytes != 0)
+    return file_error(path, label + ": byteStride " + std::to_string(view.byteStride) + " of " + view_label +
+                                " does not fit its elements");
+  if (a.count > 0) {
+    // Division instead of multiplication: a hostile count must not overflow the check itself.
+    const uint64_t length = view.byteLength;
+    if (a.byteOffset > length || element > length - a.byteOffset ||
+        (a.count - 1) > (length - a.byteOffset - element) / stride)
+      return file_error(path, label + " reaches past the end of " + view_label + " (" + std::to_string(a.count) +
+                                  " elements from byte " + std::to_string(a.byteOffset) + " in " +
+                                  std::to_string(view.byteLength) + " bytes)");
+  }
+  out.values.resize(a.count * components);
+  const unsigned char* base = data.data() + view.byteOffset + a.byteOffset;
+  for (size_t i = 0; i < a.count; ++i) {
+    const unsigned char* e = base + i * stride;
+    for (int c = 0; c < components; ++c) {
+      const double v = read_component(e + c * bytes, a.componentType, a.normalized);
+      if (!std::isfinite(v))
+        return file_error(path, label + " holds NaN or infinity (element " + std::to_string(i) + ")");
+      out.values[i * components + c] = v;
+    }
+  }
+  return out;
+}
+
+}  // namespace untangle::io

@@ -1,0 +1,36 @@
+#pragma once
+// PRIVATE to the io module. Reading accessors with every byte checked against its buffer view and
+// buffer, so that a broken file gives a message instead of a crash.
+#include <string>
+#include <vector>
+
+#include <tiny_gltf.h>
+
+#include "core/status.h"
+
+namespace untangle::io {
+
+// What a caller accepts; empty lists accept anything.
+struct AccessorSpec {
+  std::vector<int> types;            // TINYGLTF_TYPE_*
+  std::vector<int> component_types;  // TINYGLTF_COMPONENT_TYPE_*
+  bool require_normalized_integers = false;  // integer data must be `normalized` (weights, rotations)
+};
+
+struct AccessorData {
+  int components = 0;          // per element (3 for VEC3, 16 for MAT4)
+  size_t count = 0;            // elements
+  std::vector<double> values;  // count * components; normalized integers mapped to [0,1] / [-1,1]
+};
+
+// `what` says what the accessor is for ("POSITION of mesh 'Body' primitive 0"); messages read
+// "PATH: accessor 4 (WHAT): problem". Float data is checked for NaN and infinity. Sparse accessors
+// are refused.
+StatusOr<AccessorData> read_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
+                                     const std::string& path, const std::string& what);
+
+// Number of components of a TINYGLTF_TYPE_* (0 when unknown) and bytes of a component type (0 when unknown).
+int type_components(int type);
+int component_bytes(int component_type);
+
+}  // namespace untangle::io

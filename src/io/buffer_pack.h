@@ -1,0 +1,36 @@
+#pragma once
+// PRIVATE to the io module. Buffer surgery on a copy of the document before it is written: drop
+// the old animations with the data only they used, gather every buffer view into one buffer,
+// append new data, and make the accessors the validator checks carry what it wants.
+#include <string>
+#include <vector>
+
+#include <tiny_gltf.h>
+
+#include "core/status.h"
+
+namespace untangle::io {
+
+// Removes all animations, and the accessors and buffer views only they used. Files that declare
+// extensions keep those (possibly unused) objects: an extension may refer to them by index.
+void drop_animations(tinygltf::Model& model);
+
+// Gathers every buffer view into one buffer without uri (each view 4-byte aligned, offsets fixed),
+// so that a .glb holds a single BIN chunk and a .gltf a single embedded buffer. Images that came
+// from data URIs become buffer views. Views out of their buffer's range are refused.
+Status pack_buffers(tinygltf::Model& model, const std::string& path);
+
+// Appends bytes to buffer 0 (created if missing) as a new buffer view without target; its index.
+int append_view(tinygltf::Model& model, const void* data, size_t size);
+
+// A float accessor on a whole view; min/max as given (empty for none). Its index.
+int append_float_accessor(tinygltf::Model& model, int view, int type, size_t count, std::vector<double> min,
+                          std::vector<double> max);
+
+// POSITION accessors (primitives and morph targets) without min/max get them from their data.
+Status fill_position_bounds(tinygltf::Model& model, const std::string& path);
+
+// Inverse-bind-matrix views must not carry a vertex/index target.
+void clear_bind_matrix_targets(tinygltf::Model& model);
+
+}  // namespace untangle::io

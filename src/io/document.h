@@ -1,0 +1,40 @@
+#pragma once
+// PRIVATE to the io module: include only from src/io/*.cc. The parsed glTF document behind a
+// Character, kept so that writing copies everything Untangle does not understand (materials,
+// textures, cameras, extensions) untouched.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <tiny_gltf.h>
+
+#include "core/status.h"
+
+namespace untangle::io {
+
+class Document {
+ public:
+  tinygltf::Model model;
+  std::string path;                // the file it was read from
+  std::vector<std::string> notes;  // tinygltf's warnings, rephrased
+};
+
+// Reads and parses a .glb or .gltf (format told by its first bytes, not its name). Images are not
+// decoded: their bytes stay where they were (bufferView, external uri) or, for data URIs, in
+// Image::image with as_is set, so that writing can put them back.
+StatusOr<std::shared_ptr<Document>> read_document(const std::string& path);
+
+// "PATH: what" as an invalid-input status: every message names the file.
+inline Status file_error(const std::string& path, const std::string& what) {
+  return invalid_input(path + ": " + what);
+}
+
+// "node 3 'Spine'" (or "node 3" when unnamed), for messages.
+inline std::string node_label(const tinygltf::Model& model, int node) {
+  std::string label = "node " + std::to_string(node);
+  if (node >= 0 && node < static_cast<int>(model.nodes.size()) && !model.nodes[node].name.empty())
+    label += " '" + model.nodes[node].name + "'";
+  return label;
+}
+
+}  // namespace untangle::io

@@ -1,0 +1,209 @@
+// save_pose and save_motion: a copy of the loaded document with new joint rotations (and an
+// animation), its buffers packed, written atomically. Everything Untangle does not touch (mesh,
+// materials, node extras) is carried over from the copy.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <sstream>
+
+#include "io/atomic_file.h"
+#include "io/buffer_pack.h"
+#include "io/character.h"
+#include "io/document.h"
+#include "io/node_transform.h"
+#include "rig/forward_kinematics.h"
+
+namespace untangle::io {
+
+namespace {
+
+enum class Format { kGlb, kGltf };
+
+StatusOr<Format> output_format(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".glb") return Format::kGlb;
+  if (ext == ".gltf") return Format::kGltf;
+  return invalid_input(path + ": unknown output format '" + ext + "' (write .glb or .gltf)");
+}
+
+// The character can be written: it came from a file and its skeleton still maps onto it.
+Status check_character(const Character& ch, const std::string& out) {
+  if (!ch.document) return invalid_input(out + ": the character has no glTF document to write into");
+  const int nodes = static_cast<int>(ch.document->model.nodes.size());
+  if (static_cast<int>(ch.joint_nodes.size()) != ch.skeleton.joint_count())
+    return invalid_input(out + ": the character's joints do not match its document");
+  for (const int n : ch.joint_nodes)
+    if (n < 0 || n >= nodes) return invalid_input(out + ": the character's joints do not match its document");
+  return Status::ok();
+}
+
+Status check_pose(const Character& ch, const VecX& q, const std::string& out, const std::string& what) {
+  if (q.size() != ch.skeleton.coordinate_count())
+    return invalid_input(out + ": " + what + " has " + std::to_string(q.size()) + " coordinates, the skeleton of " +
+                         ch.path + " has " + std::to_string(ch.skeleton.coordinate_count()));
+  for (int k = 0; k < q.size(); ++k)
+    if (!std::isfinite(q[k]))
+      return invalid_input(out + ": " + what + " has a NaN or infinite coordinate (joint '" +
+                           ch.skeleton.joint(k / 3).name + "')");
+  return Status::ok();
+}
+
+std::vector<double> to_gltf(const Quat& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+
+// Joint nodes get the pose's rotations. A joint written as a matrix becomes TRS (rotation from q,
+// translation and scale from the matrix): glTF allows no rotation beside a matrix.
+Status set_joint_rotations(tinygltf::Model& m, const Character& ch, const VecX& q) {
+  for (int j = 0; j < ch.skeleton.joint_count(); ++j) {
+    const int n = ch.joint_nodes[j];
+    tinygltf::Node& node = m.nodes[n];
+    if (node.matrix.size() == 16) {
+      auto trs = node_trs(m, n, ch.path);
+      if (!trs.is_ok()) return trs.status();
+      node.matrix.clear();
+      node.translation = {trs->translation.x(), trs->translation.y(), trs->translation.z()};
+      if (!trs->scale.isApprox(Vec3::Ones(), 1e-12)) node.scale = {trs->scale.x(), trs->scale.y(), trs->scale.z()};
+    }
+    node.rotation = to_gltf(rig::local_rotation(ch.skeleton.joint(j), q.segment<3>(3 * j)));
+  }
+  return Status::ok();
+}
+
+// Fitted radii are written into the node extras, so the file says what the solver used and the
+// next load reads them instead of fitting again. Other extras stay.
+void write_fitted_radii(tinygltf::Model& m, const Character& ch) {
+  for (int j = 0; j < ch.skeleton.joint_count(); ++j) {
+    if (j >= static_cast<int>(ch.radius_fitted.size()) || !ch.radius_fitted[j]) continue;
+    tinygltf::Value& extras = m.nodes[ch.joint_nodes[j]].extras;
+    tinygltf::Value::Object object;
+    if (extras.IsObject()) {
+      for (const std::string& key : extras.Keys()) object[key] = extras.Get(key);
+    } else if (extras.Type() != tinygltf::NULL_TYPE) {
+      continue;  // extras that are not an object have no place for a radius
+    }
+    object["radius"] = tinygltf::Value(ch.skeleton.joint(j).radius);
+    extras = tinygltf::Value(std::move(object));
+  }
+}
+
+// Images whose URI is external are written back as they were; no image is ever re-encoded.
+bool keep_image_as_is(const std::string*, const std::string*, const tinygltf::Image*, bool, std::string*, void*) {
+  return false;
+}
+
+// The copy of the document with the pose applied and the old animations gone, buffers packed.
+StatusOr<tinygltf::Model> posed_copy(const Character& ch, const VecX& q) {
+  tinygltf::Model m = ch.document->model;
+  if (Status s = set_joint_rotations(m, ch, q); !s.is_ok()) return s;
+  write_fitted_radii(m, ch);
+  drop_animations(m);
+  if (Status s = pack_buffers(m, ch.path); !s.is_ok()) return s;
+  return m;
+}
+
+Status serialize_and_write(tinygltf::Model& m, Format format, const std::string& out, const std::string& source) {
+  if (Status s = fill_position_bounds(m, source); !s.is_ok()) return s;
+  clear_bind_matrix_targets(m);
+  tinygltf::TinyGLTF writer;
+  writer.SetImageWriter(&keep_image_as_is, nullptr);
+  std::ostringstream bytes;
+  bool ok = false;
+  try {
+    ok = writer.WriteGltfSceneToStream(&m, bytes, /*prettyPrint=*/format == Format::kGltf,
+                                       /*writeBinary=*/format == Format::kGlb);
+  } catch (const std::exception& e) {
+    return io_error(out + ": serialising glTF failed: " + e.what());
+  }
+  if (!ok || !bytes) return io_error(out + ": serialising glTF failed");
+  return write_file_atomically(out, bytes.str());
+}
+
+// Hook for a moving root: rig::Motion keeps the root in place (self-collision does not depend on
+// where the body stands), so there is no translation track yet. When motions carry one, return
+// it here (one position per frame) and save_motion adds the channel.
+std::vector<Vec3> root_translation_track(const Character& /*ch*/, const rig::Motion& /*motion*/) { return {}; }
+
+}  // namespace
+
+Status save_pose(const Character& character, const VecX& q, const std::string& path) {
+  auto format = output_format(path);
+  if (!format.is_ok()) return format.status();
+  if (Status s = check_character(character, path); !s.is_ok()) return s;
+  if (Status s = check_pose(character, q, path, "the pose"); !s.is_ok()) return s;
+  auto m = posed_copy(character, q);
+  if (!m.is_ok()) return m.status();
+  return serialize_and_write(*m, *format, path, character.path);
+}
+
+Status save_motion(const Character& character, const rig::Motion& motion, const std::string& animation_name,
+                   const std::string& path) {
+  auto format = output_format(path);
+  if (!format.is_ok()) return format.status();
+  if (Status s = check_character(character, path); !s.is_ok()) return s;
+  if (motion.frames.empty()) return invalid_input(path + ": the motion has no frames");
+  if (!std::isfinite(motion.fps) || motion.fps <= 0.0)
+    return invalid_input(path + ": the motion's frame rate must be a positive number");
+  for (size_t k = 0; k < motion.frames.size(); ++k)
+    if (Status s = check_pose(character, motion.frames[k], path, "frame " + std::to_string(k)); !s.is_ok()) return s;
+
+  const size_t frames = motion.frames.size();
+  std::vector<float> times(frames);
+  for (size_t k = 0; k < frames; ++k) {
+    times[k] = static_cast<float>(static_cast<double>(k) / motion.fps);
+    if (k > 0 && !(times[k] > times[k - 1]))
+      return invalid_input(path + ": the motion is too long for its frame rate (key times collide in float)");
+  }
+
+  auto copy = posed_copy(character, motion.frames[0]);
+  if (!copy.is_ok()) return copy.status();
+  tinygltf::Model& m = *copy;
+  const int time_accessor =
+      append_float_accessor(m, append_view(m, times.data(), frames * sizeof(float)), TINYGLTF_TYPE_SCALAR, frames,
+                            {times.front()}, {times.back()});
+  tinygltf::Animation anim;
+  anim.name = animation_name;
+  auto add_channel = [&](int node, const char* target, int output) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = time_accessor;
+    sampler.output = output;
+    sampler.interpolation = "LINEAR";
+    anim.samplers.push_back(sampler);
+    tinygltf::AnimationChannel channel;
+    channel.sampler = static_cast<int>(anim.samplers.size()) - 1;
+    channel.target_node = node;
+    channel.target_path = target;
+    anim.channels.push_back(channel);
+  };
+  std::vector<float> values(4 * frames);
+  for (int j = 0; j < character.skeleton.joint_count(); ++j) {
+    const rig::Joint& joint = character.skeleton.joint(j);
+    Quat previous = Quat::Identity();
+    for (size_t k = 0; k < frames; ++k) {
+      Quat q = rig::local_rotation(joint, motion.frames[k].segment<3>(3 * j));
+      // q and -q are one rotation, but players slerp between the stored numbers: keep each key on
+      // the side of its predecessor so that every interval takes the short way.
+      if (k > 0 && previous.coeffs().dot(q.coeffs()) < 0.0) q.coeffs() *= -1.0;
+      previous = q;
+      values[4 * k] = static_cast<float>(q.x());
+      values[4 * k + 1] = static_cast<float>(q.y());
+      values[4 * k + 2] = static_cast<float>(q.z());
+      values[4 * k + 3] = static_cast<float>(q.w());
+    }
+    const int view = append_view(m, values.data(), values.size() * sizeof(float));
+    add_channel(character.joint_nodes[j], "rotation", append_float_accessor(m, view, TINYGLTF_TYPE_VEC4, frames, {}, {}));
+  }
+  const std::vector<Vec3> root_track = root_translation_track(character, motion);
+  if (root_track.size() == frames) {
+    std::vector<float> t(3 * frames);
+    for (size_t k = 0; k < frames; ++k)
+      for (int c = 0; c < 3; ++c) t[3 * k + c] = static_cast<float>(root_track[k][c]);
+    const int view = append_view(m, t.data(), t.size() * sizeof(float));
+    add_channel(character.joint_nodes[0], "translation", append_float_accessor(m, view, TINYGLTF_TYPE_VEC3, frames, {}, {}));
+  }
+  m.animations.push_back(std::move(anim));
+  return serialize_and_write(m, *format, path, character.path);
+}
+
+}  // namespace untangle::io

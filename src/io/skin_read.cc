@@ -1,0 +1,159 @@
+// The skin mesh: every triangle primitive of every mesh node that uses the skeleton's skin, in the
+// bind pose, in world space, with influences on skeleton joint indices.
+#include <algorithm>
+#include <array>
+#include <utility>
+
+#include "io/accessor.h"
+#include "io/read_parts.h"
+
+namespace untangle::io {
+
+namespace {
+
+const AccessorSpec kPositionSpec{{TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false};
+const AccessorSpec kJointsSpec{{TINYGLTF_TYPE_VEC4},
+                               {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                               false};
+const AccessorSpec kWeightsSpec{{TINYGLTF_TYPE_VEC4},
+                                {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                 TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                                true};
+const AccessorSpec kIndexSpec{{TINYGLTF_TYPE_SCALAR},
+                              {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                              false};
+
+int attribute(const tinygltf::Primitive& p, const char* name) {
+  const auto it = p.attributes.find(name);
+  return it == p.attributes.end() ? -1 : it->second;
+}
+
+using Influence = std::pair<double, int>;  // weight, skin joint index
+
+}  // namespace
+
+StatusOr<rig::SkinMesh> read_skin_mesh(const Document& doc, const SkeletonMap& map, const std::vector<Mat4>& world,
+                                       std::vector<std::string>* notes) {
+  const tinygltf::Model& m = doc.model;
+  const std::string& path = doc.path;
+  rig::SkinMesh out;
+  int zero_weight_vertices = 0;
+  bool merged_extra_influences = false;
+  for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n) {
+    const tinygltf::Node& node = m.nodes[n];
+    if (node.skin != map.skin || node.mesh < 0) continue;
+    if (node.mesh >= static_cast<int>(m.meshes.size()))
+      return file_error(path, node_label(m, n) + " uses mesh " + std::to_string(node.mesh) + ", which does not exist");
+    const tinygltf::Mesh& mesh = m.meshes[node.mesh];
+    const Mat4& placement = world[n];
+    for (int p = 0; p < static_cast<int>(mesh.primitives.size()); ++p) {
+      const tinygltf::Primitive& prim = mesh.primitives[p];
+      const std::string label = "mesh " + std::to_string(node.mesh) + (mesh.name.empty() ? "" : " '" + mesh.name + "'") +
+                                " primitive " + std::to_string(p);
+      const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+      if (mode != TINYGLTF_MODE_TRIANGLES) {
+        if (notes) notes->push_back("skipped " + label + ": not triangles (mode " + std::to_string(mode) + ")");
+        continue;
+      }
+      const int position_id = attribute(prim, "POSITION"), joints_id = attribute(prim, "JOINTS_0"),
+                weights_id = attribute(prim, "WEIGHTS_0");
+      if (position_id < 0 || joints_id < 0 || weights_id < 0) {
+        if (notes) notes->push_back("skipped " + label + ": no POSITION, JOINTS_0 or WEIGHTS_0");
+        continue;
+      }
+      auto positions = read_accessor(m, position_id, kPositionSpec, path, "POSITION of " + label);
+      if (!positions.is_ok()) return positions.status();
+      const size_t count = positions->count;
+      std::vector<AccessorData> joint_sets, weight_sets;
+      for (int set = 0;; ++set) {
+        const std::string suffix = "_" + std::to_string(set);
+        const int jid = attribute(prim, ("JOINTS" + suffix).c_str()), wid = attribute(prim, ("WEIGHTS" + suffix).c_str());
+        if (jid < 0 || wid < 0) break;
+        auto j = read_accessor(m, jid, kJointsSpec, path, "JOINTS" + suffix + " of " + label);
+        if (!j.is_ok()) return j.status();
+        auto w = read_accessor(m, wid, kWeightsSpec, path, "WEIGHTS" + suffix + " of " + label);
+        if (!w.is_ok()) return w.status();
+        if (j->count != count || w->count != count)
+          return file_error(path, label + ": JOINTS" + suffix + "/WEIGHTS" + suffix + " count differs from POSITION's");
+        joint_sets.push_back(std::move(*j));
+        weight_sets.push_back(std::move(*w));
+      }
+      merged_extra_influences = merged_extra_influences || joint_sets.size() > 1;
+
+      std::vector<std::array<int, 3>> triangles;
+      if (prim.indices >= 0) {
+        auto idx = read_accessor(m, prim.indices, kIndexSpec, path, "indices of " + label);
+        if (!idx.is_ok()) return idx.status();
+        if (idx->count % 3 != 0)
+          return file_error(path, "accessor " + std::to_string(prim.indices) + " (indices of " + label + ") has " +
+                                      std::to_string(idx->count) + " indices, not a multiple of 3");
+        for (size_t t = 0; t < idx->count; t += 3) {
+          std::array<int, 3> tri{};
+          for (int k = 0; k < 3; ++k) {
+            const double v = idx->values[t + k];
+            if (v >= static_cast<double>(count))
+              return file_error(path, "accessor " + std::to_string(prim.indices) + " (indices of " + label +
+                                          ") has index " + std::to_string(static_cast<long long>(v)) + " for " +
+                                          std::to_string(count) + " vertices");
+            tri[k] = static_cast<int>(v);
+          }
+          triangles.push_back(tri);
+        }
+      } else {
+        if (count % 3 != 0) return file_error(path, label + ": unindexed triangles whose vertex count is not a multiple of 3");
+        for (size_t t = 0; t < count; t += 3)
+          triangles.push_back({static_cast<int>(t), static_cast<int>(t + 1), static_cast<int>(t + 2)});
+      }
+
+      const int base = static_cast<int>(out.positions.size());
+      const int skin_joints = static_cast<int>(map.skin_to_joint.size());
+      std::vector<Influence> influences;
+      for (size_t v = 0; v < count; ++v) {
+        const Vec3 local(positions->values[3 * v], positions->values[3 * v + 1], positions->values[3 * v + 2]);
+        out.positions.push_back((placement * local.homogeneous()).head<3>());
+        influences.clear();
+        for (size_t set = 0; set < joint_sets.size(); ++set) {
+          for (int k = 0; k < 4; ++k) {
+            const double w = weight_sets[set].values[4 * v + k];
+            const int s = static_cast<int>(joint_sets[set].values[4 * v + k]);
+            if (s >= skin_joints) {
+              // Exporters pad unused influences with arbitrary indices; only a weighted one is wrong.
+              if (w > 0.0)
+                return file_error(path, label + ": vertex " + std::to_string(v) + " is weighted to skin joint " +
+                                            std::to_string(s) + ", the skin has " + std::to_string(skin_joints));
+              continue;
+            }
+            influences.emplace_back(w, s);
+          }
+        }
+        // More than four influences: keep the four strongest (SkinMesh holds four).
+        std::stable_sort(influences.begin(), influences.end(),
+                         [](const Influence& a, const Influence& b) { return a.first > b.first; });
+        std::array<int, 4> joints{0, 0, 0, 0};
+        Vec4 weights = Vec4::Zero();
+        for (int k = 0; k < 4 && k < static_cast<int>(influences.size()); ++k) {
+          joints[k] = map.skin_to_joint[influences[k].second];
+          weights[k] = std::max(0.0, influences[k].first);
+        }
+        const double sum = weights.sum();
+        if (sum > 0.0) {
+          weights /= sum;
+        } else {
+          ++zero_weight_vertices;
+        }
+        out.joints.push_back(joints);
+        out.weights.push_back(weights);
+      }
+      for (const auto& t : triangles) out.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+    }
+  }
+  if (notes && merged_extra_influences)
+    notes->push_back("vertices with more than 4 influences keep their 4 strongest");
+  if (notes && zero_weight_vertices > 0)
+    notes->push_back(std::to_string(zero_weight_vertices) + " skin vertices have no weight (kept with zero weights)");
+  if (notes && out.empty()) notes->push_back("no skinned triangle mesh uses the skin: radii cannot be fitted");
+  return out;
+}
+
+}  // namespace untangle::io

@@ -1,0 +1,135 @@
+// End to end on the real benchmark: every tangled pose unfolds and every pair interpolates into a
+// motion that verify passes, that starts (and for pairs ends) on the given poses, and whose glTF
+// passes the Khronos validator elsewhere (tests/io).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "cli/cli_runner.h"
+#include "io/character.h"
+#include "io/glb_edit.h"
+#include "rig/euler.h"
+#include "rig/forward_kinematics.h"
+
+namespace untangle::test {
+namespace {
+
+std::string case_name(const char* folder, int i) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s/pose_%03d.glb", folder, i);
+  return name;
+}
+
+// Largest rotation angle (degrees) between the joints of `q` and the given key's local rotations.
+double degrees_from(const io::Character& motion, const VecX& q, int key) {
+  const rig::KeyedMotion& keys = motion.animations.at(0).keys;
+  double worst = 0.0;
+  for (int j = 0; j < motion.skeleton.joint_count(); ++j) {
+    const Quat expected = rig::local_rotation(motion.skeleton.joint(j), q.segment<3>(3 * j));
+    worst = std::max(worst, rig::rotation_angle_between(expected, keys.rotation.at(key)[j]) * kRadToDeg);
+  }
+  return worst;
+}
+
+VecX pose_on(const io::Character& target, const std::string& file) {
+  StatusOr<io::Character> c = io::load_character(file);
+  EXPECT_TRUE(c.is_ok()) << c.status().message();
+  StatusOr<VecX> q = io::match_pose(target, *c);
+  EXPECT_TRUE(q.is_ok()) << q.status().message();
+  return *q;
+}
+
+class UnfoldBench : public ::testing::TestWithParam<int> {};
+
+TEST_P(UnfoldBench, UnfoldsIntoAVerifiedMotionFromTheGivenPose) {
+  const std::string input = bench(case_name("unfold", GetParam()));
+  const std::string output = make_temp_dir("unfold") + "/motion.glb";
+  const CliRun run = run_cli("unfold " + input + " -o " + output + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(run.summary["ok"].get<bool>());
+  EXPECT_LT(run.summary["energy_last"].get<double>(), 0.8 * run.summary["energy_first"].get<double>());
+
+  const CliRun verify = run_cli("verify " + output + " --json");
+  EXPECT_EQ(verify.exit_code, 0) << verify.out << verify.err;
+  EXPECT_TRUE(verify.summary["intersection_free"].get<bool>());
+
+  StatusOr<io::Character> motion = io::load_character(output);
+  ASSERT_TRUE(motion.is_ok()) << motion.status().message();
+  ASSERT_EQ(motion->animations.size(), 1u);
+  EXPECT_EQ(motion->animations[0].name, "unfold");
+  EXPECT_LT(degrees_from(*motion, pose_on(*motion, input), 0), 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPoses, UnfoldBench, ::testing::Range(0, 12));
+
+class InterpolateBench : public ::testing::TestWithParam<int> {};
+
+TEST_P(InterpolateBench, InterpolatesIntoAVerifiedMotionBetweenBothPoses) {
+  const std::string a = bench(case_name("pairs", 2 * GetParam()));
+  const std::string b = bench(case_name("pairs", 2 * GetParam() + 1));
+  const std::string output = make_temp_dir("interpolate") + "/motion.glb";
+  const CliRun run = run_cli("interpolate " + a + " " + b + " -o " + output + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(run.summary["ok"].get<bool>());
+
+  const CliRun verify = run_cli("verify " + output);
+  EXPECT_EQ(verify.exit_code, 0) << verify.out << verify.err;
+
+  StatusOr<io::Character> motion = io::load_character(output);
+  ASSERT_TRUE(motion.is_ok()) << motion.status().message();
+  ASSERT_EQ(motion->animations.size(), 1u);
+  const int last = static_cast<int>(motion->animations[0].keys.times.size()) - 1;
+  EXPECT_LT(degrees_from(*motion, pose_on(*motion, a), 0), 0.01);
+  EXPECT_LT(degrees_from(*motion, pose_on(*motion, b), last), 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPairs, InterpolateBench, ::testing::Range(0, 6));
+
+TEST(SolveCommands, SameInputWritesTheSameBytes) {
+  const std::string input = bench("unfold/pose_003.glb");
+  const std::string dir = make_temp_dir("determinism");
+  ASSERT_EQ(run_cli("unfold " + input + " -o " + dir + "/a.glb").exit_code, 0);
+  ASSERT_EQ(run_cli("unfold " + input + " -o " + dir + "/b.glb").exit_code, 0);
+  EXPECT_EQ(read_bytes(dir + "/a.glb"), read_bytes(dir + "/b.glb"));
+}
+
+TEST(SolveCommands, ExistingOutputIsReplacedWhole) {
+  const std::string dir = make_temp_dir("replace");
+  write_bytes(dir + "/motion.glb", {'o', 'l', 'd'});
+  ASSERT_EQ(run_cli("unfold " + bench("unfold/pose_001.glb") + " -o " + dir + "/motion.glb").exit_code, 0);
+  EXPECT_TRUE(io::load_character(dir + "/motion.glb").is_ok());
+}
+
+TEST(SolveCommands, SolverFallingShortExitsThreeAndWritesNothing) {
+  const std::string dir = make_temp_dir("cap");
+  const CliRun run = run_cli("unfold " + bench("unfold/pose_000.glb") + " -o " + dir + "/m.glb --max-steps 3 --json");
+  EXPECT_EQ(run.exit_code, 3) << run.out;
+  EXPECT_FALSE(run.summary["ok"].get<bool>());
+  EXPECT_NE(run.summary["error"].get<std::string>().find("iteration cap"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/m.glb"));
+  EXPECT_TRUE(std::filesystem::is_empty(dir));  // no temp file left behind either
+}
+
+TEST(SolveCommands, PinnedFootStaysOnItsSpot) {
+  const std::string dir = make_temp_dir("pin");
+  const std::string input = bench("unfold/pose_004.glb");
+  const CliRun run = run_cli("unfold " + input + " -o " + dir + "/m.glb --pin LeftFoot --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  StatusOr<io::Character> motion = io::load_character(dir + "/m.glb");
+  ASSERT_TRUE(motion.is_ok());
+  const rig::Skeleton& s = motion->skeleton;
+  const int foot = s.find("LeftFoot");
+  const Vec3 start = rig::joint_positions(s, motion->pose)[foot];
+  double drift = 0.0;
+  for (const std::vector<Quat>& key : motion->animations[0].keys.rotation) {
+    VecX q(s.coordinate_count());
+    for (int j = 0; j < s.joint_count(); ++j) q.segment<3>(3 * j) = rig::coordinates_from_local_rotation(s.joint(j), key[j]);
+    drift = std::max(drift, (rig::joint_positions(s, q)[foot] - start).norm());
+  }
+  EXPECT_LT(drift, 0.005);
+  EXPECT_FALSE(run.summary["smoothed"].get<bool>());
+}
+
+}  // namespace
+}  // namespace untangle::test

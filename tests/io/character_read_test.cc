@@ -1,0 +1,302 @@
+// load_character on the bench files and on variants of the rig that exercise the reading rules.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <stdexcept>
+
+#include "glb_edit.h"
+#include "io/character.h"
+#include "rig/euler.h"
+#include "rig/forward_kinematics.h"
+
+namespace untangle::io {
+namespace {
+
+using test::bench;
+using test::GltfParts;
+
+Character load_ok(const std::string& path) {
+  auto c = load_character(path);
+  EXPECT_TRUE(c.is_ok()) << c.status().message();
+  if (!c.is_ok()) throw std::runtime_error(c.status().message());
+  return std::move(c).value();
+}
+
+// World positions of every joint by name, for comparing skeletons whose joint order may differ.
+std::map<std::string, Vec3> positions_by_name(const rig::Skeleton& s, const VecX& q) {
+  const std::vector<Vec3> p = rig::joint_positions(s, q);
+  std::map<std::string, Vec3> out;
+  for (int j = 0; j < s.joint_count(); ++j) out[s.joint(j).name] = p[j];
+  return out;
+}
+
+TEST(LoadCharacter, BenchRig) {
+  const Character rig = load_ok(bench("rig.glb"));
+  const rig::Skeleton& s = rig.skeleton;
+  ASSERT_EQ(s.joint_count(), 22);
+  EXPECT_EQ(s.joint(0).name, "Hips");
+  EXPECT_EQ(s.joint(0).parent, -1);
+  EXPECT_EQ(rig.joint_nodes[0], 0);
+  for (int j = 1; j < s.joint_count(); ++j) EXPECT_LT(s.joint(j).parent, j) << "topological order";
+  // Radii and limits as written in the file.
+  EXPECT_DOUBLE_EQ(s.joint(s.find("Spine")).radius, 0.11);
+  EXPECT_DOUBLE_EQ(s.joint(s.find("LeftForeArm")).radius, 0.045);
+  const rig::Joint& arm = s.joint(s.find("LeftArm"));
+  EXPECT_TRUE(arm.has_limits);
+  EXPECT_NEAR(arm.limits[1].lo, -130.0 * kDegToRad, 1e-12);
+  EXPECT_NEAR(arm.limits[2].hi, 100.0 * kDegToRad, 1e-12);
+  EXPECT_TRUE(s.joint(0).limits[0].locked());
+  for (bool fitted : rig.radius_fitted) EXPECT_FALSE(fitted);
+  // The rest pose: every coordinate zero, offsets in metres.
+  ASSERT_EQ(rig.pose.size(), 66);
+  EXPECT_LT(rig.pose.cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_TRUE(s.joint(s.find("LeftForeArm")).offset.isApprox(Vec3(0.28, 0, 0), 1e-12));
+  const auto p = positions_by_name(s, rig.pose);
+  EXPECT_NEAR(p.at("HeadEnd").y(), 1.0 + 0.1 + 0.2 + 0.2 + 0.1 + 0.2, 1e-9);
+  // The skin: one primitive of the capsule body, weights normalised, joints in range.
+  EXPECT_EQ(rig.skin.positions.size(), 2100u);
+  EXPECT_EQ(rig.skin.triangles.size(), 11340u / 3);
+  for (size_t v = 0; v < rig.skin.weights.size(); ++v) {
+    EXPECT_NEAR(rig.skin.weights[v].sum(), 1.0, 1e-6);
+    for (int k = 0; k < 4; ++k) EXPECT_LT(rig.skin.joints[v][k], 22);
+  }
+  EXPECT_TRUE(rig.animations.empty());
+}
+
+TEST(LoadCharacter, BenchPoseMatchesOntoTheRig) {
+  const Character rig = load_ok(bench("rig.glb"));
+  const Character pose = load_ok(bench("unfold/pose_000.glb"));
+  // Same joints, listed in another node order.
+  bool node_order_differs = false;
+  for (int j = 0; j < 22; ++j)
+    node_order_differs = node_order_differs || rig.joint_nodes[rig.skeleton.find(pose.skeleton.joint(j).name)] != pose.joint_nodes[j];
+  EXPECT_TRUE(node_order_differs);
+  EXPECT_GT(pose.pose.cwiseAbs().maxCoeff(), 0.3);  // really a tangled pose
+  auto q = match_pose(rig, pose);
+  ASSERT_TRUE(q.is_ok()) << q.status().message();
+  const auto on_rig = positions_by_name(rig.skeleton, *q);
+  const auto in_file = positions_by_name(pose.skeleton, pose.pose);
+  for (const auto& [name, x] : in_file) EXPECT_LT((on_rig.at(name) - x).norm(), 1e-9) << name;
+  // And the pose is not the rest pose: the hands moved.
+  const auto rest = positions_by_name(rig.skeleton, rig.pose);
+  EXPECT_GT((rest.at("LeftHandEnd") - on_rig.at("LeftHandEnd")).norm(), 0.1);
+}
+
+TEST(LoadCharacter, MatchPoseRefusesAnotherSkeleton) {
+  const std::string dir = test::make_temp_dir("match");
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  parts.json["nodes"][parts.node("LeftHand")]["name"] = "LeftPaw";
+  parts.write_glb(dir + "/renamed.glb");
+  const Character rig = load_ok(bench("rig.glb"));
+  const Character other = load_ok(dir + "/renamed.glb");
+  auto q = match_pose(rig, other);
+  ASSERT_FALSE(q.is_ok());
+  EXPECT_EQ(q.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(q.status().message().find("rig.glb"), std::string::npos);
+  EXPECT_NE(q.status().message().find("renamed.glb"), std::string::npos);
+  EXPECT_NE(q.status().message().find("LeftHand"), std::string::npos);
+}
+
+TEST(LoadCharacter, GltfWithExternalOrEmbeddedBufferReadsLikeTheGlb) {
+  const std::string dir = test::make_temp_dir("formats");
+  const GltfParts parts = GltfParts::read_glb(bench("unfold/pose_004.glb"));
+  parts.write_gltf_external(dir + "/external.gltf", "external.bin");
+  parts.write_gltf_embedded(dir + "/embedded.gltf");
+  const Character glb = load_ok(bench("unfold/pose_004.glb"));
+  for (const char* name : {"/external.gltf", "/embedded.gltf"}) {
+    const Character gltf = load_ok(dir + name);
+    EXPECT_EQ(gltf.skeleton.joint_count(), 22);
+    EXPECT_LT((gltf.pose - glb.pose).cwiseAbs().maxCoeff(), 1e-12) << name;
+    EXPECT_EQ(gltf.skin.positions.size(), glb.skin.positions.size());
+  }
+}
+
+TEST(LoadCharacter, FoldsScaledAncestorsIntoTheRootFrame) {
+  // Mixamo style: an "Armature" node above the root, turned 90 degrees about x and scaled 0.01,
+  // with joint translations in centimetres.
+  const std::string dir = test::make_temp_dir("fold");
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  auto& nodes = parts.json["nodes"];
+  for (auto& n : nodes)
+    if (n.contains("translation") && n.value("name", "") != "Body")
+      for (auto& t : n["translation"]) t = t.get<double>() * 100.0;
+  const double h = std::sqrt(0.5);
+  nodes.push_back({{"name", "Armature"}, {"children", {0}}, {"rotation", {h, 0.0, 0.0, h}}, {"scale", {0.01, 0.01, 0.01}},
+                   {"translation", {0.5, 0.0, 0.0}}});
+  parts.json["scenes"][0]["nodes"] = {static_cast<int>(nodes.size()) - 1, 22};
+  parts.write_glb(dir + "/mixamo.glb");
+  const Character rig = load_ok(bench("rig.glb"));
+  const Character folded = load_ok(dir + "/mixamo.glb");
+  ASSERT_EQ(folded.skeleton.joint_count(), 22);
+  EXPECT_FALSE(folded.notes.empty());
+  for (int j = 0; j < 22; ++j)
+    EXPECT_TRUE(folded.skeleton.joint(j).offset.isApprox(rig.skeleton.joint(j).offset, 1e-9)) << folded.skeleton.joint(j).name;
+  const Mat3 rx = Eigen::AngleAxisd(kPi / 2, Vec3::UnitX()).toRotationMatrix();
+  EXPECT_TRUE(folded.skeleton.root_frame().linear().isApprox(rx, 1e-9));
+  const auto a = positions_by_name(rig.skeleton, rig.pose);
+  const auto b = positions_by_name(folded.skeleton, folded.pose);
+  for (const auto& [name, x] : a) EXPECT_LT((Vec3(0.5, 0, 0) + rx * x - b.at(name)).norm(), 1e-9) << name;
+}
+
+TEST(LoadCharacter, JointMatrixIsDecomposed) {
+  const std::string dir = test::make_temp_dir("matrix");
+  GltfParts parts = GltfParts::read_glb(bench("unfold/pose_002.glb"));
+  auto& spine = parts.json["nodes"][parts.node("Spine")];
+  const auto& r = spine["rotation"];
+  const Quat q(r[3].get<double>(), r[0].get<double>(), r[1].get<double>(), r[2].get<double>());
+  Mat4 m = Mat4::Identity();
+  m.topLeftCorner<3, 3>() = q.normalized().toRotationMatrix();
+  m.topRightCorner<3, 1>() = Vec3(spine["translation"][0].get<double>(), spine["translation"][1].get<double>(),
+                                  spine["translation"][2].get<double>());
+  spine.erase("rotation");
+  spine.erase("translation");
+  spine["matrix"] = std::vector<double>(m.data(), m.data() + 16);
+  parts.write_glb(dir + "/matrix.glb");
+  const Character trs = load_ok(bench("unfold/pose_002.glb"));
+  const Character mat = load_ok(dir + "/matrix.glb");
+  EXPECT_LT((trs.pose - mat.pose).cwiseAbs().maxCoeff(), 1e-9);
+  const int s = mat.skeleton.find("Spine");
+  EXPECT_TRUE(mat.skeleton.joint(s).offset.isApprox(trs.skeleton.joint(s).offset, 1e-12));
+}
+
+TEST(LoadCharacter, MissingRadiiAreFittedFromTheSkin) {
+  const std::string dir = test::make_temp_dir("fit");
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  for (const char* name : {"LeftForeArm", "LeftLeg", "Neck", "Chest"}) parts.json["nodes"][parts.node(name)]["extras"].erase("radius");
+  parts.write_glb(dir + "/no_radius.glb");
+  const Character c = load_ok(dir + "/no_radius.glb");
+  const rig::Skeleton& s = c.skeleton;
+  // The rig's body is made of capsules of the file's radii, so fitting must find them again.
+  for (const auto& [name, radius] : std::vector<std::pair<std::string, double>>{{"LeftForeArm", 0.045}, {"LeftLeg", 0.07}, {"Neck", 0.06}}) {
+    const int j = s.find(name);
+    EXPECT_TRUE(c.radius_fitted[j]) << name;
+    EXPECT_NEAR(s.joint(j).radius, radius, 0.15 * radius) << name;
+  }
+  // Spine -> Chest is 0.2 m long: its 0.12 m capsule is fatter than the fit allows (half the length).
+  const int chest = s.find("Chest");
+  EXPECT_TRUE(c.radius_fitted[chest]);
+  EXPECT_DOUBLE_EQ(s.joint(chest).radius, 0.1);
+  EXPECT_FALSE(c.radius_fitted[s.find("Spine")]);
+  EXPECT_DOUBLE_EQ(s.joint(s.find("Spine")).radius, 0.11);
+  bool noted = false, clamped = false;
+  for (const std::string& n : c.notes) {
+    noted = noted || (n.find("fitted") != std::string::npos && n.find("LeftForeArm") != std::string::npos);
+    clamped = clamped || (n.find("clamped") != std::string::npos && n.find("Chest") != std::string::npos);
+  }
+  EXPECT_TRUE(noted);
+  EXPECT_TRUE(clamped);
+}
+
+// World matrix of every node from the JSON's TRS (the test rig has no matrices).
+std::vector<Mat4> world_from_json(const nlohmann::json& nodes) {
+  std::vector<int> parent(nodes.size(), -1);
+  for (size_t p = 0; p < nodes.size(); ++p)
+    for (const auto& c : nodes[p].value("children", nlohmann::json::array())) parent[c.get<int>()] = static_cast<int>(p);
+  std::vector<Mat4> world(nodes.size());
+  std::function<Mat4(int)> get = [&](int n) -> Mat4 {
+    Mat4 local = Mat4::Identity();
+    const auto& node = nodes[n];
+    if (node.contains("rotation")) {
+      const auto& r = node["rotation"];
+      local.topLeftCorner<3, 3>() = Quat(r[3].get<double>(), r[0].get<double>(), r[1].get<double>(), r[2].get<double>()).toRotationMatrix();
+    }
+    if (node.contains("translation"))
+      for (int k = 0; k < 3; ++k) local(k, 3) = node["translation"][k].get<double>();
+    return parent[n] < 0 ? local : Mat4(get(parent[n]) * local);
+  };
+  for (size_t n = 0; n < nodes.size(); ++n) world[n] = get(static_cast<int>(n));
+  return world;
+}
+
+TEST(LoadCharacter, RestRotationsComeFromTheBindMatrices) {
+  // Bind the rig with LeftArm turned by R0 (as exporters do for bones that do not point along an
+  // axis): its rest rotation is R0, so the bind pose is q = 0, and a node rotation of R0 * Rz(0.3)
+  // reads as z = 0.3 on LeftArm.
+  const std::string dir = test::make_temp_dir("bind");
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  const int arm = parts.node("LeftArm");
+  const Quat r0(Eigen::AngleAxisd(0.8, Vec3(1, -2, 0.5).normalized()));
+  parts.json["nodes"][arm]["rotation"] = {r0.x(), r0.y(), r0.z(), r0.w()};
+  // The forearm's node rotation undoes R0, so the bind pose of the arm chain is still the T-pose.
+  const Quat back = r0.conjugate();
+  parts.json["nodes"][parts.node("LeftForeArm")]["rotation"] = {back.x(), back.y(), back.z(), back.w()};
+  const std::vector<Mat4> world = world_from_json(parts.json["nodes"]);
+  const auto& joints = parts.json["skins"][0]["joints"];
+  const auto& ibm = parts.json["accessors"][5];
+  const size_t at = parts.json["bufferViews"][ibm["bufferView"].get<int>()].value("byteOffset", size_t(0));
+  for (size_t k = 0; k < joints.size(); ++k) {
+    const Eigen::Matrix4f inv = world[joints[k].get<int>()].inverse().cast<float>();
+    std::memcpy(parts.bin.data() + at + 64 * k, inv.data(), 64);
+  }
+  parts.write_glb(dir + "/bind.glb");
+  const Character bound = load_ok(dir + "/bind.glb");
+  const rig::Skeleton& s = bound.skeleton;
+  EXPECT_LT(rig::rotation_angle_between(s.joint(s.find("LeftArm")).rest, r0), 1e-6);
+  EXPECT_LT(rig::rotation_angle_between(s.joint(s.find("LeftForeArm")).rest, back), 1e-6);
+  EXPECT_LT(bound.pose.cwiseAbs().maxCoeff(), 1e-6);
+
+  const Quat posed = r0 * Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
+  parts.json["nodes"][arm]["rotation"] = {posed.x(), posed.y(), posed.z(), posed.w()};
+  parts.write_glb(dir + "/posed.glb");
+  const Character p = load_ok(dir + "/posed.glb");
+  const int j = p.skeleton.find("LeftArm");
+  EXPECT_TRUE(p.pose.segment<3>(3 * j).isApprox(Vec3(0, 0, 0.3), 1e-6)) << p.pose.segment<3>(3 * j).transpose();
+  // Through match_pose onto the plain rig (identity rests) the world positions agree.
+  const Character rig = load_ok(bench("rig.glb"));
+  auto q = match_pose(rig, p);
+  ASSERT_TRUE(q.is_ok()) << q.status().message();
+  const auto a = positions_by_name(rig.skeleton, *q), b = positions_by_name(p.skeleton, p.pose);
+  for (const auto& [name, x] : b) EXPECT_LT((a.at(name) - x).norm(), 1e-9) << name;
+}
+
+TEST(LoadCharacter, WithoutLimitsJointsAreFree) {
+  const std::string dir = test::make_temp_dir("free");
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  parts.json["nodes"][parts.node("LeftArm")]["extras"].erase("limits_deg");
+  parts.write_glb(dir + "/free.glb");
+  const Character c = load_ok(dir + "/free.glb");
+  const rig::Joint& arm = c.skeleton.joint(c.skeleton.find("LeftArm"));
+  EXPECT_FALSE(arm.has_limits);
+  EXPECT_TRUE(std::isinf(arm.limits[0].lo) && std::isinf(arm.limits[2].hi));
+}
+
+TEST(LoadCharacter, AnimationChannelsAreResampledOnOneGrid) {
+  // Spine keyed at 0 and 1 s (LINEAR), LeftArm at 0, 0.5 and 1 s: the grid is {0, 0.5, 1} and
+  // Spine at 0.5 s is the slerp midpoint.
+  const std::string dir = test::make_temp_dir("anim");
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  const Quat a = Quat::Identity(), b(Eigen::AngleAxisd(1.0, Vec3::UnitX()));
+  const Quat c(Eigen::AngleAxisd(0.4, Vec3::UnitZ()));
+  const int t2 = parts.add_float_accessor({0.f, 1.f}, "SCALAR", true);
+  const int t3 = parts.add_float_accessor({0.f, 0.5f, 1.f}, "SCALAR", true);
+  auto quats = [](std::vector<Quat> qs) {
+    std::vector<float> v;
+    for (const Quat& q : qs)
+      for (const double c : {q.x(), q.y(), q.z(), q.w()}) v.push_back(static_cast<float>(c));
+    return v;
+  };
+  const int spine_out = parts.add_float_accessor(quats({a, b}), "VEC4");
+  const int arm_out = parts.add_float_accessor(quats({a, c, a}), "VEC4");
+  parts.json["animations"] = {{{"name", "wave"},
+                               {"samplers", {{{"input", t2}, {"output", spine_out}}, {{"input", t3}, {"output", arm_out}, {"interpolation", "STEP"}}}},
+                               {"channels", {{{"sampler", 0}, {"target", {{"node", parts.node("Spine")}, {"path", "rotation"}}}},
+                                             {{"sampler", 1}, {"target", {{"node", parts.node("LeftArm")}, {"path", "rotation"}}}}}}}};
+  parts.write_glb(dir + "/anim.glb");
+  const Character ch = load_ok(dir + "/anim.glb");
+  ASSERT_EQ(ch.animations.size(), 1u);
+  const rig::KeyedMotion& k = ch.animations[0].keys;
+  EXPECT_EQ(ch.animations[0].name, "wave");
+  ASSERT_EQ(k.times, (std::vector<double>{0.0, 0.5, 1.0}));
+  const int spine = ch.skeleton.find("Spine"), arm = ch.skeleton.find("LeftArm"), head = ch.skeleton.find("Head");
+  EXPECT_LT(rig::rotation_angle_between(k.rotation[1][spine], a.slerp(0.5, b)), 1e-6);
+  EXPECT_LT(rig::rotation_angle_between(k.rotation[1][arm], c), 1e-6);
+  EXPECT_LT(rig::rotation_angle_between(k.rotation[2][spine], b), 1e-6);
+  EXPECT_LT(rig::rotation_angle_between(k.rotation[1][head], Quat::Identity()), 1e-12);  // no channel: node rotation
+}
+
+}  // namespace
+}  // namespace untangle::io

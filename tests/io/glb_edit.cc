@@ -1,0 +1,163 @@
+#include "glb_edit.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+namespace untangle::test {
+
+namespace {
+
+uint32_t u32(const std::vector<uint8_t>& b, size_t at) {
+  uint32_t v;
+  std::memcpy(&v, b.data() + at, 4);
+  return v;
+}
+
+void put_u32(std::vector<uint8_t>& b, uint32_t v) {
+  const auto* p = reinterpret_cast<const uint8_t*>(&v);
+  b.insert(b.end(), p, p + 4);
+}
+
+}  // namespace
+
+std::string base64(const std::vector<uint8_t>& data) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  size_t i = 0;
+  for (; i + 2 < data.size(); i += 3) {
+    const uint32_t v = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
+    for (int s = 18; s >= 0; s -= 6) out += table[(v >> s) & 63];
+  }
+  if (i + 1 == data.size()) {
+    const uint32_t v = data[i] << 16;
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += "==";
+  } else if (i + 2 == data.size()) {
+    const uint32_t v = (data[i] << 16) | (data[i + 1] << 8);
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += table[(v >> 6) & 63];
+    out += '=';
+  }
+  return out;
+}
+
+std::vector<uint8_t> read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string read_text(const std::string& path) {
+  const std::vector<uint8_t> b = read_bytes(path);
+  return std::string(b.begin(), b.end());
+}
+
+void write_bytes(const std::string& path, const std::vector<uint8_t>& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+GltfParts GltfParts::read_glb(const std::string& path) {
+  const std::vector<uint8_t> b = read_bytes(path);
+  if (b.size() < 20 || std::memcmp(b.data(), "glTF", 4) != 0) throw std::runtime_error(path + " is not a glb");
+  const uint32_t json_length = u32(b, 12);
+  GltfParts parts;
+  parts.json = nlohmann::json::parse(b.begin() + 20, b.begin() + 20 + json_length);
+  const size_t bin_at = 20 + json_length;
+  if (bin_at + 8 <= b.size()) {
+    const uint32_t bin_length = u32(b, bin_at);
+    parts.bin.assign(b.begin() + bin_at + 8, b.begin() + bin_at + 8 + bin_length);
+    if (parts.json.contains("buffers")) parts.bin.resize(parts.json["buffers"][0]["byteLength"].get<size_t>());
+  }
+  return parts;
+}
+
+void GltfParts::write_glb(const std::string& path) const {
+  nlohmann::json j = json;
+  if (!bin.empty()) j["buffers"] = nlohmann::json::array({{{"byteLength", bin.size()}}});
+  std::string text = j.dump();
+  while (text.size() % 4) text += ' ';
+  std::vector<uint8_t> padded = bin;
+  while (padded.size() % 4) padded.push_back(0);
+  std::vector<uint8_t> out = {'g', 'l', 'T', 'F'};
+  put_u32(out, 2);
+  put_u32(out, static_cast<uint32_t>(12 + 8 + text.size() + (padded.empty() ? 0 : 8 + padded.size())));
+  put_u32(out, static_cast<uint32_t>(text.size()));
+  put_u32(out, 0x4E4F534A);
+  out.insert(out.end(), text.begin(), text.end());
+  if (!padded.empty()) {
+    put_u32(out, static_cast<uint32_t>(padded.size()));
+    put_u32(out, 0x004E4942);
+    out.insert(out.end(), padded.begin(), padded.end());
+  }
+  write_bytes(path, out);
+}
+
+void GltfParts::write_gltf_embedded(const std::string& path) const {
+  nlohmann::json j = json;
+  j["buffers"] = nlohmann::json::array(
+      {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
+  const std::string text = j.dump(1);
+  write_bytes(path, std::vector<uint8_t>(text.begin(), text.end()));
+}
+
+void GltfParts::write_gltf_external(const std::string& path, const std::string& bin_name) const {
+  nlohmann::json j = json;
+  j["buffers"] = nlohmann::json::array({{{"byteLength", bin.size()}, {"uri", bin_name}}});
+  const std::string text = j.dump(1);
+  write_bytes(path, std::vector<uint8_t>(text.begin(), text.end()));
+  write_bytes((std::filesystem::path(path).parent_path() / bin_name).string(), bin);
+}
+
+int GltfParts::add_float_accessor(const std::vector<float>& values, const std::string& type, bool with_bounds) {
+  while (bin.size() % 4) bin.push_back(0);
+  const size_t offset = bin.size();
+  const auto* p = reinterpret_cast<const uint8_t*>(values.data());
+  bin.insert(bin.end(), p, p + values.size() * sizeof(float));
+  const int components = type == "SCALAR" ? 1 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 16;
+  json["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * sizeof(float)}});
+  nlohmann::json accessor = {{"bufferView", json["bufferViews"].size() - 1},
+                             {"componentType", 5126},
+                             {"count", values.size() / components},
+                             {"type", type}};
+  if (with_bounds) {
+    std::vector<float> lo(values.begin(), values.begin() + components), hi = lo;
+    for (size_t i = 0; i < values.size(); ++i) {
+      lo[i % components] = std::min(lo[i % components], values[i]);
+      hi[i % components] = std::max(hi[i % components], values[i]);
+    }
+    accessor["min"] = lo;
+    accessor["max"] = hi;
+  }
+  json["accessors"].push_back(accessor);
+  return static_cast<int>(json["accessors"].size()) - 1;
+}
+
+int GltfParts::node(const std::string& name) const {
+  const auto& nodes = json["nodes"];
+  for (size_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].value("name", "") == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::string make_temp_dir(const std::string& tag) {
+  static int counter = 0;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("untangle-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+std::string bench(const std::string& relative) { return std::string(UNTANGLE_BENCH_DIR) + "/" + relative; }
+
+}  // namespace untangle::test

@@ -1,0 +1,40 @@
+#pragma once
+// Test helper: a glTF file as editable JSON plus one binary buffer, read from a .glb (the bench
+// files) and written back as .glb, embedded .gltf or .gltf + external .bin. Lets the tests make
+// variants of the real rig (and broken files) without shipping any.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace untangle::test {
+
+struct GltfParts {
+  nlohmann::json json;
+  std::vector<uint8_t> bin;  // buffer 0
+
+  static GltfParts read_glb(const std::string& path);  // aborts the test binary on a bad file
+  void write_glb(const std::string& path) const;
+  void write_gltf_embedded(const std::string& path) const;
+  void write_gltf_external(const std::string& path, const std::string& bin_name) const;
+
+  // Appends floats as a new buffer view + accessor ("SCALAR", "VEC4", ...); returns the accessor index.
+  int add_float_accessor(const std::vector<float>& values, const std::string& type, bool with_bounds = false);
+  // Node index by name (-1 when absent).
+  int node(const std::string& name) const;
+};
+
+std::string base64(const std::vector<uint8_t>& data);
+
+// Writes raw bytes to a file.
+void write_bytes(const std::string& path, const std::vector<uint8_t>& bytes);
+std::vector<uint8_t> read_bytes(const std::string& path);
+std::string read_text(const std::string& path);
+
+// A fresh empty directory under the system temp dir, unique per test.
+std::string make_temp_dir(const std::string& tag);
+
+std::string bench(const std::string& relative);  // UNTANGLE_BENCH_DIR + "/" + relative
+
+}  // namespace untangle::test

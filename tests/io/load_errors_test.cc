@@ -1,0 +1,245 @@
+// Bad input never crashes the loader: every broken file gives a status naming the file and what
+// is wrong. The broken files are made here from the bench rig, in a temp dir.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <limits>
+
+#include "glb_edit.h"
+#include "io/character.h"
+
+namespace untangle::io {
+namespace {
+
+using test::bench;
+using test::GltfParts;
+
+class LoadErrors : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = test::make_temp_dir("errors"); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // Loads `path` and checks it fails with `code` and a message holding the path and `words`.
+  void expect_error(const std::string& path, StatusCode code, std::vector<std::string> words) {
+    auto c = load_character(path);
+    ASSERT_FALSE(c.is_ok()) << path << " loaded";
+    EXPECT_EQ(c.status().code(), code) << c.status().message();
+    const std::string& m = c.status().message();
+    EXPECT_EQ(m.rfind(path, 0), 0u) << "message must start with the path: " << m;
+    for (const std::string& w : words) EXPECT_NE(m.find(w), std::string::npos) << "'" << w << "' not in: " << m;
+  }
+
+  // A variant of the rig: edit its JSON/binary, write it, expect the error.
+  void expect_variant_error(const std::function<void(GltfParts&)>& edit, std::vector<std::string> words) {
+    GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+    edit(parts);
+    const std::string path = dir_ + "/variant.glb";
+    parts.write_glb(path);
+    expect_error(path, StatusCode::kInvalidInput, std::move(words));
+  }
+
+  // Byte offset in the binary buffer of element `element` of accessor `a` (tightly packed views).
+  static size_t data_offset(const GltfParts& p, int a, size_t element_bytes, size_t element) {
+    const auto& acc = p.json["accessors"][a];
+    const auto& view = p.json["bufferViews"][acc["bufferView"].get<int>()];
+    return view.value("byteOffset", size_t(0)) + acc.value("byteOffset", size_t(0)) + element * element_bytes;
+  }
+
+  std::string dir_;
+};
+
+TEST_F(LoadErrors, MissingFile) { expect_error(dir_ + "/nothing.glb", StatusCode::kNotFound, {"no such file"}); }
+
+TEST_F(LoadErrors, Directory) { expect_error(dir_, StatusCode::kIoError, {"directory"}); }
+
+TEST_F(LoadErrors, TextFileIsNotGltf) {
+  test::write_bytes(dir_ + "/notes.glb", {'h', 'e', 'l', 'l', 'o', '\n'});
+  expect_error(dir_ + "/notes.glb", StatusCode::kInvalidInput, {"not a glTF file"});
+  test::write_bytes(dir_ + "/empty.gltf", {});
+  expect_error(dir_ + "/empty.gltf", StatusCode::kInvalidInput, {"empty"});
+}
+
+TEST_F(LoadErrors, JsonThatIsNotGltf) {
+  const std::string text = "{\"hello\": [1, 2, 3]}";
+  test::write_bytes(dir_ + "/x.gltf", std::vector<uint8_t>(text.begin(), text.end()));
+  expect_error(dir_ + "/x.gltf", StatusCode::kInvalidInput, {"not a valid glTF"});
+  const std::string broken = "{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [";
+  test::write_bytes(dir_ + "/y.gltf", std::vector<uint8_t>(broken.begin(), broken.end()));
+  expect_error(dir_ + "/y.gltf", StatusCode::kInvalidInput, {"not a valid glTF"});
+}
+
+TEST_F(LoadErrors, TruncatedGlb) {
+  std::vector<uint8_t> bytes = test::read_bytes(bench("rig.glb"));
+  uint32_t json_length;
+  std::memcpy(&json_length, bytes.data() + 12, 4);
+  // Cut in the JSON chunk, header untouched: the file is shorter than the header says.
+  std::vector<uint8_t> cut(bytes.begin(), bytes.begin() + 20 + json_length / 2);
+  test::write_bytes(dir_ + "/cut.glb", cut);
+  expect_error(dir_ + "/cut.glb", StatusCode::kInvalidInput, {"truncated"});
+  // Same cut with the header's length fixed up to match: the JSON chunk itself is cut.
+  const uint32_t size = static_cast<uint32_t>(cut.size());
+  std::memcpy(cut.data() + 8, &size, 4);
+  test::write_bytes(dir_ + "/cut_json.glb", cut);
+  expect_error(dir_ + "/cut_json.glb", StatusCode::kInvalidInput, {"JSON chunk"});
+  // Cut in the BIN chunk, header fixed up.
+  std::vector<uint8_t> cut_bin(bytes.begin(), bytes.end() - 1000);
+  const uint32_t bin_size = static_cast<uint32_t>(cut_bin.size());
+  std::memcpy(cut_bin.data() + 8, &bin_size, 4);
+  test::write_bytes(dir_ + "/cut_bin.glb", cut_bin);
+  expect_error(dir_ + "/cut_bin.glb", StatusCode::kInvalidInput, {"BIN chunk"});
+  // Only the magic.
+  test::write_bytes(dir_ + "/magic.glb", {'g', 'l', 'T', 'F', 2, 0});
+  expect_error(dir_ + "/magic.glb", StatusCode::kInvalidInput, {"truncated"});
+}
+
+TEST_F(LoadErrors, NanRotationLiteral) {
+  // JSON has no NaN: writers that emit one produce a file no parser accepts.
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  parts.json["nodes"][1]["rotation"] = {12345.5, 0.0, 0.0, 1.0};
+  std::string text = parts.json.dump();
+  text.replace(text.find("12345.5"), 7, "NaN");
+  parts.json = nlohmann::json::object();
+  const std::string path = dir_ + "/nan.gltf";
+  test::write_bytes(path, std::vector<uint8_t>(text.begin(), text.end()));
+  expect_error(path, StatusCode::kInvalidInput, {"not a valid glTF"});
+}
+
+TEST_F(LoadErrors, InfiniteOrAbsurdRotation) {
+  // 1e999 overflows the JSON parser; 1e300 parses but is no rotation.
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  parts.json["nodes"][parts.node("Spine")]["rotation"] = {12345.5, 0.0, 0.0, 1.0};
+  parts.write_glb(dir_ + "/big.glb");
+  std::vector<uint8_t> bytes = test::read_bytes(dir_ + "/big.glb");
+  std::string all(bytes.begin(), bytes.end());
+  all.replace(all.find("12345.5"), 7, "1.0e999");  // same length: the chunk sizes stay right
+  test::write_bytes(dir_ + "/inf.glb", std::vector<uint8_t>(all.begin(), all.end()));
+  expect_error(dir_ + "/inf.glb", StatusCode::kInvalidInput, {"not a valid glTF"});
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][p.node("Spine")]["rotation"] = {1e300, 0.0, 0.0, 1.0}; },
+                       {"'Spine'", "rotation"});
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][p.node("Spine")]["rotation"] = {0.0, 0.0, 0.0, 0.0}; },
+                       {"'Spine'", "zero rotation"});
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][p.node("Neck")]["translation"] = {0.0, 1e200, 0.0}; },
+                       {"'Neck'", "translation"});
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][p.node("Neck")]["rotation"] = {0.0, 0.0, 1.0}; },
+                       {"'Neck'", "rotation of 3 numbers"});
+}
+
+TEST_F(LoadErrors, NanInBindMatrices) {
+  expect_variant_error(
+      [&](GltfParts& p) {
+        const float nan = std::numeric_limits<float>::quiet_NaN();
+        std::memcpy(p.bin.data() + data_offset(p, 5, 64, 3) + 4 * 12, &nan, 4);  // translation x of joint 3
+      },
+      {"accessor 5", "inverse bind matrices", "NaN"});
+}
+
+TEST_F(LoadErrors, InfinityInPositions) {
+  expect_variant_error(
+      [&](GltfParts& p) {
+        const float inf = std::numeric_limits<float>::infinity();
+        std::memcpy(p.bin.data() + data_offset(p, 0, 12, 100) + 4, &inf, 4);
+      },
+      {"accessor 0", "POSITION", "element 100"});
+}
+
+TEST_F(LoadErrors, AccessorPastItsBufferView) {
+  expect_variant_error([](GltfParts& p) { p.json["accessors"][5]["count"] = 1000; }, {"accessor 5", "reaches past"});
+  expect_variant_error([](GltfParts& p) { p.json["accessors"][0]["byteOffset"] = 25200; }, {"accessor 0", "reaches past"});
+}
+
+TEST_F(LoadErrors, BufferViewPastItsBuffer) {
+  expect_variant_error([](GltfParts& p) { p.json["bufferViews"][3]["byteOffset"] = 140000; }, {"buffer view 3"});
+}
+
+TEST_F(LoadErrors, AccessorThatDoesNotExist) {
+  expect_variant_error([](GltfParts& p) { p.json["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] = 99; },
+                       {"accessor 99", "does not exist"});
+}
+
+TEST_F(LoadErrors, SparseAccessor) {
+  expect_variant_error(
+      [](GltfParts& p) {
+        p.json["accessors"][0]["sparse"] = {{"count", 1},
+                                            {"indices", {{"bufferView", 4}, {"componentType", 5125}}},
+                                            {"values", {{"bufferView", 0}}}};
+      },
+      {"accessor 0", "sparse"});
+}
+
+TEST_F(LoadErrors, WeightedJointOutsideTheSkin) {
+  expect_variant_error(
+      [&](GltfParts& p) {
+        const uint16_t bad = 99;  // JOINTS_0 is unsigned short; vertex 7's first influence
+        std::memcpy(p.bin.data() + data_offset(p, 2, 8, 7), &bad, 2);
+        const float one = 1.0f;
+        std::memcpy(p.bin.data() + data_offset(p, 3, 16, 7), &one, 4);
+      },
+      {"vertex 7", "skin joint 99"});
+}
+
+TEST_F(LoadErrors, IndexPastTheVertices) {
+  expect_variant_error(
+      [&](GltfParts& p) {
+        const uint32_t bad = 5000;
+        std::memcpy(p.bin.data() + data_offset(p, 4, 4, 10), &bad, 4);
+      },
+      {"indices", "5000"});
+}
+
+TEST_F(LoadErrors, NoSkin) {
+  expect_variant_error(
+      [](GltfParts& p) {
+        p.json.erase("skins");
+        p.json["nodes"][22].erase("skin");
+      },
+      {"has no skin: Untangle needs a rigged character"});
+}
+
+TEST_F(LoadErrors, TwoRootJoints) {
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][0]["children"] = {1, 18}; }, {"2 root joints", "LeftUpLeg"});
+}
+
+TEST_F(LoadErrors, ChildWithTwoParents) {
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][1]["children"] = {2, 14}; }, {"child of both"});
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][5]["children"] = {0}; }, {"Hips"});
+}
+
+TEST_F(LoadErrors, MalformedExtras) {
+  expect_variant_error(
+      [](GltfParts& p) {
+        p.json["nodes"][p.node("Spine")]["extras"]["limits_deg"] = {{-30, 60}, {-30}, {-30, 30}};
+      },
+      {"'Spine'", "limits_deg"});
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][p.node("Neck")]["extras"]["limits_deg"] = {{30, -30}, {0, 0}, {0, 0}}; },
+                       {"'Neck'", "lo <= hi"});
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][p.node("Head")]["extras"]["radius"] = "thick"; },
+                       {"'Head'", "extras.radius"});
+}
+
+TEST_F(LoadErrors, NonUniformScale) {
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][p.node("Spine")]["scale"] = {1.0, 2.0, 1.0}; },
+                       {"'Spine'", "non-uniform scale"});
+  expect_variant_error(
+      [](GltfParts& p) {
+        p.json["nodes"].push_back({{"name", "Armature"}, {"children", {0}}, {"scale", {0.01, 0.02, 0.01}}});
+        p.json["scenes"][0]["nodes"] = {23, 22};
+      },
+      {"'Armature'", "non-uniform scale"});
+}
+
+TEST_F(LoadErrors, AnimationKeysNotIncreasing) {
+  expect_variant_error(
+      [](GltfParts& p) {
+        const int t = p.add_float_accessor({0.f, 1.f, 1.f}, "SCALAR", true);
+        const int r = p.add_float_accessor({0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1}, "VEC4");
+        p.json["animations"] = {{{"samplers", {{{"input", t}, {"output", r}}}},
+                                 {"channels", {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "rotation"}}}}}}}};
+      },
+      {"not strictly increasing"});
+}
+
+}  // namespace
+}  // namespace untangle::io

@@ -1,0 +1,83 @@
+// What Untangle writes passes the Khronos glTF validator (tests/tools/validate.mjs) with no error.
+// Skipped, not failed, on machines without node or without the validator module
+// (third_party/install-deps.sh installs it).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "glb_edit.h"
+#include "io/character.h"
+
+namespace untangle::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Validator : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string node = NODE_PROGRAM;
+    if (node.empty() || node.find("NOTFOUND") != std::string::npos) GTEST_SKIP() << "node was not found by CMake";
+    if (!fs::exists(fs::path(UNTANGLE_TOOLS_DIR) / "node_modules" / "gltf-validator"))
+      GTEST_SKIP() << "gltf-validator is not installed: run third_party/install-deps.sh";
+    dir_ = test::make_temp_dir("validate");
+  }
+  void TearDown() override {
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+
+  // Runs the validator; its exit code (0: no error) and, in `log`, what it printed.
+  int validate(const std::string& file, std::string* log) {
+    const std::string out = file + ".log";
+    const std::string command = "'" + std::string(NODE_PROGRAM) + "' '" + UNTANGLE_TOOLS_DIR + "/validate.mjs' '" +
+                                file + "' > '" + out + "' 2>&1";
+    const int status = std::system(command.c_str());
+    *log = fs::exists(out) ? test::read_text(out) : "";
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  void expect_valid(const std::string& file) {
+    std::string log;
+    EXPECT_EQ(validate(file, &log), 0) << log;
+    EXPECT_NE(log.find(" 0 errors"), std::string::npos) << log;
+  }
+
+  std::string dir_;
+};
+
+TEST_F(Validator, PoseAndMotionFilesHaveNoErrors) {
+  auto rig = load_character(test::bench("rig.glb"));
+  ASSERT_TRUE(rig.is_ok()) << rig.status().message();
+  auto a = load_character(test::bench("pairs/pose_000.glb"));
+  auto b = load_character(test::bench("pairs/pose_001.glb"));
+  ASSERT_TRUE(a.is_ok() && b.is_ok());
+  const VecX qa = *match_pose(*rig, *a), qb = *match_pose(*rig, *b);
+  rig::Motion motion;
+  motion.fps = 30.0;
+  for (int k = 0; k <= 20; ++k) motion.frames.push_back(qa + (qb - qa) * (k / 20.0));
+  for (const char* ext : {".glb", ".gltf"}) {
+    const std::string pose = dir_ + "/pose" + ext, anim = dir_ + "/motion" + ext;
+    ASSERT_TRUE(save_pose(*a, a->pose, pose).is_ok());
+    ASSERT_TRUE(save_motion(*rig, motion, "untangled", anim).is_ok());
+    expect_valid(pose);
+    expect_valid(anim);
+  }
+}
+
+TEST_F(Validator, CatchesABrokenFile) {
+  // The check itself must be able to fail: an animation-time accessor without min/max is an error.
+  test::GltfParts parts = test::GltfParts::read_glb(test::bench("rig.glb"));
+  const int t = parts.add_float_accessor({0.f, 1.f}, "SCALAR", false);
+  const int r = parts.add_float_accessor({0, 0, 0, 1, 0, 0, 0, 1}, "VEC4");
+  parts.json["animations"] = {{{"samplers", {{{"input", t}, {"output", r}}}},
+                               {"channels", {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "rotation"}}}}}}}};
+  parts.write_glb(dir_ + "/broken.glb");
+  std::string log;
+  EXPECT_EQ(validate(dir_ + "/broken.glb", &log), 1) << log;
+}
+
+}  // namespace
+}  // namespace untangle::io
