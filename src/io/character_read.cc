@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <sstream>
 
 #include "io/accessor.h"
 #include "io/character.h"

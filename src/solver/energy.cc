@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "rig/segment_distance.h"
+#include <algorithm>
 
 namespace untangle::solver {
 
@@ -34,6 +34,39 @@ EnergySample RepulsiveEnergy::evaluate_with_gradient(const VecX& q, VecX& gradie
   return sample;
 }
 
+namespace {
+
+// Closest points of segments [p1, p1 + d1] and [p2, p2 + d2] with a = |d1|^2, e = |d2|^2 given:
+// as rig::closest_points, inlined on precomputed segment data for the hot loop. Returns s and the
+// separation on1 - on2.
+inline double closest(const Vec3& p1, const Vec3& d1, double a, const Vec3& p2, const Vec3& d2, double e,
+                      Vec3& separation) {
+  constexpr double kTiny = 1e-14;
+  const Vec3 r = p1 - p2;
+  const double b = d1.dot(d2), c = d1.dot(r), f = d2.dot(r);
+  double s = 0.0, t = 0.0;
+  const double denom = a * e - b * b;
+  if (a > kTiny && e > kTiny) {
+    s = denom > kTiny * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+    t = (b * s + f) / e;
+    if (t < 0.0) {
+      t = 0.0;
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else if (t > 1.0) {
+      t = 1.0;
+      s = std::clamp((b - c) / a, 0.0, 1.0);
+    }
+  } else if (a > kTiny) {
+    s = std::clamp(-c / a, 0.0, 1.0);
+  } else if (e > kTiny) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  }
+  separation = r + s * d1 - t * d2;
+  return s;
+}
+
+}  // namespace
+
 EnergySample RepulsiveEnergy::accumulate(const VecX& q, bool with_gradient,
                                          std::vector<double>* clearances) const {
   rig::forward_kinematics(skeleton_, q, frames_);
@@ -43,14 +76,26 @@ EnergySample RepulsiveEnergy::accumulate(const VecX& q, bool with_gradient,
     torque_.assign(n, Vec3::Zero());
   }
   if (clearances) clearances->resize(body_.pairs.size());
+  // Segment axes once per evaluation, not once per pair.
+  const size_t segments = body_.segments.size();
+  start_.resize(segments);
+  axis_.resize(segments);
+  length2_.resize(segments);
+  for (size_t i = 0; i < segments; ++i) {
+    start_[i] = frames_.position[body_.segments[i].joint];
+    axis_[i] = frames_.position[body_.segments[i].child] - start_[i];
+    length2_[i] = axis_[i].squaredNorm();
+  }
   EnergySample sample;
   sample.min_clearance = std::numeric_limits<double>::infinity();
-  const auto& pos = frames_.position;
   for (size_t i = 0; i < body_.pairs.size(); ++i) {
-    const rig::Segment& s = body_.segments[body_.pairs[i].a];
-    const rig::Segment& t = body_.segments[body_.pairs[i].b];
-    const rig::ClosestPoints cp = rig::closest_points(pos[s.joint], pos[s.child], pos[t.joint], pos[t.child]);
-    const double d = cp.distance - s.radius - t.radius;
+    const int ia = body_.pairs[i].a, ib = body_.pairs[i].b;
+    Vec3 separation;
+    const double s = closest(start_[ia], axis_[ia], length2_[ia], start_[ib], axis_[ib], length2_[ib], separation);
+    const double distance = separation.norm();
+    const rig::Segment& sa = body_.segments[ia];
+    const rig::Segment& sb = body_.segments[ib];
+    const double d = distance - sa.radius - sb.radius;
     if (clearances) (*clearances)[i] = d;
     if (d < sample.min_clearance) {
       sample.min_clearance = d;
@@ -61,13 +106,17 @@ EnergySample RepulsiveEnergy::accumulate(const VecX& q, bool with_gradient,
       continue;
     }
     sample.energy += 1.0 / d;
-    if (with_gradient && cp.distance > 0.0) {
-      // dE/dD = -1/D^2 acts along the unit separation on the first point, opposite on the second.
-      const Vec3 g = (-1.0 / (d * d) / cp.distance) * (cp.on1 - cp.on2);
-      force_[s.joint] += g;
-      torque_[s.joint] += cp.on1.cross(g);
-      force_[t.joint] -= g;
-      torque_[t.joint] -= cp.on2.cross(g);
+    if (with_gradient && distance > 0.0) {
+      // dE/dD = -1/D^2 along the unit separation on the first closest point, opposite on the
+      // second. The second point is on1 - separation and separation x g = 0, so both torques
+      // about the origin are on1 x g.
+      const Vec3 g = (-1.0 / (d * d * distance)) * separation;
+      const Vec3 on1 = start_[ia] + s * axis_[ia];
+      const Vec3 moment = on1.cross(g);
+      force_[sa.joint] += g;
+      torque_[sa.joint] += moment;
+      force_[sb.joint] -= g;
+      torque_[sb.joint] -= moment;
     }
   }
   return sample;

@@ -45,6 +45,8 @@ class RepulsiveEnergy {
   const rig::Body& body_;
   mutable rig::JointFrames frames_;
   mutable std::vector<Vec3> force_, torque_;
+  mutable std::vector<Vec3> start_, axis_;  // per segment, of the last evaluation
+  mutable std::vector<double> length2_;
 };
 
 }  // namespace untangle::solver

@@ -18,7 +18,7 @@ namespace untangle::solver {
 struct SmoothOptions {
   double margin = 0.01;  // clearance kept (metres) where the raw path had more
   int corner_cuts = 5;   // Chaikin rounds
-  double corner_threshold_deg = 8.0;  // frames turning more than this are relaxed afterwards
+  double corner_threshold_deg = 5.0;  // frames turning more than this are relaxed afterwards
   int relax_iterations = 150;
 };
 

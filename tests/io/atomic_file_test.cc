@@ -16,18 +16,19 @@ size_t entries(const std::string& dir) {
 }
 
 TEST(AtomicFile, WritesAndReplaces) {
-  const std::string dir = test::make_temp_dir("atomic");
+  const test::TempDir tmp("atomic");
+  const std::string& dir = tmp.path;
   const std::string path = dir + "/out.bin";
   ASSERT_TRUE(write_file_atomically(path, "first").is_ok());
   EXPECT_EQ(test::read_text(path), "first");
   ASSERT_TRUE(write_file_atomically(path, std::string("sec\0nd", 6)).is_ok());
   EXPECT_EQ(test::read_text(path), std::string("sec\0nd", 6));
   EXPECT_EQ(entries(dir), 1u) << "no temporary file may stay behind";
-  fs::remove_all(dir);
 }
 
 TEST(AtomicFile, FailureLeavesTargetAndNoTemporary) {
-  const std::string dir = test::make_temp_dir("atomic");
+  const test::TempDir tmp("atomic");
+  const std::string& dir = tmp.path;
   // The target is a non-empty directory: the rename fails after the temporary file was written.
   const std::string target = dir + "/taken";
   fs::create_directories(target + "/inside");
@@ -40,7 +41,6 @@ TEST(AtomicFile, FailureLeavesTargetAndNoTemporary) {
   // A directory that does not exist.
   const Status missing = write_file_atomically(dir + "/no/such/dir/file.glb", "data");
   EXPECT_EQ(missing.code(), StatusCode::kIoError);
-  fs::remove_all(dir);
 }
 
 }  // namespace

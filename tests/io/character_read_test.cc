@@ -87,7 +87,8 @@ TEST(LoadCharacter, BenchPoseMatchesOntoTheRig) {
 }
 
 TEST(LoadCharacter, MatchPoseRefusesAnotherSkeleton) {
-  const std::string dir = test::make_temp_dir("match");
+  const test::TempDir tmp("match");
+  const std::string& dir = tmp.path;
   GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
   parts.json["nodes"][parts.node("LeftHand")]["name"] = "LeftPaw";
   parts.write_glb(dir + "/renamed.glb");
@@ -102,7 +103,8 @@ TEST(LoadCharacter, MatchPoseRefusesAnotherSkeleton) {
 }
 
 TEST(LoadCharacter, GltfWithExternalOrEmbeddedBufferReadsLikeTheGlb) {
-  const std::string dir = test::make_temp_dir("formats");
+  const test::TempDir tmp("formats");
+  const std::string& dir = tmp.path;
   const GltfParts parts = GltfParts::read_glb(bench("unfold/pose_004.glb"));
   parts.write_gltf_external(dir + "/external.gltf", "external.bin");
   parts.write_gltf_embedded(dir + "/embedded.gltf");
@@ -118,7 +120,8 @@ TEST(LoadCharacter, GltfWithExternalOrEmbeddedBufferReadsLikeTheGlb) {
 TEST(LoadCharacter, FoldsScaledAncestorsIntoTheRootFrame) {
   // Mixamo style: an "Armature" node above the root, turned 90 degrees about x and scaled 0.01,
   // with joint translations in centimetres.
-  const std::string dir = test::make_temp_dir("fold");
+  const test::TempDir tmp("fold");
+  const std::string& dir = tmp.path;
   GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
   auto& nodes = parts.json["nodes"];
   for (auto& n : nodes)
@@ -143,7 +146,8 @@ TEST(LoadCharacter, FoldsScaledAncestorsIntoTheRootFrame) {
 }
 
 TEST(LoadCharacter, JointMatrixIsDecomposed) {
-  const std::string dir = test::make_temp_dir("matrix");
+  const test::TempDir tmp("matrix");
+  const std::string& dir = tmp.path;
   GltfParts parts = GltfParts::read_glb(bench("unfold/pose_002.glb"));
   auto& spine = parts.json["nodes"][parts.node("Spine")];
   const auto& r = spine["rotation"];
@@ -164,7 +168,8 @@ TEST(LoadCharacter, JointMatrixIsDecomposed) {
 }
 
 TEST(LoadCharacter, MissingRadiiAreFittedFromTheSkin) {
-  const std::string dir = test::make_temp_dir("fit");
+  const test::TempDir tmp("fit");
+  const std::string& dir = tmp.path;
   GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
   for (const char* name : {"LeftForeArm", "LeftLeg", "Neck", "Chest"}) parts.json["nodes"][parts.node(name)]["extras"].erase("radius");
   parts.write_glb(dir + "/no_radius.glb");
@@ -216,7 +221,8 @@ TEST(LoadCharacter, RestRotationsComeFromTheBindMatrices) {
   // Bind the rig with LeftArm turned by R0 (as exporters do for bones that do not point along an
   // axis): its rest rotation is R0, so the bind pose is q = 0, and a node rotation of R0 * Rz(0.3)
   // reads as z = 0.3 on LeftArm.
-  const std::string dir = test::make_temp_dir("bind");
+  const test::TempDir tmp("bind");
+  const std::string& dir = tmp.path;
   GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
   const int arm = parts.node("LeftArm");
   const Quat r0(Eigen::AngleAxisd(0.8, Vec3(1, -2, 0.5).normalized()));
@@ -253,8 +259,30 @@ TEST(LoadCharacter, RestRotationsComeFromTheBindMatrices) {
   for (const auto& [name, x] : b) EXPECT_LT((a.at(name) - x).norm(), 1e-9) << name;
 }
 
+TEST(LoadCharacter, ReadsStridedVertexData) {
+  // POSITION interleaved with 4 bytes of padding per vertex (byteStride 16).
+  const test::TempDir tmp("stride");
+  const std::string& dir = tmp.path;
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  const auto& view = parts.json["bufferViews"][0];
+  const size_t offset = view.value("byteOffset", size_t(0)), count = parts.json["accessors"][0]["count"].get<size_t>();
+  std::vector<uint8_t> strided(16 * count, 0xAB);
+  for (size_t v = 0; v < count; ++v) std::memcpy(strided.data() + 16 * v, parts.bin.data() + offset + 12 * v, 12);
+  while (parts.bin.size() % 4) parts.bin.push_back(0);
+  parts.json["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", parts.bin.size()}, {"byteLength", strided.size()},
+                                       {"byteStride", 16}, {"target", 34962}});
+  parts.bin.insert(parts.bin.end(), strided.begin(), strided.end());
+  parts.json["accessors"][0]["bufferView"] = parts.json["bufferViews"].size() - 1;
+  parts.write_glb(dir + "/strided.glb");
+  const Character plain = load_ok(bench("rig.glb"));
+  const Character c = load_ok(dir + "/strided.glb");
+  ASSERT_EQ(c.skin.positions.size(), plain.skin.positions.size());
+  for (size_t v = 0; v < count; v += 97) EXPECT_EQ(c.skin.positions[v], plain.skin.positions[v]) << v;
+}
+
 TEST(LoadCharacter, WithoutLimitsJointsAreFree) {
-  const std::string dir = test::make_temp_dir("free");
+  const test::TempDir tmp("free");
+  const std::string& dir = tmp.path;
   GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
   parts.json["nodes"][parts.node("LeftArm")]["extras"].erase("limits_deg");
   parts.write_glb(dir + "/free.glb");
@@ -267,7 +295,8 @@ TEST(LoadCharacter, WithoutLimitsJointsAreFree) {
 TEST(LoadCharacter, AnimationChannelsAreResampledOnOneGrid) {
   // Spine keyed at 0 and 1 s (LINEAR), LeftArm at 0, 0.5 and 1 s: the grid is {0, 0.5, 1} and
   // Spine at 0.5 s is the slerp midpoint.
-  const std::string dir = test::make_temp_dir("anim");
+  const test::TempDir tmp("anim");
+  const std::string& dir = tmp.path;
   GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
   const Quat a = Quat::Identity(), b(Eigen::AngleAxisd(1.0, Vec3::UnitX()));
   const Quat c(Eigen::AngleAxisd(0.4, Vec3::UnitZ()));
@@ -296,6 +325,35 @@ TEST(LoadCharacter, AnimationChannelsAreResampledOnOneGrid) {
   EXPECT_LT(rig::rotation_angle_between(k.rotation[1][arm], c), 1e-6);
   EXPECT_LT(rig::rotation_angle_between(k.rotation[2][spine], b), 1e-6);
   EXPECT_LT(rig::rotation_angle_between(k.rotation[1][head], Quat::Identity()), 1e-12);  // no channel: node rotation
+}
+
+TEST(LoadCharacter, CubicSplineChannelsUseTheirValuePoints) {
+  const test::TempDir tmp("cubic");
+  const std::string& dir = tmp.path;
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  const Quat a(Eigen::AngleAxisd(0.2, Vec3::UnitY())), b(Eigen::AngleAxisd(0.9, Vec3::UnitY()));
+  std::vector<float> out;
+  for (const Quat& q : {a, b}) {
+    for (int k = 0; k < 4; ++k) out.push_back(0.5f);  // in-tangent: must be ignored
+    for (const double c : {q.x(), q.y(), q.z(), q.w()}) out.push_back(static_cast<float>(c));
+    for (int k = 0; k < 4; ++k) out.push_back(-0.5f);  // out-tangent
+  }
+  const int t = parts.add_float_accessor({0.f, 2.f}, "SCALAR", true);
+  const int r = parts.add_float_accessor(out, "VEC4");
+  parts.json["animations"] = {{{"samplers", {{{"input", t}, {"output", r}, {"interpolation", "CUBICSPLINE"}}}},
+                               {"channels", {{{"sampler", 0}, {"target", {{"node", parts.node("Neck")}, {"path", "rotation"}}}}}}}};
+  parts.write_glb(dir + "/cubic.glb");
+  const Character c = load_ok(dir + "/cubic.glb");
+  ASSERT_EQ(c.animations.size(), 1u);
+  EXPECT_EQ(c.animations[0].name, "animation 0");
+  const rig::KeyedMotion& k = c.animations[0].keys;
+  ASSERT_EQ(k.times.size(), 2u);
+  const int neck = c.skeleton.find("Neck");
+  EXPECT_LT(rig::rotation_angle_between(k.rotation[0][neck], a), 1e-6);
+  EXPECT_LT(rig::rotation_angle_between(k.rotation[1][neck], b), 1e-6);
+  bool noted = false;
+  for (const std::string& n : c.notes) noted = noted || n.find("CUBICSPLINE") != std::string::npos;
+  EXPECT_TRUE(noted);
 }
 
 }  // namespace

@@ -158,6 +158,11 @@ std::string make_temp_dir(const std::string& tag) {
   return dir.string();
 }
 
+TempDir::~TempDir() {
+  std::error_code ignored;
+  std::filesystem::remove_all(path, ignored);
+}
+
 std::string bench(const std::string& relative) { return std::string(UNTANGLE_BENCH_DIR) + "/" + relative; }
 
 }  // namespace untangle::test

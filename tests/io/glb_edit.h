@@ -35,6 +35,15 @@ std::string read_text(const std::string& path);
 // A fresh empty directory under the system temp dir, unique per test.
 std::string make_temp_dir(const std::string& tag);
 
+// make_temp_dir, removed again when the test ends.
+struct TempDir {
+  explicit TempDir(const std::string& tag) : path(make_temp_dir(tag)) {}
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string path;
+};
+
 std::string bench(const std::string& relative);  // UNTANGLE_BENCH_DIR + "/" + relative
 
 }  // namespace untangle::test

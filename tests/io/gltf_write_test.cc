@@ -89,6 +89,18 @@ TEST_F(GltfWrite, GlbHoldsOneBufferAndKeepsNodeExtras) {
   EXPECT_EQ(out.json["accessors"][0]["min"].size(), 3u);
 }
 
+TEST_F(GltfWrite, PositionBoundsAreRecomputedWhenMissing) {
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  const auto want_min = parts.json["accessors"][0]["min"], want_max = parts.json["accessors"][0]["max"];
+  parts.json["accessors"][0].erase("min");
+  parts.json["accessors"][0].erase("max");
+  parts.write_glb(dir_ + "/no_bounds.glb");
+  ASSERT_TRUE(save_pose(load_ok(dir_ + "/no_bounds.glb"), pose_, dir_ + "/bounds.glb").is_ok());
+  const GltfParts out = GltfParts::read_glb(dir_ + "/bounds.glb");
+  EXPECT_EQ(out.json["accessors"][0]["min"], want_min);
+  EXPECT_EQ(out.json["accessors"][0]["max"], want_max);
+}
+
 TEST_F(GltfWrite, FittedRadiiAreWrittenAsExtras) {
   GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
   auto& arm = parts.json["nodes"][parts.node("LeftForeArm")];

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <random>
 
 #include "glb_edit.h"
 #include "io/character.h"
@@ -239,6 +240,44 @@ TEST_F(LoadErrors, AnimationKeysNotIncreasing) {
                                  {"channels", {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "rotation"}}}}}}}};
       },
       {"not strictly increasing"});
+}
+
+TEST_F(LoadErrors, RandomCorruptionNeverCrashes) {
+  // A fixed-seed sample of damaged rigs (bytes changed in the JSON or binary chunk, some files cut
+  // short): each one loads or fails with a message naming the file, and whatever loads can be saved.
+  // Run under the sanitize preset, this is the "never crashes" check.
+  const std::vector<uint8_t> original = test::read_bytes(bench("rig.glb"));
+  uint32_t json_length;
+  std::memcpy(&json_length, original.data() + 12, 4);
+  const size_t json_end = 20 + json_length;
+  std::mt19937 rng(20240601);
+  const std::string path = dir_ + "/damaged.glb";
+  int loaded = 0, refused = 0;
+  for (int it = 0; it < 150; ++it) {
+    std::vector<uint8_t> b = original;
+    const char glyphs[] = "0123456789-.e,:[]{}\"";
+    for (int f = 0, flips = 1 + static_cast<int>(rng() % 3); f < flips; ++f) {
+      if (rng() % 2 == 0) {
+        b[rng() % json_end] = static_cast<uint8_t>(glyphs[rng() % (sizeof(glyphs) - 1)]);
+      } else {
+        b[rng() % b.size()] = static_cast<uint8_t>(rng());
+      }
+    }
+    if (rng() % 8 == 0) b.resize(rng() % b.size());
+    test::write_bytes(path, b);
+    auto c = load_character(path);
+    if (c.is_ok()) {
+      ++loaded;
+      // Saving may refuse damage the loader never read (an unused buffer view), but only with a message.
+      const Status s = save_pose(*c, c->pose, dir_ + "/resaved.glb");
+      if (!s.is_ok()) EXPECT_FALSE(s.message().empty());
+    } else {
+      ++refused;
+      EXPECT_EQ(c.status().message().rfind(path, 0), 0u) << c.status().message();
+    }
+  }
+  EXPECT_GT(loaded, 0);  // harmless damage (a digit of a weight) still loads
+  EXPECT_GT(refused, 0);
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ TEST_F(EnergyTest, EnergyIsTheSumOfInverseClearances) {
   }
   const EnergySample s = RepulsiveEnergy(skeleton_, body_).evaluate(q);
   EXPECT_NEAR(s.energy, expected, 1e-9 * expected);
-  EXPECT_DOUBLE_EQ(s.min_clearance, least);
+  EXPECT_NEAR(s.min_clearance, least, 1e-12);
 }
 
 void expect_gradient_matches_finite_differences(const RepulsiveEnergy& energy, const rig::Skeleton& skeleton,

@@ -67,3 +67,21 @@ TEST_F(InterpolateTest, FixedCoordinatesBlendAlongTheArcLength) {
 
 }  // namespace
 }  // namespace untangle::solver
+
+namespace untangle::solver {
+namespace {
+
+TEST_F(InterpolateTest, StalledWalkTriesTheUnfoldedRouteAndSaysSo) {
+  std::mt19937 rng(16);
+  const VecX a = testing::random_clear_pose(skeleton_, body_, rng);
+  const VecX b = testing::random_clear_pose(skeleton_, body_, rng);
+  InterpolateOptions options;
+  options.max_iterations = 3;  // too few for either walk: both routes are tried and reported
+  const InterpolateResult r = interpolate(skeleton_, body_, a, b, options);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.detail.find("stalled"), std::string::npos) << r.detail;
+  EXPECT_NE(r.detail.find("unfolded poses could not be joined"), std::string::npos) << r.detail;
+}
+
+}  // namespace
+}  // namespace untangle::solver
