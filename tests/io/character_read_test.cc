@@ -19,12 +19,7 @@ namespace {
 using test::bench;
 using test::GltfParts;
 
-Character load_ok(const std::string& path) {
-  auto c = load_character(path);
-  EXPECT_TRUE(c.is_ok()) << c.status().message();
-  if (!c.is_ok()) throw std::runtime_error(c.status().message());
-  return std::move(c).value();
-}
+using test::load_ok;
 
 // World positions of every joint by name, for comparing skeletons whose joint order may differ.
 std::map<std::string, Vec3> positions_by_name(const rig::Skeleton& s, const VecX& q) {

@@ -1,5 +1,7 @@
 #include "glb_edit.h"
 
+#include <gtest/gtest.h>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -164,5 +166,12 @@ TempDir::~TempDir() {
 }
 
 std::string bench(const std::string& relative) { return std::string(UNTANGLE_BENCH_DIR) + "/" + relative; }
+
+io::Character load_ok(const std::string& path) {
+  auto c = io::load_character(path);
+  EXPECT_TRUE(c.is_ok()) << c.status().message();
+  if (!c.is_ok()) throw std::runtime_error(c.status().message());
+  return std::move(c).value();
+}
 
 }  // namespace untangle::test

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/character.h"
+
 namespace untangle::test {
 
 struct GltfParts {
@@ -44,6 +46,9 @@ struct TempDir {
   std::string path;
 };
 
-std::string bench(const std::string& relative);  // UNTANGLE_BENCH_DIR + "/" + relative
+std::string bench(const std::string& relative);
+
+// Loads a file that must load (a failed expectation and an exception otherwise).
+io::Character load_ok(const std::string& path);  // UNTANGLE_BENCH_DIR + "/" + relative
 
 }  // namespace untangle::test

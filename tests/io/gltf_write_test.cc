@@ -18,12 +18,7 @@ namespace {
 using test::bench;
 using test::GltfParts;
 
-Character load_ok(const std::string& path) {
-  auto c = load_character(path);
-  EXPECT_TRUE(c.is_ok()) << c.status().message();
-  if (!c.is_ok()) throw std::runtime_error(c.status().message());
-  return std::move(c).value();
-}
+using test::load_ok;
 
 class GltfWrite : public ::testing::Test {
  protected:

@@ -19,10 +19,18 @@ namespace fs = std::filesystem;
 class Validator : public ::testing::Test {
  protected:
   void SetUp() override {
+    // On CI the validator must be there (install-deps.sh installs it): a skip would hide a broken
+    // install. A developer without node gets a skip that says how to get it.
+    const bool required = std::getenv("CI") != nullptr;
     const std::string node = NODE_PROGRAM;
-    if (node.empty() || node.find("NOTFOUND") != std::string::npos) GTEST_SKIP() << "node was not found by CMake";
-    if (!fs::exists(fs::path(UNTANGLE_TOOLS_DIR) / "node_modules" / "gltf-validator"))
+    if (node.empty() || node.find("NOTFOUND") != std::string::npos) {
+      if (required) FAIL() << "node was not found by CMake";
+      GTEST_SKIP() << "node was not found by CMake";
+    }
+    if (!fs::exists(fs::path(UNTANGLE_TOOLS_DIR) / "node_modules" / "gltf-validator")) {
+      if (required) FAIL() << "gltf-validator is not installed: run third_party/install-deps.sh";
       GTEST_SKIP() << "gltf-validator is not installed: run third_party/install-deps.sh";
+    }
     dir_ = test::make_temp_dir("validate");
   }
   void TearDown() override {
