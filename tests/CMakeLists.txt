@@ -47,3 +47,8 @@ untangle_test_module(cli_tests
 target_compile_definitions(cli_tests PRIVATE UNTANGLE_CLI="$<TARGET_FILE:untangle-cli>")
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(cli_tests untangle-cli)
+
+# --- render tests ---
+untangle_test_module(render_tests
+  SOURCES render/scene_renderer_test.cc
+  LIBS untangle_render untangle_io)
