@@ -16,6 +16,7 @@ target_link_libraries(untangle_rig PUBLIC untangle_core)
 target_compile_options(untangle_rig PRIVATE ${UNTANGLE_WARNINGS})
 
 add_subdirectory(solver)
+add_subdirectory(runtime)
 add_subdirectory(mesh)
 add_subdirectory(io)
 add_subdirectory(cli)

@@ -52,3 +52,8 @@ add_dependencies(cli_tests untangle-cli)
 untangle_test_module(render_tests
   SOURCES render/scene_renderer_test.cc
   LIBS untangle_render untangle_io)
+
+# --- runtime tests (also run under the thread sanitizer: cmake --preset tsan) ---
+untangle_test_module(runtime_tests
+  SOURCES runtime/solver_thread_test.cc
+  LIBS untangle_runtime untangle_test_support)

@@ -72,10 +72,8 @@ bool Unfolder::step() {
   if (static_cast<int>(history_.size()) > w) {
     const double before = history_[history_.size() - 1 - w];
     const double drop = (before - sample_.energy) / (before * w);
-    if (drop < options_.settle_tolerance) {
-      reason_ = active_limits_ > 0 ? StopReason::kLimitsReached : StopReason::kConverged;
-      return false;
-    }
+    // This step still counts; the next call reports the stop.
+    if (drop < options_.settle_tolerance) reason_ = active_limits_ > 0 ? StopReason::kLimitsReached : StopReason::kConverged;
   }
   return true;
 }

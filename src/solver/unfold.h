@@ -42,7 +42,8 @@ class Unfolder {
  public:
   Unfolder(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& start, UnfoldOptions options);
 
-  // One step; returns false once the walk has stopped (see reason()).
+  // One step; returns true when it moved the pose (the walk may have settled with it: reason()
+  // then says so) and false, without moving, once the walk has stopped.
   bool step();
 
   const VecX& pose() const { return q_; }

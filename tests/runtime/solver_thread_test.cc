@@ -1,0 +1,126 @@
+#include "runtime/solver_thread.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include "solver/energy.h"
+#include "support/test_rig.h"
+
+namespace untangle::runtime {
+namespace {
+
+using namespace std::chrono_literals;
+
+class SolverThreadTest : public ::testing::Test {
+ protected:
+  // Fetches like a 1 kHz frame loop until `done` holds or 10 s pass.
+  template <typename Done>
+  bool pump(SolverThread& thread, Done done) {
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (std::chrono::steady_clock::now() < deadline) {
+      thread.fetch(snapshot_, samples_);
+      if (done(snapshot_)) return true;
+      std::this_thread::sleep_for(1ms);
+    }
+    return false;
+  }
+
+  rig::Skeleton skeleton_ = testing::make_humanoid();
+  rig::Body body_ = rig::build_body(skeleton_);
+  Snapshot snapshot_;
+  std::vector<Sample> samples_;
+  std::mt19937 rng_{21};
+};
+
+TEST_F(SolverThreadTest, UnfoldStreamsDescendingEnergyAndFinishesWithThePath) {
+  const VecX start = testing::random_clear_pose(skeleton_, body_, rng_);
+  SolverThread thread(skeleton_, body_);
+  thread.set_steps_per_batch(8);
+  thread.start_unfold(start, {});
+  ASSERT_TRUE(pump(thread, [](const Snapshot& s) { return s.state == RunState::kFinished; })) << snapshot_.status;
+  EXPECT_EQ(snapshot_.mode, Mode::kUnfold);
+  ASSERT_GT(samples_.size(), 2u);
+  for (size_t i = 1; i < samples_.size(); ++i) EXPECT_LE(samples_[i].energy, samples_[i - 1].energy + 1e-12);
+  ASSERT_FALSE(snapshot_.path.empty());
+  EXPECT_TRUE((snapshot_.path.front().array() == start.array()).all());
+  EXPECT_TRUE((snapshot_.path.back().array() == snapshot_.pose.array()).all());
+  EXPECT_NE(snapshot_.status.find("unfold"), std::string::npos);
+}
+
+TEST_F(SolverThreadTest, SolverWaitsForFramesAndStepsOnceWhenPaused) {
+  const VecX start = testing::random_clear_pose(skeleton_, body_, rng_);
+  SolverThread thread(skeleton_, body_);
+  thread.set_steps_per_batch(1);
+  thread.start_unfold(start, {}, /*paused=*/true);
+  ASSERT_TRUE(pump(thread, [](const Snapshot& s) { return s.state == RunState::kPaused; }));
+  std::this_thread::sleep_for(20ms);
+  thread.fetch(snapshot_, samples_);
+  EXPECT_EQ(snapshot_.step, 0);  // paused: no frame credit makes it move
+  thread.step_once();
+  ASSERT_TRUE(pump(thread, [](const Snapshot& s) { return s.step == 1; }));
+  std::this_thread::sleep_for(20ms);
+  thread.fetch(snapshot_, samples_);
+  EXPECT_EQ(snapshot_.step, 1);
+  thread.resume();
+  ASSERT_TRUE(pump(thread, [](const Snapshot& s) { return s.step > 3; }));
+}
+
+TEST_F(SolverThreadTest, ResetCancelsARunAtOnce) {
+  const VecX start = testing::random_clear_pose(skeleton_, body_, rng_);
+  SolverThread thread(skeleton_, body_);
+  thread.set_steps_per_batch(1);
+  thread.start_unfold(start, {});
+  ASSERT_TRUE(pump(thread, [](const Snapshot& s) { return s.state == RunState::kRunning; }));
+  thread.reset();
+  ASSERT_TRUE(pump(thread, [](const Snapshot& s) { return s.state == RunState::kIdle; }));
+  EXPECT_EQ(snapshot_.mode, Mode::kIdle);
+}
+
+TEST_F(SolverThreadTest, InterpolationJoinsBothPoses) {
+  const VecX a = testing::random_clear_pose(skeleton_, body_, rng_);
+  const VecX b = testing::random_clear_pose(skeleton_, body_, rng_);
+  SolverThread thread(skeleton_, body_);
+  thread.set_steps_per_batch(50);
+  thread.start_interpolate(a, b, {});
+  ASSERT_TRUE(pump(thread, [](const Snapshot& s) { return s.state == RunState::kFinished; })) << snapshot_.status;
+  EXPECT_EQ(snapshot_.mode, Mode::kInterpolate);
+  ASSERT_GE(snapshot_.path.size(), 2u);
+  EXPECT_TRUE((snapshot_.path.front().array() == a.array()).all());
+  EXPECT_TRUE((snapshot_.path.back().array() == b.array()).all());
+  EXPECT_EQ(snapshot_.other.size(), b.size());
+}
+
+TEST_F(SolverThreadTest, IntersectingStartBecomesAStatusNotACrash) {
+  VecX q = rig::rest_pose(skeleton_);
+  q[3 * skeleton_.find("LeftArm") + 2] = kPi;  // the arm turned back through the neck
+  SolverThread thread(skeleton_, body_);
+  thread.start_unfold(q, {});
+  ASSERT_TRUE(pump(thread, [](const Snapshot& s) { return s.state == RunState::kFailed; }));
+  EXPECT_NE(snapshot_.status.find("intersects"), std::string::npos);
+}
+
+// The frame loop must never wait on the solver: with big batches running flat out, fetching holds
+// the lock only for a copy. (Issue 3 asks for this; the bound is generous for a loaded CI machine.)
+TEST_F(SolverThreadTest, FetchingNeverWaitsOnTheSolversWork) {
+  const VecX a = testing::random_clear_pose(skeleton_, body_, rng_);
+  const VecX b = testing::random_clear_pose(skeleton_, body_, rng_);
+  SolverThread thread(skeleton_, body_);
+  thread.set_steps_per_batch(400);
+  thread.start_interpolate(a, b, {});
+  double worst_fetch_ms = 0.0;
+  for (int frame = 0; frame < 200; ++frame) {
+    const auto t = std::chrono::steady_clock::now();
+    thread.fetch(snapshot_, samples_);
+    worst_fetch_ms = std::max(worst_fetch_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count());
+    if (snapshot_.state == RunState::kFinished) break;
+    std::this_thread::sleep_for(1ms);
+  }
+  EXPECT_LT(worst_fetch_ms, 20.0);
+  EXPECT_LT(thread.lock_times().max_publish_ms, 20.0);
+}
+
+}  // namespace
+}  // namespace untangle::runtime
