@@ -26,6 +26,9 @@ find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
+# Character generation (src/mesh): VTK builds surfaces, OpenMesh works on them.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel ImagingHybrid FiltersCore IOXML)
+find_package(OpenMesh REQUIRED)
 
 # The Khronos validator runs from node; tests that need it are skipped (not failed) without it.
 find_program(NODE_PROGRAM node)

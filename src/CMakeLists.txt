@@ -11,6 +11,7 @@ add_library(untangle_rig STATIC
   rig/forward_kinematics.cc
   rig/motion.cc
   rig/segment_distance.cc
+  rig/skinning.cc
   rig/skeleton.cc)
 target_link_libraries(untangle_rig PUBLIC untangle_core)
 target_compile_options(untangle_rig PRIVATE ${UNTANGLE_WARNINGS})

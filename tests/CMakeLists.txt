@@ -42,8 +42,9 @@ target_compile_definitions(io_tests PRIVATE
 
 # End to end through the built untangle-cli on the real benchmark (../shared/bench).
 untangle_test_module(cli_tests
-  SOURCES cli/cli_runner.cc cli/inspect_commands_test.cc cli/solve_commands_test.cc io/glb_edit.cc
-  LIBS untangle_io nlohmann_json::nlohmann_json)
+  SOURCES cli/cli_runner.cc cli/export_vtk_test.cc cli/inspect_commands_test.cc cli/solve_commands_test.cc
+          io/glb_edit.cc
+  LIBS untangle_io untangle_solver untangle_mesh_gen nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE UNTANGLE_CLI="$<TARGET_FILE:untangle-cli>")
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(cli_tests untangle-cli)
@@ -57,3 +58,17 @@ untangle_test_module(render_tests
 untangle_test_module(runtime_tests
   SOURCES runtime/solver_thread_test.cc
   LIBS untangle_runtime untangle_test_support)
+
+# --- characters and assets (issue 4): the generated character, the pose library, the generating CLI ---
+untangle_test_module(asset_tests
+  SOURCES assets/character_asset_test.cc assets/pose_library_test.cc assets/shaped_character_test.cc
+  LIBS untangle_mesh_gen untangle_io untangle_solver)
+target_compile_definitions(asset_tests PRIVATE
+  NODE_PROGRAM="${NODE_PROGRAM}"
+  UNTANGLE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tests/tools")
+untangle_test_module(asset_cli_tests
+  SOURCES cli/cli_runner.cc cli/pose_library_cli_test.cc io/glb_edit.cc
+  LIBS untangle_io nlohmann_json::nlohmann_json)
+target_compile_definitions(asset_cli_tests PRIVATE UNTANGLE_CLI="$<TARGET_FILE:untangle-cli>")
+target_include_directories(asset_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(asset_cli_tests untangle-cli)

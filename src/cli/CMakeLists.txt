@@ -1,10 +1,14 @@
 add_library(untangle_cli_commands STATIC
+  export_vtk_command.cc
   inspect_commands.cc
+  make_character_command.cc
+  make_poses_command.cc
   motion_output.cc
   options.cc
+  pose_library.cc
   report.cc
   solve_commands.cc)
-target_link_libraries(untangle_cli_commands PUBLIC untangle_io untangle_solver PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(untangle_cli_commands PUBLIC untangle_io untangle_solver untangle_mesh_gen PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(untangle_cli_commands PRIVATE ${UNTANGLE_WARNINGS})
 
 add_executable(untangle-cli main.cc)

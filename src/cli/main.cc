@@ -3,6 +3,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/make_commands.h"
 #include "cli/options.h"
 #include "cli/report.h"
 
@@ -22,6 +23,9 @@ int main(int argc, char** argv) {
   if (options->command == "interpolate") return run_interpolate(*options);
   if (options->command == "verify") return run_verify(*options);
   if (options->command == "info") return run_info(*options);
+  if (options->command == "export-vtk") return run_export_vtk(*options);
+  if (options->command == "make-character") return run_make_character(*options);
+  if (options->command == "make-poses") return run_make_poses(*options);
   std::fprintf(stderr, "untangle-cli: unknown command '%s'\n%s", options->command.c_str(), usage());
   return kExitBadInput;
 }

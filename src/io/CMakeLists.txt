@@ -6,6 +6,7 @@ add_library(untangle_io STATIC
   atomic_file.cc
   buffer_pack.cc
   character_read.cc
+  character_write.cc
   document_read.cc
   gltf_write.cc
   match_pose.cc

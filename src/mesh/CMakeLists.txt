@@ -1,5 +1,21 @@
 # Mesh processing on the skin: capsule fitting now, OpenMesh-based work later.
 add_library(untangle_mesh STATIC
-  capsule_fit.cc)
+  capsule_fit.cc
+  character_model.cc)
 target_link_libraries(untangle_mesh PUBLIC untangle_rig)
 target_compile_options(untangle_mesh PRIVATE ${UNTANGLE_WARNINGS})
+
+# Character generation: the VTK body surface and the OpenMesh skinning, each kept in one .cc file
+# (both are slow to compile); linked only by what generates characters (the CLI and its tests).
+add_library(untangle_mesh_gen STATIC
+  body_surface.cc
+  default_character.cc
+  humanoid.cc
+  skin_weights.cc
+  vtk_export.cc)
+target_link_libraries(untangle_mesh_gen
+  PUBLIC untangle_rig
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::ImagingHybrid VTK::FiltersCore VTK::IOXML OpenMeshCore)
+target_compile_options(untangle_mesh_gen PRIVATE ${UNTANGLE_WARNINGS})
+vtk_module_autoinit(TARGETS untangle_mesh_gen MODULES VTK::CommonCore VTK::CommonDataModel VTK::ImagingHybrid
+                    VTK::FiltersCore VTK::IOXML)

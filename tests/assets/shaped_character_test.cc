@@ -1,0 +1,147 @@
+// Characters shaped as Mixamo and Blender write them, made from the default character by the io
+// writer's style options: `mixamorig:` names under a 0.01-scaled armature, or a Z-up turn above
+// the skeleton; bone-aligned rest frames; a hand with finger bones; no capsule extras. The
+// loader must give the same skeleton in metres, fit capsules from the skin, skip the tiny finger
+// bones, and carry any pose over unchanged.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "io/character.h"
+#include "io/character_write.h"
+#include "mesh/capsule_fit.h"
+#include "mesh/default_character.h"
+#include "rig/body.h"
+#include "rig/forward_kinematics.h"
+
+namespace untangle {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The default character plus three two-link fingers at the left hand's tip (no skin of their own,
+// each link under 2% of the body's height, as finger bones are).
+mesh::CharacterModel with_fingers() {
+  mesh::CharacterModel m = mesh::make_default_character();
+  const int hand = [&] {
+    for (size_t j = 0; j < m.joints.size(); ++j)
+      if (m.joints[j].name == "LeftHandEnd") return static_cast<int>(j);
+    return -1;
+  }();
+  for (int f = 0; f < 3; ++f) {
+    rig::Joint a;
+    a.name = "LeftFinger" + std::to_string(f) + "_1";
+    a.parent = hand;
+    a.offset = Vec3(0.025, 0.0, 0.015 * (f - 1));
+    m.joints.push_back(a);
+    rig::Joint b;
+    b.name = "LeftFinger" + std::to_string(f) + "_2";
+    b.parent = static_cast<int>(m.joints.size()) - 1;
+    b.offset = Vec3(0.02, 0.0, 0.0);
+    m.joints.push_back(b);
+  }
+  return m;
+}
+
+struct Shaped {
+  const char* name;
+  io::WriteStyle style;
+};
+
+std::vector<Shaped> shapes() {
+  io::WriteStyle mixamo;
+  mixamo.prefix = "mixamorig:";
+  mixamo.bone_aligned = true;
+  mixamo.radius_extras = mixamo.limit_extras = false;
+  mixamo.armature = true;
+  mixamo.armature_scale = 0.01;
+  io::WriteStyle blender = mixamo;
+  blender.prefix = "";
+  blender.armature_scale = 1.0;
+  blender.armature_rotation = Quat(Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()));  // Z-up data turned to Y-up
+  return {{"mixamo", mixamo}, {"blender", blender}};
+}
+
+std::string strip(const std::string& name) {
+  const std::string prefix = "mixamorig:";
+  return name.rfind(prefix, 0) == 0 ? name.substr(prefix.size()) : name;
+}
+
+class ShapedCharacter : public ::testing::TestWithParam<int> {};
+
+TEST_P(ShapedCharacter, LoadsAsTheSameSkeletonWithFittedCapsules) {
+  const Shaped shaped = shapes()[GetParam()];
+  const fs::path dir = fs::temp_directory_path() / ("untangle_shaped_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string file = (dir / (std::string(shaped.name) + ".glb")).string();
+  const mesh::CharacterModel model = with_fingers();
+  ASSERT_TRUE(io::save_character_model(model, file, shaped.style).is_ok());
+  auto loaded = io::load_character(file);
+  ASSERT_TRUE(loaded.is_ok()) << loaded.status().message();
+  auto reference = io::load_character(std::string(UNTANGLE_SOURCE_DIR) + "/assets/character.glb");
+  ASSERT_TRUE(reference.is_ok());
+  const rig::Skeleton& s = loaded->skeleton;
+  const rig::Skeleton& r = reference->skeleton;
+  ASSERT_EQ(s.joint_count(), r.joint_count() + 6);
+
+  // Same joints in metres, in the same world places.
+  const std::vector<Vec3> ps = rig::joint_positions(s, rig::rest_pose(s)), pr = rig::joint_positions(r, rig::rest_pose(r));
+  for (int j = 0; j < r.joint_count(); ++j) {
+    const int k = [&] {
+      for (int i = 0; i < s.joint_count(); ++i)
+        if (strip(s.joint(i).name) == r.joint(j).name) return i;
+      return -1;
+    }();
+    ASSERT_GE(k, 0) << r.joint(j).name;
+    EXPECT_LT((ps[k] - pr[j]).norm(), 1e-5) << shaped.name << " " << r.joint(j).name;
+  }
+
+  // Capsules fitted from the skin, near the radii the surface was built from.
+  const rig::Body body = rig::build_body(s);
+  int fitted = 0;
+  for (const rig::Segment& seg : body.segments) {
+    EXPECT_TRUE(loaded->radius_fitted[seg.child]);
+    const int j = r.find(strip(s.joint(seg.child).name));
+    ASSERT_GE(j, 0);
+    // The fitter caps radii at half the segment's length (short, fat torso links) and the neck is
+    // buried in the chest and head: those are not compared.
+    const bool capped = r.joint(j).radius > mesh::kMaxRadiusPerLength * r.joint(j).offset.norm();
+    if (!capped && strip(s.joint(seg.child).name) != "Neck") {
+      EXPECT_NEAR(seg.radius, r.joint(j).radius, 0.5 * r.joint(j).radius) << shaped.name << " " << seg.name;
+      ++fitted;
+    }
+  }
+  EXPECT_GE(fitted, 14);
+  // The finger bones are skipped, each with its reason.
+  int fingers = 0;
+  for (const rig::SkippedBone& b : body.skipped)
+    if (b.name.find("Finger") != std::string::npos) ++fingers;
+  EXPECT_EQ(fingers, 6);
+
+  // A pose carried over by world rotations puts every joint where the default character has it.
+  auto pose = io::load_character(std::string(UNTANGLE_SOURCE_DIR) + "/assets/poses/legs_crossed.glb");
+  ASSERT_TRUE(pose.is_ok());
+  rig::JointFrames fr, rest;
+  rig::forward_kinematics(r, pose->pose, fr);
+  rig::forward_kinematics(s, rig::rest_pose(s), rest);
+  std::vector<Mat3> world(s.joint_count());
+  VecX q = rig::rest_pose(s);
+  for (int i = 0; i < s.joint_count(); ++i) {
+    const int j = r.find(strip(s.joint(i).name));
+    world[i] = j >= 0 ? Mat3(fr.rotation[j] * rest.rotation[i])
+                      : Mat3(world[s.joint(i).parent] * rest.rotation[s.joint(i).parent].transpose() * rest.rotation[i]);
+    const Mat3 parent = s.joint(i).parent < 0 ? s.root_frame().linear() : world[s.joint(i).parent];
+    q.segment<3>(3 * i) = rig::coordinates_from_local_rotation(s.joint(i), Quat(parent.transpose() * world[i]));
+  }
+  const std::vector<Vec3> posed_s = rig::joint_positions(s, q), posed_r = rig::joint_positions(r, pose->pose);
+  for (int i = 0; i < s.joint_count(); ++i) {
+    const int j = r.find(strip(s.joint(i).name));
+    if (j >= 0) EXPECT_LT((posed_s[i] - posed_r[j]).norm(), 1e-6) << shaped.name << " " << r.joint(j).name;
+  }
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(MixamoAndBlender, ShapedCharacter, ::testing::Values(0, 1));
+
+}  // namespace
+}  // namespace untangle
