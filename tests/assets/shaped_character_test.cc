@@ -13,6 +13,7 @@
 #include "mesh/default_character.h"
 #include "rig/body.h"
 #include "rig/forward_kinematics.h"
+#include "solver/unfold.h"
 
 namespace untangle {
 namespace {
@@ -142,6 +143,53 @@ TEST_P(ShapedCharacter, LoadsAsTheSameSkeletonWithFittedCapsules) {
 }
 
 INSTANTIATE_TEST_SUITE_P(MixamoAndBlender, ShapedCharacter, ::testing::Values(0, 1));
+
+// Every benchmark pose unfolds the same on the default character and on it written the way Mixamo
+// and Blender write armatures (prefixed names, a scaled or turned armature node above the root),
+// with its capsule and limit extras kept so that the solver sees the same problem: the folding of
+// the armature into the root frame must change nothing but the names.
+TEST(ShapedCharacter, BenchPosesUnfoldIdenticallyUnderPrefixesAndArmatureNodes) {
+  const fs::path dir = fs::temp_directory_path() / ("untangle_shaped_unfold_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto reference = io::load_character(std::string(UNTANGLE_SOURCE_DIR) + "/assets/character.glb");
+  ASSERT_TRUE(reference.is_ok());
+  const rig::Skeleton& r = reference->skeleton;
+  const rig::Body body_r = rig::build_body(r);
+  for (Shaped shaped : shapes()) {
+    shaped.style.bone_aligned = false;
+    shaped.style.radius_extras = shaped.style.limit_extras = true;
+    const std::string file = (dir / (std::string(shaped.name) + ".glb")).string();
+    ASSERT_TRUE(io::save_character_model(mesh::make_default_character(), file, shaped.style).is_ok());
+    auto loaded = io::load_character(file);
+    ASSERT_TRUE(loaded.is_ok()) << loaded.status().message();
+    const rig::Skeleton& s = loaded->skeleton;
+    const rig::Body body_s = rig::build_body(s);
+    ASSERT_EQ(body_s.pairs.size(), body_r.pairs.size());
+    std::vector<int> to_r(s.joint_count());
+    for (int i = 0; i < s.joint_count(); ++i) to_r[i] = r.find(strip(s.joint(i).name));
+    for (int c = 0; c < 12; ++c) {
+      char name[64];
+      std::snprintf(name, sizeof name, "/unfold/pose_%03d.glb", c);
+      auto bench = io::load_character(std::string(UNTANGLE_BENCH_DIR) + name);
+      ASSERT_TRUE(bench.is_ok());
+      auto q_r = io::match_pose(*reference, *bench);
+      ASSERT_TRUE(q_r.is_ok()) << q_r.status().message();
+      VecX q_s(s.coordinate_count());
+      for (int i = 0; i < s.joint_count(); ++i) q_s.segment<3>(3 * i) = q_r->segment<3>(3 * to_r[i]);
+      q_s.head<3>().setZero();  // the root's own rotation stays in its rest frame
+      const solver::UnfoldResult a = solver::unfold(r, body_r, *q_r);
+      const solver::UnfoldResult b = solver::unfold(s, body_s, q_s);
+      ASSERT_EQ(a.path.size(), b.path.size()) << shaped.name << " pose " << c;
+      double worst = 0.0;
+      for (size_t k = 0; k < a.path.size(); ++k) {
+        const std::vector<Vec3> pa = rig::joint_positions(r, a.path[k]), pb = rig::joint_positions(s, b.path[k]);
+        for (int i = 0; i < s.joint_count(); ++i) worst = std::max(worst, (pb[i] - pa[to_r[i]]).norm());
+      }
+      EXPECT_LT(worst, 1e-6) << shaped.name << " pose " << c;
+    }
+  }
+  fs::remove_all(dir);
+}
 
 }  // namespace
 }  // namespace untangle
