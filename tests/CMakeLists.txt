@@ -59,6 +59,16 @@ untangle_test_module(runtime_tests
   SOURCES runtime/solver_thread_test.cc
   LIBS untangle_runtime untangle_test_support)
 
+# --- editor logic (src/ui), no window ---
+untangle_test_module(ui_tests
+  SOURCES ui/editor_test.cc
+  LIBS untangle_ui)
+
+# --- editor rendering: the skinned mesh against tests/golden (OSMesa) ---
+untangle_test_module(render_skin_tests
+  SOURCES render/skin_renderer_test.cc
+  LIBS untangle_render untangle_io)
+
 # --- characters and assets (issue 4): the generated character, the pose library, the generating CLI ---
 untangle_test_module(asset_tests
   SOURCES assets/character_asset_test.cc assets/pose_library_test.cc assets/shaped_character_test.cc
@@ -72,3 +82,8 @@ untangle_test_module(asset_cli_tests
 target_compile_definitions(asset_cli_tests PRIVATE UNTANGLE_CLI="$<TARGET_FILE:untangle-cli>")
 target_include_directories(asset_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(asset_cli_tests untangle-cli)
+
+# --- the editor headless: scripted ImGui input, and the frame loop never waiting on the solver ---
+untangle_test_module(app_tests
+  SOURCES app/scripted_ui_test.cc
+  LIBS untangle_app)

@@ -8,7 +8,8 @@ endif()
 
 # Shaders live in shaders/ and are embedded at build time: capsule.vert -> kCapsuleVert in
 # <build>/src/render/generated/render/shaders/capsule_vert.h.
-set(UNTANGLE_SHADER_FILES capsule.vert capsule.frag floor.vert floor.frag)
+set(UNTANGLE_SHADER_FILES capsule.vert capsule.frag floor.vert floor.frag skin.vert line.vert line.frag
+    imgui.vert imgui.frag)
 set(UNTANGLE_SHADER_HEADERS "")
 foreach(shader ${UNTANGLE_SHADER_FILES})
   string(REPLACE "." "_" stem "${shader}")
@@ -34,11 +35,18 @@ endforeach()
 
 add_library(untangle_render STATIC
   gl_api.cc
+  gl_program.cc
+  offscreen_target.cc
   osmesa_context.cc
+  overlay_renderer.cc
+  png_read.cc
   png_write.cc
   scene_renderer.cc
+  skin_renderer.cc
   ${UNTANGLE_SHADER_HEADERS})
-target_include_directories(untangle_render PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+# PUBLIC: the editor's ImGui renderer (src/app, which may see ImGui; render may not) embeds
+# imgui.vert/.frag from the same generated directory.
+target_include_directories(untangle_render PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(untangle_render PUBLIC untangle_rig PRIVATE PkgConfig::OSMESA PkgConfig::STB)
 target_compile_options(untangle_render PRIVATE ${UNTANGLE_WARNINGS})
 

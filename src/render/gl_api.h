@@ -58,7 +58,30 @@ using GetProcFn = void* (*)(const char* name);
   X(vertex_attrib_pointer, PFNGLVERTEXATTRIBPOINTERPROC, "glVertexAttribPointer")  \
   X(enable_vertex_attrib_array, PFNGLENABLEVERTEXATTRIBARRAYPROC, "glEnableVertexAttribArray") \
   X(draw_arrays, PFNGLDRAWARRAYSPROC, "glDrawArrays")                              \
-  X(draw_elements, PFNGLDRAWELEMENTSPROC, "glDrawElements")
+  X(draw_elements, PFNGLDRAWELEMENTSPROC, "glDrawElements")                        \
+  X(draw_elements_base_vertex, PFNGLDRAWELEMENTSBASEVERTEXPROC, "glDrawElementsBaseVertex") \
+  X(scissor, PFNGLSCISSORPROC, "glScissor")                                        \
+  X(blend_equation, PFNGLBLENDEQUATIONPROC, "glBlendEquation")                     \
+  X(blend_func_separate, PFNGLBLENDFUNCSEPARATEPROC, "glBlendFuncSeparate")        \
+  X(active_texture, PFNGLACTIVETEXTUREPROC, "glActiveTexture")                     \
+  X(gen_textures, PFNGLGENTEXTURESPROC, "glGenTextures")                           \
+  X(bind_texture, PFNGLBINDTEXTUREPROC, "glBindTexture")                           \
+  X(delete_textures, PFNGLDELETETEXTURESPROC, "glDeleteTextures")                  \
+  X(tex_image_2d, PFNGLTEXIMAGE2DPROC, "glTexImage2D")                             \
+  X(tex_parameteri, PFNGLTEXPARAMETERIPROC, "glTexParameteri")                     \
+  X(pixel_storei, PFNGLPIXELSTOREIPROC, "glPixelStorei")                           \
+  X(read_pixels, PFNGLREADPIXELSPROC, "glReadPixels")                              \
+  X(uniform1i, PFNGLUNIFORM1IPROC, "glUniform1i")                                 \
+  X(gen_framebuffers, PFNGLGENFRAMEBUFFERSPROC, "glGenFramebuffers")               \
+  X(bind_framebuffer, PFNGLBINDFRAMEBUFFERPROC, "glBindFramebuffer")               \
+  X(delete_framebuffers, PFNGLDELETEFRAMEBUFFERSPROC, "glDeleteFramebuffers")      \
+  X(framebuffer_texture_2d, PFNGLFRAMEBUFFERTEXTURE2DPROC, "glFramebufferTexture2D") \
+  X(check_framebuffer_status, PFNGLCHECKFRAMEBUFFERSTATUSPROC, "glCheckFramebufferStatus") \
+  X(gen_renderbuffers, PFNGLGENRENDERBUFFERSPROC, "glGenRenderbuffers")            \
+  X(bind_renderbuffer, PFNGLBINDRENDERBUFFERPROC, "glBindRenderbuffer")            \
+  X(delete_renderbuffers, PFNGLDELETERENDERBUFFERSPROC, "glDeleteRenderbuffers")   \
+  X(renderbuffer_storage, PFNGLRENDERBUFFERSTORAGEPROC, "glRenderbufferStorage")   \
+  X(framebuffer_renderbuffer, PFNGLFRAMEBUFFERRENDERBUFFERPROC, "glFramebufferRenderbuffer")
 
 struct GlApi {
 #define UNTANGLE_GL_MEMBER(member, type, name) type member = nullptr;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "render/gl_program.h"
 #include "render/shaders/capsule_frag.h"
 #include "render/shaders/capsule_vert.h"
 #include "render/shaders/floor_frag.h"
@@ -28,55 +29,6 @@ void set_vec3(const GlApi& gl, GLint location, const Vec3& v) {
 }
 
 Vec3 color_of(const std::array<std::uint8_t, 3>& c) { return Vec3(c[0], c[1], c[2]) / 255.0; }
-
-StatusOr<GLuint> compile(const GlApi& gl, GLenum kind, const char* source, const char* what) {
-  GLuint shader = gl.create_shader(kind);
-  gl.shader_source(shader, 1, &source, nullptr);
-  gl.compile_shader(shader);
-  GLint ok = GL_FALSE;
-  gl.get_shaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[2048] = {0};
-    gl.get_shader_info_log(shader, sizeof(log), nullptr, log);
-    gl.delete_shader(shader);
-    return Status(StatusCode::kInternal, std::string("Shader ") + what + " did not compile: " + log);
-  }
-  return shader;
-}
-
-StatusOr<GLuint> link(const GlApi& gl, const char* vert, const char* frag, const char* what) {
-  StatusOr<GLuint> vs = compile(gl, GL_VERTEX_SHADER, vert, what);
-  if (!vs.is_ok()) return vs.status();
-  StatusOr<GLuint> fs = compile(gl, GL_FRAGMENT_SHADER, frag, what);
-  if (!fs.is_ok()) {
-    gl.delete_shader(*vs);
-    return fs.status();
-  }
-  GLuint program = gl.create_program();
-  gl.attach_shader(program, *vs);
-  gl.attach_shader(program, *fs);
-  gl.link_program(program);
-  // The program keeps the compiled stages; flagging them now frees them with the program.
-  gl.delete_shader(*vs);
-  gl.delete_shader(*fs);
-  GLint ok = GL_FALSE;
-  gl.get_programiv(program, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[2048] = {0};
-    gl.get_program_info_log(program, sizeof(log), nullptr, log);
-    gl.delete_program(program);
-    return Status(StatusCode::kInternal, std::string("Shader program ") + what + " did not link: " + log);
-  }
-  return program;
-}
-
-Status check_gl(const GlApi& gl, const char* where) {
-  const GLenum error = gl.get_error();
-  if (error == GL_NO_ERROR) return Status::ok();
-  char message[96];
-  std::snprintf(message, sizeof(message), "GL error 0x%04X in %s.", static_cast<unsigned>(error), where);
-  return Status(StatusCode::kInternal, message);
-}
 
 }  // namespace
 
@@ -154,10 +106,10 @@ StatusOr<std::unique_ptr<SceneRenderer>> SceneRenderer::create(const GlApi& gl) 
 }
 
 Status SceneRenderer::init() {
-  StatusOr<GLuint> capsule = link(gl_, shaders::kCapsuleVert, shaders::kCapsuleFrag, "capsule");
+  StatusOr<GLuint> capsule = link_program(gl_, shaders::kCapsuleVert, shaders::kCapsuleFrag, "capsule");
   if (!capsule.is_ok()) return capsule.status();
   capsule_program_ = *capsule;
-  StatusOr<GLuint> floor = link(gl_, shaders::kFloorVert, shaders::kFloorFrag, "floor");
+  StatusOr<GLuint> floor = link_program(gl_, shaders::kFloorVert, shaders::kFloorFrag, "floor");
   if (!floor.is_ok()) return floor.status();
   floor_program_ = *floor;
 
@@ -224,39 +176,58 @@ SceneRenderer::~SceneRenderer() {
 
 Status SceneRenderer::draw(const rig::Body& body, const rig::JointFrames& frames, const OrbitCamera& camera,
                            const SceneStyle& style, int width, int height) {
+  begin_frame(camera, style, width, height);
+  draw_capsules(body, frames, camera, style, width, height, style.capsule_color, 1.0);
+  return check_gl(gl_, "SceneRenderer::draw");
+}
+
+void SceneRenderer::begin_frame(const OrbitCamera& camera, const SceneStyle& style, int width, int height) {
   const Vec3 background = color_of(style.background);
   gl_.viewport(0, 0, width, height);
+  gl_.disable(GL_SCISSOR_TEST);
   gl_.clear_color(float(background.x()), float(background.y()), float(background.z()), 1.0f);
   gl_.enable(GL_DEPTH_TEST);
   gl_.depth_func(GL_LESS);
   gl_.depth_mask(GL_TRUE);
+  gl_.disable(GL_BLEND);
   gl_.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (!style.draw_floor) return;
 
   const Eigen::Matrix4f view_projection = to_float(camera.projection(double(width) / height) * camera.view());
-  const Vec3 eye = camera.eye();
+  // Centred under the camera's target so the faded edge never comes into a framed view.
+  const Vec3 center(camera.target.x(), style.floor_height, camera.target.z());
+  gl_.use_program(floor_program_);
+  auto at = [&](const char* name) { return gl_.get_uniform_location(floor_program_, name); };
+  gl_.uniform_matrix4fv(at("u_view_projection"), 1, GL_FALSE, view_projection.data());
+  set_vec3(gl_, at("u_center"), center);
+  gl_.uniform1f(at("u_extent"), float(style.floor_extent));
+  gl_.uniform1f(at("u_spacing"), float(style.grid_spacing));
+  set_vec3(gl_, at("u_floor_color"), style.floor_color);
+  set_vec3(gl_, at("u_line_color"), style.grid_color);
+  set_vec3(gl_, at("u_background"), background);
+  gl_.bind_vertex_array(floor_vao_);
+  gl_.draw_arrays(GL_TRIANGLES, 0, 6);
+  gl_.bind_vertex_array(0);
+  gl_.use_program(0);
+}
 
-  if (style.draw_floor) {
-    // Centred under the camera's target so the faded edge never comes into a framed view.
-    const Vec3 center(camera.target.x(), style.floor_height, camera.target.z());
-    gl_.use_program(floor_program_);
-    auto at = [&](const char* name) { return gl_.get_uniform_location(floor_program_, name); };
-    gl_.uniform_matrix4fv(at("u_view_projection"), 1, GL_FALSE, view_projection.data());
-    set_vec3(gl_, at("u_center"), center);
-    gl_.uniform1f(at("u_extent"), float(style.floor_extent));
-    gl_.uniform1f(at("u_spacing"), float(style.grid_spacing));
-    set_vec3(gl_, at("u_floor_color"), style.floor_color);
-    set_vec3(gl_, at("u_line_color"), style.grid_color);
-    set_vec3(gl_, at("u_background"), background);
-    gl_.bind_vertex_array(floor_vao_);
-    gl_.draw_arrays(GL_TRIANGLES, 0, 6);
+void SceneRenderer::draw_capsules(const rig::Body& body, const rig::JointFrames& frames, const OrbitCamera& camera,
+                                  const SceneStyle& style, int width, int height, const Vec3& color,
+                                  double alpha) {
+  const Eigen::Matrix4f view_projection = to_float(camera.projection(double(width) / height) * camera.view());
+  if (alpha < 1.0) {
+    // Ghosts: blended over what is drawn, without hiding what lies behind them.
+    gl_.enable(GL_BLEND);
+    gl_.blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    gl_.depth_mask(GL_FALSE);
   }
-
   gl_.use_program(capsule_program_);
   auto at = [&](const char* name) { return gl_.get_uniform_location(capsule_program_, name); };
   gl_.uniform_matrix4fv(at("u_view_projection"), 1, GL_FALSE, view_projection.data());
-  set_vec3(gl_, at("u_eye"), eye);
+  set_vec3(gl_, at("u_eye"), camera.eye());
   set_vec3(gl_, at("u_light_direction"), style.light_direction.normalized());
-  set_vec3(gl_, at("u_color"), style.capsule_color);
+  set_vec3(gl_, at("u_color"), color);
+  gl_.uniform1f(at("u_alpha"), float(alpha));
   const GLint p0 = at("u_p0"), p1 = at("u_p1"), radius = at("u_radius");
   gl_.bind_vertex_array(capsule_vao_);
   for (const rig::Segment& s : body.segments) {
@@ -267,7 +238,8 @@ Status SceneRenderer::draw(const rig::Body& body, const rig::JointFrames& frames
   }
   gl_.bind_vertex_array(0);
   gl_.use_program(0);
-  return check_gl(gl_, "SceneRenderer::draw");
+  gl_.disable(GL_BLEND);
+  gl_.depth_mask(GL_TRUE);
 }
 
 }  // namespace untangle::render

@@ -66,6 +66,12 @@ class SceneRenderer {
   Status draw(const rig::Body& body, const rig::JointFrames& frames, const OrbitCamera& camera,
               const SceneStyle& style, int width, int height);
 
+  // The two halves of draw(), for callers that add more to the frame (the editor's skinned mesh,
+  // overlays, ghosts): clear + floor, then capsules in one colour; alpha < 1 blends them (ghosts).
+  void begin_frame(const OrbitCamera& camera, const SceneStyle& style, int width, int height);
+  void draw_capsules(const rig::Body& body, const rig::JointFrames& frames, const OrbitCamera& camera,
+                     const SceneStyle& style, int width, int height, const Vec3& color, double alpha);
+
  private:
   explicit SceneRenderer(const GlApi& gl) : gl_(gl) {}
   Status init();

@@ -1,0 +1,17 @@
+# The editor's logic (no window, no GL calls) and its ImGui panels. Tests drive it headless.
+if(NOT TARGET PkgConfig::IMGUI)
+  # GLOBAL: src/app and the tests use the same imported target.
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
+endif()
+add_library(untangle_ui STATIC
+  editor.cc
+  editor_files.cc
+  panels.cc
+  picking.cc
+  pose_drag.cc
+  timeline.cc
+  undo_stack.cc
+  viewport.cc)
+# render for the camera type (OrbitCamera, framing) only: ui makes no GL calls.
+target_link_libraries(untangle_ui PUBLIC untangle_runtime untangle_io untangle_render PkgConfig::IMGUI)
+target_compile_options(untangle_ui PRIVATE ${UNTANGLE_WARNINGS})

@@ -1,0 +1,248 @@
+#include "ui/editor.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "ui/editor_document.h"
+
+namespace untangle::ui {
+
+Editor::Editor(std::string state_dir) : state_dir_(std::move(state_dir)) {
+  // recent.txt is read by editor_files.cc's remember_recent on first use; load it now.
+  remember_recent("");
+}
+
+// The solver thread joins in its destructor, before the document it was built from goes.
+Editor::~Editor() { solver_.reset(); }
+
+const io::Character& Editor::character() const { return doc_->character; }
+const rig::Body& Editor::body() const { return doc_->body; }
+const rig::JointFrames& Editor::bind_frames() const { return doc_->bind_frames; }
+
+bool Editor::is_pinned(int joint) const {
+  return std::any_of(pins_.begin(), pins_.end(), [&](const solver::Pin& p) { return p.joint == joint; });
+}
+
+void Editor::restore(const EditState& state) {
+  cancel_run();
+  pose_ = state.pose;
+  pins_ = state.pins;
+  dirty_ = true;
+}
+
+void Editor::set_pose(const VecX& q) {
+  if (!has_character()) return;
+  undo_.push(edit_state());
+  cancel_run();
+  pose_ = q;
+  dirty_ = true;
+}
+
+void Editor::toggle_pin(int joint) {
+  if (!has_character() || joint < 0 || joint >= character().skeleton.joint_count()) return;
+  undo_.push(edit_state());
+  cancel_run();
+  auto it = std::find_if(pins_.begin(), pins_.end(), [&](const solver::Pin& p) { return p.joint == joint; });
+  if (it != pins_.end()) {
+    pins_.erase(it);
+  } else {
+    pins_.push_back({joint, rig::joint_positions(character().skeleton, pose_)[joint]});
+  }
+  dirty_ = true;
+}
+
+void Editor::rotate_selected(int axis, double radians) {
+  if (!has_character() || selected_ <= 0) return;
+  const int k = 3 * selected_ + axis;
+  if (!character().skeleton.is_free(k)) return;
+  VecX q = pose_;
+  q[k] = std::clamp(q[k] + radians, character().skeleton.lower(k), character().skeleton.upper(k));
+  if (q[k] != pose_[k]) set_pose(q);
+}
+
+void Editor::begin_drag() {
+  if (!has_character() || selected_ <= 0) return;
+  cancel_run();
+  dragging_ = true;
+  drag_start_ = pose_;
+}
+
+DragResult Editor::drag_to(const Vec3& target, bool pass_through) {
+  DragResult result;
+  result.pose = pose_;
+  if (!dragging_) return result;
+  DragOptions options;
+  options.collision_aware = !pass_through;
+  result = doc_->dragger->drag(pose_, selected_, target, pins_, options);
+  pose_ = result.pose;
+  return result;
+}
+
+void Editor::end_drag() {
+  if (!dragging_) return;
+  dragging_ = false;
+  // One undo entry per drag, holding the pose from before it.
+  if ((pose_ - drag_start_).norm() > 0.0) {
+    undo_.push({drag_start_, pins_});
+    dirty_ = true;
+  }
+}
+
+void Editor::undo() {
+  if (auto s = undo_.undo(edit_state())) restore(*s);
+}
+
+void Editor::redo() {
+  if (auto s = undo_.redo(edit_state())) restore(*s);
+}
+
+void Editor::set_mode(SolveMode mode) {
+  if (mode == mode_) return;
+  cancel_run();
+  mode_ = mode;
+}
+
+bool Editor::running() const {
+  return view_ == View::kSolving &&
+         (snapshot_.state == runtime::RunState::kRunning || snapshot_.state == runtime::RunState::kPaused);
+}
+
+void Editor::play() {
+  if (!solver_) return;
+  if (view_ == View::kSolving && snapshot_.state == runtime::RunState::kPaused) {
+    solver_->resume();
+    return;
+  }
+  if (view_ == View::kSolving && snapshot_.state == runtime::RunState::kRunning) return;
+  if (mode_ == SolveMode::kInterpolate && (!has_slot(0) || !has_slot(1))) {
+    messages_.push_back("Interpolate needs two poses: set A and B from the current pose first.");
+    return;
+  }
+  samples_.clear();
+  // Keep the version: fetch only copies what the thread publishes from now on.
+  const std::uint64_t version = snapshot_.version;
+  snapshot_ = {};
+  snapshot_.version = version;
+  snapshot_.state = runtime::RunState::kRunning;
+  motion_taken_ = false;
+  timeline_.clear();
+  solver_->set_steps_per_batch(steps_per_frame_);
+  if (mode_ == SolveMode::kUnfold) {
+    solver_->start_unfold(pose_, pins_);
+  } else {
+    solver_->start_interpolate(slots_[0], slots_[1], pins_);
+  }
+  view_ = View::kSolving;
+  rate_clock_ = 0.0;
+  rate_step_ = 0;
+}
+
+void Editor::pause() {
+  if (solver_ && running()) solver_->pause();
+}
+
+void Editor::step() {
+  if (!solver_) return;
+  if (view_ != View::kSolving || snapshot_.state == runtime::RunState::kFinished ||
+      snapshot_.state == runtime::RunState::kFailed) {
+    if (mode_ == SolveMode::kInterpolate && (!has_slot(0) || !has_slot(1))) return;
+    samples_.clear();
+    const std::uint64_t version = snapshot_.version;
+    snapshot_ = {};
+    snapshot_.version = version;
+    snapshot_.state = runtime::RunState::kPaused;
+    motion_taken_ = false;
+    timeline_.clear();
+    solver_->set_steps_per_batch(steps_per_frame_);
+    if (mode_ == SolveMode::kUnfold) solver_->start_unfold(pose_, pins_, true);
+    else solver_->start_interpolate(slots_[0], slots_[1], pins_, true);
+    view_ = View::kSolving;
+  }
+  solver_->step_once();
+}
+
+void Editor::cancel_run() {
+  if (solver_ && view_ != View::kEdit) solver_->reset();
+  view_ = View::kEdit;
+  timeline_.clear();
+  steps_per_second_ = 0.0;
+}
+
+void Editor::reset() { cancel_run(); }
+
+void Editor::set_steps_per_frame(int steps) {
+  steps_per_frame_ = std::clamp(steps, 1, 200);
+  if (solver_) solver_->set_steps_per_batch(steps_per_frame_);
+}
+
+void Editor::set_slot(int slot) {
+  if (!has_character() || slot < 0 || slot > 1) return;
+  slots_[slot] = pose_;
+}
+
+void Editor::adopt_shown_pose() {
+  if (!has_character() || view_ == View::kEdit) return;
+  const VecX q = shown_pose();
+  set_pose(q);
+}
+
+const VecX& Editor::shown_pose() const {
+  if (view_ == View::kMotion && !timeline_.empty()) return timeline_.pose();
+  if (view_ == View::kSolving && snapshot_.pose.size() == pose_.size()) return snapshot_.pose;
+  return pose_;
+}
+
+const VecX* Editor::ghost_pose() const {
+  if (view_ == View::kSolving && snapshot_.other.size() == pose_.size()) return &snapshot_.other;
+  return nullptr;
+}
+
+void Editor::update(double dt) {
+  if (!has_character()) return;
+  if (solver_ && view_ == View::kSolving) {
+    const int before = snapshot_.step;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<runtime::Sample> fresh;
+    const bool changed = solver_->fetch(snapshot_, fresh);
+    last_fetch_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    samples_.insert(samples_.end(), fresh.begin(), fresh.end());
+    // Steps per second, smoothed over roughly the last half second of frames.
+    rate_step_ += changed ? std::max(0, snapshot_.step - before) : 0;
+    rate_clock_ += dt;
+    if (rate_clock_ >= 0.1) {
+      const double rate = rate_step_ / rate_clock_;
+      steps_per_second_ = steps_per_second_ == 0.0 ? rate : 0.7 * steps_per_second_ + 0.3 * rate;
+      rate_clock_ = 0.0;
+      rate_step_ = 0;
+    }
+    if (snapshot_.state == runtime::RunState::kFinished && !motion_taken_ && snapshot_.path.size() > 1) {
+      rig::Motion motion;
+      motion.fps = 30.0;
+      motion.frames = snapshot_.path;
+      timeline_.set_motion(std::move(motion));
+      timeline_.playing = true;
+      motion_taken_ = true;
+      view_ = View::kMotion;
+      steps_per_second_ = 0.0;
+    }
+  }
+  timeline_.advance(dt);
+  since_autosave_ += dt;
+  if (dirty_ && since_autosave_ > 20.0) autosave_now();
+}
+
+double Editor::energy_of(const VecX& q, double* min_clearance) const {
+  if (!has_character()) return 0.0;
+  const solver::EnergySample s = doc_->energy->evaluate(q);
+  if (min_clearance) *min_clearance = s.min_clearance;
+  return s.energy;
+}
+
+std::vector<double> Editor::clearances_of(const VecX& q) const {
+  std::vector<double> c;
+  if (has_character()) doc_->energy->evaluate(q, &c);
+  return c;
+}
+
+}  // namespace untangle::ui

@@ -1,0 +1,49 @@
+#pragma once
+// The editor's ImGui panels: menu bar, the Solve panel (mode, Play/Pause/Step/Reset, steps per
+// frame, A/B slots, live plots), the Pose panel, the timeline, the status bar and the modal
+// dialogs (open/save paths, errors, unsaved changes, autosave restore).
+#include <string>
+
+#include "ui/editor.h"
+#include "ui/viewport.h"
+
+namespace untangle::ui {
+
+class Panels {
+ public:
+  // Draws every panel for this frame; fps is the render rate shown in the status bar.
+  void draw(Editor& editor, Viewport& viewport, double fps);
+
+  // The window's close button: quits at once when nothing is unsaved, else asks.
+  void request_close(const Editor& editor);
+  bool quit() const { return quit_; }
+  bool discarded() const { return discarded_; }  // the user chose to quit without saving
+  void offer_autosave() { offer_autosave_ = autosave_unanswered_ = true; }
+  // The restore question is still open: the autosave must survive this session's exit.
+  bool autosave_unanswered() const { return autosave_unanswered_; }
+
+  // Where the Play button was drawn last frame (screen pixels): the scripted UI tests click it.
+  float play_button_x = 0, play_button_y = 0;
+  // Thumbnails of the A/B slots, rendered by the app (null: none).
+  void* slot_preview[2] = {nullptr, nullptr};
+
+ private:
+  void menu_bar(Editor& editor, Viewport& viewport);
+  void solve_panel(Editor& editor);
+  void pose_panel(Editor& editor, Viewport& viewport);
+  void timeline_panel(Editor& editor);
+  void status_bar(const Editor& editor, double fps);
+  void dialogs(Editor& editor, Viewport& viewport);
+  void report(Editor& editor, const Status& status, const std::string& success);
+
+  enum class PathDialog { kNone, kOpen, kSavePose, kExportMotion };
+  PathDialog path_dialog_ = PathDialog::kNone;
+  bool open_path_popup_ = false;
+  char path_buffer_[1024] = {0};
+  std::string message_;
+  bool confirm_close_ = false, quit_ = false, discarded_ = false, offer_autosave_ = false;
+  bool autosave_unanswered_ = false;
+  std::string note_;  // last success, shown in the status bar
+};
+
+}  // namespace untangle::ui

@@ -1,0 +1,55 @@
+#include "ui/pose_drag.h"
+
+#include <cmath>
+
+namespace untangle::ui {
+
+PoseDragger::PoseDragger(const rig::Skeleton& skeleton, const rig::Body& body)
+    : skeleton_(skeleton), body_(body), energy_(skeleton, body), bound_(skeleton, body) {}
+
+DragResult PoseDragger::drag(const VecX& q0, int joint, const Vec3& target, const std::vector<solver::Pin>& pins,
+                             const DragOptions& options) const {
+  DragResult out;
+  out.pose = q0;
+  if (joint <= 0 || joint >= skeleton_.joint_count()) return out;  // the root never moves
+  std::vector<solver::Pin> rows = pins;
+  // A pin on the dragged joint itself would fight the drag: the drag wins while it lasts.
+  for (std::size_t i = 0; i < rows.size();) rows[i].joint == joint ? (void)rows.erase(rows.begin() + i) : (void)++i;
+  rows.push_back({joint, target});
+  solver::ProjectionOptions projection;
+  projection.alpha = 0.5;  // half the remaining distance per iteration: smooth, and converges in a frame
+
+  std::vector<double> clearances;
+  VecX gradient;
+  rig::JointFrames frames;
+  VecX& q = out.pose;
+  for (int it = 0; it < options.iterations; ++it) {
+    VecX seed = VecX::Zero(q.size());
+    solver::EnergySample sample;
+    if (options.collision_aware) {
+      sample = energy_.evaluate_with_gradient(q, gradient, &clearances);
+      if (!std::isfinite(sample.energy)) break;  // already touching: certified steps are impossible
+      const double g = gradient.norm();
+      // The projection keeps the target and pin rows; in their null space this seed walks down the
+      // energy, which is what makes limbs slide past each other.
+      if (g > 0.0) seed = -options.slide * gradient / g;
+    }
+    rig::forward_kinematics(skeleton_, q, frames);
+    VecX step = solver::project_step(skeleton_, frames, q, seed, rows, nullptr, projection).step;
+    const double norm = step.norm();
+    if (norm < 1e-9) break;
+    if (norm > options.max_step) step *= options.max_step / norm;
+    step *= solver::limit_fraction(skeleton_, q, step);
+    if (options.collision_aware) {
+      const double s = solver::certified_fraction(bound_, skeleton_, clearances, step, options.keep);
+      if (s < 1.0) out.blocked = true;
+      step *= s;
+    }
+    q += step;
+  }
+  rig::forward_kinematics(skeleton_, q, frames);
+  out.distance = (frames.position[joint] - target).norm();
+  return out;
+}
+
+}  // namespace untangle::ui

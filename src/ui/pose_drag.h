@@ -1,0 +1,48 @@
+#pragma once
+// Drag IK: moves the chain above a joint so the joint follows a target point, through the
+// solver's own constraint projection (the target is one more pin row, next to the user's pins and
+// the joint limits), and — collision-aware, the default — scales every step by the certified
+// fraction so no limb passes through another while a small push down the repulsive energy lets
+// limbs slide around each other instead of stopping dead.
+#include <vector>
+
+#include "core/types.h"
+#include "rig/body.h"
+#include "rig/forward_kinematics.h"
+#include "rig/skeleton.h"
+#include "solver/certify.h"
+#include "solver/constraints.h"
+#include "solver/energy.h"
+
+namespace untangle::ui {
+
+struct DragOptions {
+  bool collision_aware = true;
+  double max_step = 0.08;   // radians (joint-coordinate norm) per iteration
+  int iterations = 12;      // per call: one call per frame while the mouse moves
+  double keep = 0.5;        // a step uses at most this fraction of a pair's clearance
+  double slide = 0.01;      // radians of energy descent mixed into each collision-aware step
+};
+
+struct DragResult {
+  VecX pose;
+  double distance = 0.0;  // metres left between the joint and the target
+  bool blocked = false;   // a certified step had to be cut short (a limb was in the way)
+};
+
+class PoseDragger {
+ public:
+  PoseDragger(const rig::Skeleton& skeleton, const rig::Body& body);
+
+  // q  #coordinates start pose. Returns the pose after options.iterations steps toward target.
+  DragResult drag(const VecX& q, int joint, const Vec3& target, const std::vector<solver::Pin>& pins,
+                  const DragOptions& options) const;
+
+ private:
+  const rig::Skeleton& skeleton_;
+  const rig::Body& body_;
+  solver::RepulsiveEnergy energy_;
+  solver::ClearanceBound bound_;
+};
+
+}  // namespace untangle::ui

@@ -1,0 +1,36 @@
+#pragma once
+// The 3D viewport's interaction, read from ImGui's IO so the window, the headless loop and the
+// tests drive it alike: Blender's camera (middle-drag orbit, shift-middle pan, wheel zoom, 1/3/7
+// front/side/top, F frame; alt-left-drag orbit for laptops), click to select a joint, drag it
+// (collision-aware; hold Ctrl to pass through), shortcuts for undo, pins and play.
+#include "render/scene_renderer.h"
+#include "ui/editor.h"
+
+namespace untangle::ui {
+
+struct ViewportToggles {
+  bool mesh = true;       // the skinned mesh (when the file has one)
+  bool capsules = false;  // the solver's bodies
+  bool joints = true;     // joints and bones
+  bool clearance = true;  // closest pairs coloured by clearance
+};
+
+class Viewport {
+ public:
+  render::OrbitCamera camera;
+  ViewportToggles toggles;
+  double floor_height = 0.0;
+
+  // Frames the whole body (selected_only: the selected joint) keeping the view direction.
+  void frame(const Editor& editor, bool selected_only);
+  // Called once per frame after the panels, with the framebuffer size in ImGui's pixels.
+  void handle_input(Editor& editor, int width, int height);
+  bool last_drag_blocked() const { return blocked_; }
+
+ private:
+  Vec3 drag_point_ = Vec3::Zero();  // where the dragged joint should go, on the view plane
+  bool blocked_ = false;
+  bool orbiting_ = false;
+};
+
+}  // namespace untangle::ui

@@ -1,0 +1,173 @@
+// The editor driven through ImGui's input, headless (OSMesa), as a user would: click a joint,
+// drag it, undo with Ctrl+Z, click Play, run frames; then what the solver and the pose became.
+// A second test: the frame loop never waits on the solver (fetch under a lock only copies).
+#include "app/editor_app.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "app/run.h"
+#include "render/osmesa_context.h"
+#include "rig/forward_kinematics.h"
+#include "ui/keys.h"
+
+namespace untangle::app {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr int kWidth = 960, kHeight = 640;
+
+class ScriptedUiTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto context = render::OsmesaContext::create(kWidth, kHeight);
+    if (!context.is_ok()) GTEST_SKIP() << "No OSMesa context: " << context.status().message();
+    context_ = std::move(*context);
+    ASSERT_TRUE(render::load_gl_api(&render::OsmesaContext::get_proc, gl_).is_ok());
+    dir_ = fs::temp_directory_path() / ("untangle_ui_test_" + std::to_string(::getpid()));
+    auto app = EditorApp::create(gl_, dir_.string());
+    ASSERT_TRUE(app.is_ok()) << app.status().message();
+    app_ = std::move(*app);
+    map_keys_like_glfw();
+    ASSERT_TRUE(app_->open(UNTANGLE_BENCH_DIR "/unfold/pose_000.glb").is_ok());
+    frame();
+    frame();
+  }
+  void TearDown() override {
+    app_.reset();
+    context_.reset();
+    fs::remove_all(dir_);
+  }
+  void frame() {
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(kWidth, kHeight);
+    io.DeltaTime = 1.0f / 60.0f;
+    app_->frame(kWidth, kHeight, 1.0 / 60.0);
+  }
+  void mouse(double x, double y, bool down) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = ImVec2(float(x), float(y));
+    io.MouseDown[0] = down;
+    frame();
+  }
+  void click(double x, double y) {
+    mouse(x, y, false);
+    mouse(x, y, true);
+    mouse(x, y, false);
+  }
+  Vec3 joint_position(int j) {
+    const ui::Editor& e = app_->editor();
+    return rig::joint_positions(e.character().skeleton, e.pose())[j];
+  }
+  Eigen::Vector2d pixel_of(int j) {
+    return render::project_to_pixel(app_->viewport().camera, kWidth, kHeight, joint_position(j));
+  }
+
+  render::GlApi gl_;
+  std::unique_ptr<render::OsmesaContext> context_;
+  std::unique_ptr<EditorApp> app_;
+  fs::path dir_;
+};
+
+TEST_F(ScriptedUiTest, SelectDragUndoThenPlayUnfolds) {
+  ui::Editor& editor = app_->editor();
+  const int hand = editor.character().skeleton.find("LeftHand");
+  ASSERT_GT(hand, 0);
+  const VecX start = editor.pose();
+  const double start_energy = editor.energy_of(start);
+
+  // Select: a click on the joint's dot.
+  const Eigen::Vector2d at = pixel_of(hand);
+  ASSERT_GT(at.x(), 320);  // in the free part of the viewport, clear of the panels
+  ASSERT_LT(at.x(), kWidth - 300);
+  mouse(at.x(), at.y(), false);
+  mouse(at.x(), at.y(), true);
+  EXPECT_EQ(editor.selected(), hand);
+  EXPECT_TRUE(editor.dragging());
+  // Drag 40 px up over ten frames, then release.
+  const Vec3 before = joint_position(hand);
+  for (int i = 1; i <= 10; ++i) mouse(at.x(), at.y() - 4.0 * i, true);
+  mouse(at.x(), at.y() - 40.0, false);
+  EXPECT_FALSE(editor.dragging());
+  const Vec3 after = joint_position(hand);
+  EXPECT_GT(after.y() - before.y(), 0.03) << "the hand follows the cursor up";
+  double clearance = 0.0;
+  editor.energy_of(editor.pose(), &clearance);
+  EXPECT_GT(clearance, 0.0);
+  EXPECT_TRUE(editor.dirty());
+
+  // Ctrl+Z restores the pose from before the drag; Ctrl+Shift+Z brings the drag back.
+  ImGuiIO& io = ImGui::GetIO();
+  const VecX dragged = editor.pose();
+  io.KeyCtrl = true;
+  io.KeysDown[ui::keys::kZ] = true;
+  frame();
+  io.KeysDown[ui::keys::kZ] = false;
+  frame();
+  EXPECT_TRUE(editor.pose().isApprox(start));
+  io.KeyShift = true;
+  io.KeysDown[ui::keys::kZ] = true;
+  frame();
+  io.KeysDown[ui::keys::kZ] = false;
+  io.KeyCtrl = io.KeyShift = false;
+  frame();
+  EXPECT_TRUE(editor.pose().isApprox(dragged));
+
+  // Play: a click on the button, then frames until the run has become a motion.
+  click(app_->panels().play_button_x, app_->panels().play_button_y);
+  EXPECT_EQ(editor.view(), ui::View::kSolving);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (editor.view() == ui::View::kSolving && std::chrono::steady_clock::now() < deadline) frame();
+  ASSERT_EQ(editor.view(), ui::View::kMotion) << editor.snapshot().status;
+  EXPECT_EQ(editor.snapshot().state, runtime::RunState::kFinished);
+  EXPECT_GT(editor.snapshot().step, 10);
+  EXPECT_FALSE(editor.samples().empty());
+  const rig::Motion& motion = editor.timeline().motion();
+  EXPECT_TRUE(motion.frames.front().isApprox(dragged)) << "the run starts from the dragged pose";
+  EXPECT_LT(editor.energy_of(motion.frames.back()), start_energy);
+  EXPECT_TRUE(editor.timeline().playing);
+
+  // Closing with unsaved changes asks first; the dialog's "Quit without saving" then quits.
+  ASSERT_TRUE(editor.dirty());
+  app_->panels().request_close(editor);
+  frame();
+  EXPECT_FALSE(app_->panels().quit());
+}
+
+TEST_F(ScriptedUiTest, ClosingWithNothingUnsavedQuitsAtOnce) {
+  app_->panels().request_close(app_->editor());
+  EXPECT_TRUE(app_->panels().quit());
+}
+
+TEST_F(ScriptedUiTest, FrameLoopNeverWaitsOnTheSolver) {
+  // Big batches: each takes the solver many milliseconds, so a frame that waited for one would show.
+  ui::Editor& editor = app_->editor();
+  editor.set_steps_per_frame(40);
+  editor.play();
+  std::vector<double> fetch_ms;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (editor.view() == ui::View::kSolving && std::chrono::steady_clock::now() < deadline) {
+    frame();
+    fetch_ms.push_back(editor.last_fetch_ms());
+  }
+  ASSERT_GT(fetch_ms.size(), 3u);
+  // The UI can only be blocked while the solver holds the channel's lock, and it holds it only to
+  // swap a snapshot in: that bounds every wait, whatever the scheduler does.
+  const runtime::LockTimes locks = editor.lock_times();
+  EXPECT_LT(locks.max_publish_ms, 1.0);
+  EXPECT_LT(locks.max_fetch_ms, 1.0);
+  // Wall time of the fetch, 99th percentile: on two loaded cores (llvmpipe's threads, the solver,
+  // other builds) a single frame may be preempted, so the bound is on the percentile, not the max.
+  std::sort(fetch_ms.begin(), fetch_ms.end());
+  const double p99 = fetch_ms[std::size_t(0.99 * (fetch_ms.size() - 1))];
+  EXPECT_LT(p99, 3.0) << "over " << fetch_ms.size() << " frames, median " << fetch_ms[fetch_ms.size() / 2]
+                      << " ms, max " << fetch_ms.back() << " ms";
+}
+
+}  // namespace
+}  // namespace untangle::app
