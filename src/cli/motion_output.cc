@@ -6,7 +6,7 @@
 #include "rig/forward_kinematics.h"
 #include "solver/certify.h"
 #include "solver/energy.h"
-#include "solver/smooth.h"
+#include "solver/output_motion.h"
 
 namespace untangle::cli {
 
@@ -57,30 +57,22 @@ StatusOr<std::vector<solver::Pin>> pins_from_names(const LoadedPose& loaded, con
 
 StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector<VecX>& raw_path,
                                      const Options& options, bool has_pins, const std::string& animation_name) {
-  const rig::Skeleton& skeleton = loaded.character.skeleton;
-  const double spacing = options.speed / options.fps;
-  WrittenMotion written;
-  rig::Motion motion;
-  motion.fps = options.fps;
-  // Smoothing straightens the path, which would walk pinned joints off their pins.
-  written.smoothed = options.smooth && !has_pins;
-  motion.frames = written.smoothed ? solver::smooth_path(skeleton, loaded.body, raw_path, spacing)
-                                   : solver::resample_path(raw_path, solver::frames_for_spacing(raw_path, spacing));
-  solver::MotionCheck check = solver::check_keyed_motion(skeleton, loaded.body, rig::keyed_from_motion(skeleton, motion));
-  if (!check.intersection_free) {
-    // Resampling cut a corner of the raw path too close: fall back to the raw states, each certified.
-    motion.frames = raw_path;
-    written.smoothed = false;
-    check = solver::check_keyed_motion(skeleton, loaded.body, rig::keyed_from_motion(skeleton, motion));
-    if (!check.intersection_free)
-      return Status(StatusCode::kInternal, "the solver path failed its own check at frame time " +
-                                               std::to_string(check.first_contact_time) + "; please report this");
-  }
-  const Status saved = io::save_motion(loaded.character, motion, animation_name, options.output);
+  solver::OutputMotionOptions output;
+  output.fps = options.fps;
+  output.speed = options.speed;
+  output.smooth = options.smooth;
+  output.has_pins = has_pins;
+  const solver::OutputMotion made = solver::make_output_motion(loaded.character.skeleton, loaded.body, raw_path, output);
+  if (!made.ok)
+    return Status(StatusCode::kInternal, "the solver path failed its own check at frame time " +
+                                             std::to_string(made.check.first_contact_time) + "; please report this");
+  const Status saved = io::save_motion(loaded.character, made.motion, animation_name, options.output);
   if (!saved.is_ok()) return saved;
-  written.frames = static_cast<int>(motion.frames.size());
-  written.min_clearance = check.min_clearance;
-  written.metrics = solver::measure_path(skeleton, motion.frames);
+  WrittenMotion written;
+  written.frames = static_cast<int>(made.motion.frames.size());
+  written.min_clearance = made.check.min_clearance;
+  written.smoothed = made.smoothed;
+  written.metrics = solver::measure_path(loaded.character.skeleton, made.motion.frames);
   return written;
 }
 

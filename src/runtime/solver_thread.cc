@@ -5,6 +5,8 @@
 #include <exception>
 #include <stdexcept>
 
+#include "solver/output_motion.h"
+
 namespace untangle::runtime {
 
 const char* run_state_name(RunState state) {
@@ -36,6 +38,8 @@ struct SolverThread::Run {
   VecX a, b;
   solver::InterpolateOptions interpolate_options;
   std::string status;
+  rig::Motion motion;  // made once, when the run finishes
+  bool has_pins = false;
   int step = 0;
   bool step_once = false;
   bool changed = true;  // publish even without credit (commands, finishing)
@@ -115,6 +119,7 @@ void SolverThread::apply(const Command& command, Run& run) {
       run = {};
       run.mode = Mode::kUnfold;
       run.unfolder = std::make_unique<solver::Unfolder>(skeleton, body, command.a, options);
+      run.has_pins = !command.pins.empty();
       run.path = {command.a};
       run.state = command.paused ? RunState::kPaused : RunState::kRunning;
       if (run.unfolder->reason() == solver::StopReason::kTouching) {
@@ -127,6 +132,7 @@ void SolverThread::apply(const Command& command, Run& run) {
       run = {};
       run.mode = Mode::kInterpolate;
       run.interpolate_options.pins = command.pins;
+      run.has_pins = !command.pins.empty();
       run.a = command.a;
       run.b = command.b;
       run.interpolator = std::make_unique<solver::Interpolator>(skeleton, body, command.a, command.b, run.interpolate_options);
@@ -214,6 +220,12 @@ void SolverThread::loop() {
           if (run.state == RunState::kPaused) break;  // step once: one step
         }
         ++run.step;
+        if (run.state == RunState::kFinished && run.motion.frames.empty() && run.path.size() > 1) {
+          // Smoothing and checking take tens of milliseconds: here, not on the UI's frame.
+          solver::OutputMotionOptions output;
+          output.has_pins = run.has_pins;
+          run.motion = solver::make_output_motion(skeleton_, body_, run.path, output).motion;
+        }
       } catch (const std::exception& e) {
         run.state = RunState::kFailed;
         run.status = std::string("the solver failed: ") + e.what();
@@ -245,7 +257,10 @@ void SolverThread::publish(const Run& run, std::vector<Sample>& pending) {
     next.min_clearance = run.interpolator->min_clearance();
     next.step = run.interpolator->iterations();
   }
-  if (run.state == RunState::kFinished) next.path = run.path;
+  if (run.state == RunState::kFinished) {
+    next.path = run.path;
+    next.motion = run.motion;
+  }
   const auto start = Clock::now();
   {
     std::lock_guard<std::mutex> lock(mutex_);

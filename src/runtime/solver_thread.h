@@ -18,6 +18,7 @@
 
 #include "core/types.h"
 #include "rig/body.h"
+#include "rig/motion.h"
 #include "rig/skeleton.h"
 #include "solver/constraints.h"
 #include "solver/interpolate.h"
@@ -40,7 +41,8 @@ struct Snapshot {
   double min_clearance = 0.0;
   int step = 0;
   std::string status;             // a sentence: stop reason, route, or what went wrong
-  std::vector<VecX> path;         // when finished: the whole motion (unfold path or joined A -> B)
+  std::vector<VecX> path;         // when finished: the raw solver path (unfold path or joined A -> B)
+  rig::Motion motion;             // when finished: the motion to play and export (solver/output_motion.h)
 };
 
 // One point of the live plots.

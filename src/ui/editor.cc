@@ -217,10 +217,7 @@ void Editor::update(double dt) {
       rate_step_ = 0;
     }
     if (snapshot_.state == runtime::RunState::kFinished && !motion_taken_ && snapshot_.path.size() > 1) {
-      rig::Motion motion;
-      motion.fps = 30.0;
-      motion.frames = snapshot_.path;
-      timeline_.set_motion(std::move(motion));
+      timeline_.set_motion(snapshot_.motion.frames.empty() ? rig::Motion{30.0, snapshot_.path} : snapshot_.motion);
       timeline_.playing = true;
       motion_taken_ = true;
       view_ = View::kMotion;

@@ -6,6 +6,7 @@
 #include <random>
 #include <thread>
 
+#include "solver/certify.h"
 #include "solver/energy.h"
 #include "support/test_rig.h"
 
@@ -48,6 +49,12 @@ TEST_F(SolverThreadTest, UnfoldStreamsDescendingEnergyAndFinishesWithThePath) {
   EXPECT_TRUE((snapshot_.path.front().array() == start.array()).all());
   EXPECT_TRUE((snapshot_.path.back().array() == snapshot_.pose.array()).all());
   EXPECT_NE(snapshot_.status.find("unfold"), std::string::npos);
+  // The motion to play: smoothed, starting and ending where the path does.
+  ASSERT_GE(snapshot_.motion.frames.size(), 2u);
+  EXPECT_TRUE((snapshot_.motion.frames.front().array() == start.array()).all());
+  EXPECT_TRUE((snapshot_.motion.frames.back().array() == snapshot_.path.back().array()).all());
+  EXPECT_TRUE(solver::check_keyed_motion(skeleton_, body_, rig::keyed_from_motion(skeleton_, snapshot_.motion))
+                  .intersection_free);
 }
 
 TEST_F(SolverThreadTest, SolverWaitsForFramesAndStepsOnceWhenPaused) {

@@ -1,0 +1,27 @@
+#include "solver/output_motion.h"
+
+#include "solver/smooth.h"
+
+namespace untangle::solver {
+
+OutputMotion make_output_motion(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& raw_path,
+                                const OutputMotionOptions& options) {
+  OutputMotion out;
+  out.motion.fps = options.fps;
+  const double spacing = options.speed / options.fps;
+  out.smoothed = options.smooth && !options.has_pins;
+  out.motion.frames = out.smoothed ? smooth_path(skeleton, body, raw_path, spacing)
+                                   : resample_path(raw_path, frames_for_spacing(raw_path, spacing));
+  const MotionChecker checker(skeleton, body);
+  out.check = checker.check_keyed(rig::keyed_from_motion(skeleton, out.motion));
+  if (!out.check.intersection_free) {
+    // A resampled chord cut a corner of the raw path too close: the raw states are each certified.
+    out.motion.frames = raw_path;
+    out.smoothed = false;
+    out.check = checker.check_keyed(rig::keyed_from_motion(skeleton, out.motion));
+  }
+  out.ok = out.check.intersection_free;
+  return out;
+}
+
+}  // namespace untangle::solver

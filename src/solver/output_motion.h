@@ -1,0 +1,33 @@
+#pragma once
+// From a raw solver path to the motion people get, the same for the CLI and the editor: smoothed
+// (unless pinned joints would be pulled off their pins), at a fixed frame rate, and checked at every
+// instant as glTF players will slerp it; if a resampled chord fails that check, the raw certified
+// states are used instead.
+#include <vector>
+
+#include "core/types.h"
+#include "rig/body.h"
+#include "rig/motion.h"
+#include "rig/skeleton.h"
+#include "solver/certify.h"
+
+namespace untangle::solver {
+
+struct OutputMotionOptions {
+  double fps = 30.0;
+  double speed = 1.5;    // joint-coordinate radians per second
+  bool smooth = true;
+  bool has_pins = false;  // smoothing straightens the path, which would walk pins away
+};
+
+struct OutputMotion {
+  rig::Motion motion;
+  bool smoothed = false;
+  bool ok = false;    // the motion passed its check (false only on a solver bug)
+  MotionCheck check;  // of the motion as written
+};
+
+OutputMotion make_output_motion(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& raw_path,
+                                const OutputMotionOptions& options = {});
+
+}  // namespace untangle::solver
