@@ -87,3 +87,7 @@ add_dependencies(asset_cli_tests untangle-cli)
 untangle_test_module(app_tests
   SOURCES app/scripted_ui_test.cc
   LIBS untangle_app)
+
+# --- the module map: includes that would point up or leak heavy headers fail this test ---
+add_test(NAME ModuleMap.IncludesFollowTheMap
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.sh ${PROJECT_SOURCE_DIR}/src)

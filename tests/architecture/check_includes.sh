@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Keeps the module map honest (README.md, "Module map"): each module may include only the modules
+# below it, and heavy or platform headers stay where they belong. Prints every violation; exit 1
+# if there is any.
+set -u
+src="${1:?usage: check_includes.sh SRC_DIR}"
+status=0
+
+# forbid MODULE REGEX WHY: no file of src/MODULE may have an #include line matching REGEX.
+forbid() {
+  local module="$1" pattern="$2" why="$3"
+  local hits
+  hits=$(grep -rnE "^[[:space:]]*#[[:space:]]*include[[:space:]]*[<\"]($pattern)" "$src/$module" 2>/dev/null)
+  if [ -n "$hits" ]; then
+    echo "src/$module must not include $why:"
+    echo "$hits" | sed 's/^/  /'
+    status=1
+  fi
+}
+
+upper_than_rig='solver/|runtime/|mesh/|io/|render/|ui/|app/|cli/'
+platform='GL/|GLFW/|imgui|backends/|OpenMesh/|vtk|tiny_gltf'
+
+forbid core "rig/|$upper_than_rig|$platform|thread>" "other modules, GL, ImGui, mesh libraries or threads"
+forbid rig "$upper_than_rig|$platform|thread>" "modules above it, GL, ImGui, tinygltf, mesh libraries or threads"
+forbid solver "runtime/|mesh/|io/|render/|ui/|app/|cli/|$platform|thread>|chrono>" \
+  "modules above it, GL, ImGui, mesh libraries, threads or the wall clock"
+forbid mesh "solver/|runtime/|io/|render/|ui/|app/|cli/|GL/|GLFW/|imgui|tiny_gltf" "the solver, modules above it, GL or ImGui"
+forbid io "solver/|runtime/|render/|ui/|app/|cli/|GL/|GLFW/|imgui|vtk|OpenMesh/" "the solver, modules above it, GL, ImGui or VTK"
+forbid runtime "mesh/|io/|render/|ui/|app/|cli/|$platform" "modules above it, GL, ImGui or file formats"
+forbid render "solver/|runtime/|ui/|app/|cli/|GLFW/|imgui|backends/|vtk|OpenMesh/" "the solver, UI, GLFW or ImGui"
+forbid ui "app/|cli/|GL/|GLFW/|backends/|vtk|OpenMesh/|tiny_gltf" "the app, GL or file-format libraries"
+forbid cli "ui/|app/|runtime/|GLFW/|imgui|backends/" "the editor, GLFW or ImGui"
+
+# Heavy headers never in headers (one TU per heavy header keeps two-core builds fast); tinygltf
+# only in io's private headers.
+for h in $(find "$src" -name '*.h'); do
+  case "$h" in
+    "$src"/io/document.h|"$src"/io/accessor.h|"$src"/io/node_transform.h|"$src"/io/buffer_pack.h|"$src"/io/read_parts.h) continue ;;
+  esac
+  hits=$(grep -nE '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"](vtk|OpenMesh/|tiny_gltf|nlohmann/)' "$h")
+  if [ -n "$hits" ]; then
+    echo "${h#$src/} is a header and must not include VTK, OpenMesh, tinygltf or nlohmann-json:"
+    echo "$hits" | sed 's/^/  /'
+    status=1
+  fi
+done
+
+[ $status -eq 0 ] && echo "module includes follow the map"
+exit $status
