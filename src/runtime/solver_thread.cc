@@ -39,6 +39,9 @@ struct SolverThread::Run {
   solver::InterpolateOptions interpolate_options;
   std::string status;
   rig::Motion motion;  // made once, when the run finishes
+  // What the snapshots share once finished (made on the first publish after).
+  mutable std::shared_ptr<const std::vector<VecX>> published_path;
+  mutable std::shared_ptr<const rig::Motion> published_motion;
   bool has_pins = false;
   int step = 0;
   bool step_once = false;
@@ -258,8 +261,12 @@ void SolverThread::publish(const Run& run, std::vector<Sample>& pending) {
     next.step = run.interpolator->iterations();
   }
   if (run.state == RunState::kFinished) {
-    next.path = run.path;
-    next.motion = run.motion;
+    if (!run.published_path) {
+      run.published_path = std::make_shared<const std::vector<VecX>>(run.path);
+      run.published_motion = std::make_shared<const rig::Motion>(run.motion);
+    }
+    next.path = run.published_path;
+    next.motion = run.published_motion;
   }
   const auto start = Clock::now();
   {

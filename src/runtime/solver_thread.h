@@ -41,8 +41,10 @@ struct Snapshot {
   double min_clearance = 0.0;
   int step = 0;
   std::string status;             // a sentence: stop reason, route, or what went wrong
-  std::vector<VecX> path;         // when finished: the raw solver path (unfold path or joined A -> B)
-  rig::Motion motion;             // when finished: the motion to play and export (solver/output_motion.h)
+  // When finished (null before): the raw solver path (unfold path or joined A -> B), and the motion
+  // to play and export (solver/output_motion.h). Shared, so a fetch copies pointers, not poses.
+  std::shared_ptr<const std::vector<VecX>> path;
+  std::shared_ptr<const rig::Motion> motion;
 };
 
 // One point of the live plots.

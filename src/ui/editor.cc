@@ -216,8 +216,9 @@ void Editor::update(double dt) {
       rate_clock_ = 0.0;
       rate_step_ = 0;
     }
-    if (snapshot_.state == runtime::RunState::kFinished && !motion_taken_ && snapshot_.path.size() > 1) {
-      timeline_.set_motion(snapshot_.motion.frames.empty() ? rig::Motion{30.0, snapshot_.path} : snapshot_.motion);
+    if (snapshot_.state == runtime::RunState::kFinished && !motion_taken_ && snapshot_.path && snapshot_.path->size() > 1) {
+      timeline_.set_motion(snapshot_.motion && !snapshot_.motion->frames.empty() ? *snapshot_.motion
+                                                                                 : rig::Motion{30.0, *snapshot_.path});
       timeline_.playing = true;
       motion_taken_ = true;
       view_ = View::kMotion;

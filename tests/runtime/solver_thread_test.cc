@@ -45,15 +45,16 @@ TEST_F(SolverThreadTest, UnfoldStreamsDescendingEnergyAndFinishesWithThePath) {
   EXPECT_EQ(snapshot_.mode, Mode::kUnfold);
   ASSERT_GT(samples_.size(), 2u);
   for (size_t i = 1; i < samples_.size(); ++i) EXPECT_LE(samples_[i].energy, samples_[i - 1].energy + 1e-12);
-  ASSERT_FALSE(snapshot_.path.empty());
-  EXPECT_TRUE((snapshot_.path.front().array() == start.array()).all());
-  EXPECT_TRUE((snapshot_.path.back().array() == snapshot_.pose.array()).all());
+  ASSERT_TRUE(snapshot_.path && !snapshot_.path->empty());
+  EXPECT_TRUE((snapshot_.path->front().array() == start.array()).all());
+  EXPECT_TRUE((snapshot_.path->back().array() == snapshot_.pose.array()).all());
   EXPECT_NE(snapshot_.status.find("unfold"), std::string::npos);
   // The motion to play: smoothed, starting and ending where the path does.
-  ASSERT_GE(snapshot_.motion.frames.size(), 2u);
-  EXPECT_TRUE((snapshot_.motion.frames.front().array() == start.array()).all());
-  EXPECT_TRUE((snapshot_.motion.frames.back().array() == snapshot_.path.back().array()).all());
-  EXPECT_TRUE(solver::check_keyed_motion(skeleton_, body_, rig::keyed_from_motion(skeleton_, snapshot_.motion))
+  ASSERT_TRUE(snapshot_.motion);
+  ASSERT_GE(snapshot_.motion->frames.size(), 2u);
+  EXPECT_TRUE((snapshot_.motion->frames.front().array() == start.array()).all());
+  EXPECT_TRUE((snapshot_.motion->frames.back().array() == snapshot_.path->back().array()).all());
+  EXPECT_TRUE(solver::check_keyed_motion(skeleton_, body_, rig::keyed_from_motion(skeleton_, *snapshot_.motion))
                   .intersection_free);
 }
 
@@ -94,9 +95,10 @@ TEST_F(SolverThreadTest, InterpolationJoinsBothPoses) {
   thread.start_interpolate(a, b, {});
   ASSERT_TRUE(pump(thread, [](const Snapshot& s) { return s.state == RunState::kFinished; })) << snapshot_.status;
   EXPECT_EQ(snapshot_.mode, Mode::kInterpolate);
-  ASSERT_GE(snapshot_.path.size(), 2u);
-  EXPECT_TRUE((snapshot_.path.front().array() == a.array()).all());
-  EXPECT_TRUE((snapshot_.path.back().array() == b.array()).all());
+  ASSERT_TRUE(snapshot_.path);
+  ASSERT_GE(snapshot_.path->size(), 2u);
+  EXPECT_TRUE((snapshot_.path->front().array() == a.array()).all());
+  EXPECT_TRUE((snapshot_.path->back().array() == b.array()).all());
   EXPECT_EQ(snapshot_.other.size(), b.size());
 }
 
