@@ -191,6 +191,44 @@ TEST(LoadCharacter, MissingRadiiAreFittedFromTheSkin) {
   EXPECT_TRUE(clamped);
 }
 
+// Blender and Mixamo split a body over several meshes and primitives sharing one skin: all of them
+// make up the skin, each primitive's triangles index its own vertices, and fitting sees all.
+TEST(LoadCharacter, SeveralMeshesAndPrimitivesShareTheSkin) {
+  const test::TempDir tmp("primitives");
+  GltfParts one = GltfParts::read_glb(bench("rig.glb"));
+  for (const char* name : {"LeftForeArm", "LeftLeg"}) one.json["nodes"][one.node(name)]["extras"].erase("radius");
+  GltfParts split = one;
+  // A second primitive in the same mesh, and a second mesh node with the same skin.
+  auto& primitives = split.json["meshes"][0]["primitives"];
+  primitives.push_back(primitives[0]);
+  split.json["meshes"].push_back(split.json["meshes"][0]);
+  split.json["meshes"][1]["name"] = "Body2";
+  nlohmann::json node = split.json["nodes"][split.node("Body")];
+  node["name"] = "Body2";
+  node["mesh"] = 1;
+  split.json["nodes"].push_back(node);
+  split.json["scenes"][0]["nodes"].push_back(static_cast<int>(split.json["nodes"].size()) - 1);
+  one.write_glb(tmp.path + "/one.glb");
+  split.write_glb(tmp.path + "/split.glb");
+  const Character a = load_ok(tmp.path + "/one.glb");
+  const Character b = load_ok(tmp.path + "/split.glb");
+  ASSERT_EQ(b.skin.positions.size(), 4 * a.skin.positions.size());
+  ASSERT_EQ(b.skin.triangles.size(), 4 * a.skin.triangles.size());
+  const int n = static_cast<int>(a.skin.positions.size());
+  for (size_t t = 0; t < b.skin.triangles.size(); ++t) {
+    const int part = static_cast<int>(t / a.skin.triangles.size());  // which copy this triangle belongs to
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(b.skin.triangles[t][k] - part * n, a.skin.triangles[t % a.skin.triangles.size()][k]);
+    }
+  }
+  // Duplicated vertices leave the fitted radii where they were.
+  for (const char* name : {"LeftForeArm", "LeftLeg"}) {
+    const int j = a.skeleton.find(name);
+    EXPECT_TRUE(b.radius_fitted[j]);
+    EXPECT_NEAR(b.skeleton.joint(j).radius, a.skeleton.joint(j).radius, 1e-6) << name;
+  }
+}
+
 // World matrix of every node from the JSON's TRS (the test rig has no matrices).
 std::vector<Mat4> world_from_json(const nlohmann::json& nodes) {
   std::vector<int> parent(nodes.size(), -1);
