@@ -61,7 +61,7 @@ untangle_test_module(runtime_tests
 
 # --- editor logic (src/ui), no window ---
 untangle_test_module(ui_tests
-  SOURCES ui/editor_test.cc
+  SOURCES ui/editor_test.cc ui/rotate_gizmo_test.cc ui/file_browser_test.cc
   LIBS untangle_ui)
 
 # --- editor rendering: the skinned mesh against tests/golden (OSMesa) ---

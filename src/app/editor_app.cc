@@ -72,6 +72,7 @@ void EditorApp::frame(int fb_width, int fb_height, double dt) {
   panels_.draw(editor_, viewport_, fps_);
   const ImGuiIO& io = ImGui::GetIO();
   viewport_.handle_input(editor_, int(io.DisplaySize.x), int(io.DisplaySize.y));
+  viewport_.draw_gizmo(editor_, int(io.DisplaySize.x), int(io.DisplaySize.y));
   editor_.update(dt);
   ImGui::Render();
   upload_mesh();  // again: the panels may have opened another file

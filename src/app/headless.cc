@@ -55,6 +55,7 @@ int run_headless(const RunOptions& options) {
     return 3;
   }
   map_keys_like_glfw();
+  (*app)->panels().asset_dirs = {"assets", options.asset_dir};
   int code = 0;
   if (!options.file.empty()) {
     Status s = (*app)->open(options.file);
@@ -92,6 +93,9 @@ int run_headless(const RunOptions& options) {
     last = now;
     if (f == 0 || dt <= 0.0) dt = 1.0 / 60.0;
     io.DeltaTime = float(dt);
+    if (options.mouse_x >= 0.0 && options.mouse_y >= 0.0) {
+      io.MousePos = ImVec2(float(options.mouse_x), float(options.mouse_y));
+    }
     (*app)->frame(options.width, options.height, dt);
   }
   if (!options.screenshot.empty()) {

@@ -13,7 +13,8 @@ int usage() {
   std::fprintf(stderr,
                "usage: untangle [FILE.glb]\n"
                "       untangle --headless --frames N --screenshot out.png [--play] [--size WxH] [FILE.glb]\n"
-               "         [--steps-per-frame N] [--interpolate B.glb] [--select JOINT] [--pin JOINT]...\n");
+               "         [--steps-per-frame N] [--interpolate B.glb] [--select JOINT] [--pin JOINT]...\n"
+               "         [--mouse X,Y]\n");
   return 2;
 }
 
@@ -45,6 +46,8 @@ int main(int argc, char** argv) {
       options.select = argv[++i];
     } else if (arg == "--pin" && i + 1 < argc) {
       options.pins.push_back(argv[++i]);
+    } else if (arg == "--mouse" && i + 1 < argc) {
+      if (std::sscanf(argv[++i], "%lf,%lf", &options.mouse_x, &options.mouse_y) != 2) return usage();
     } else if (arg == "--play") {
       options.play = true;
     } else if (arg == "--size" && i + 1 < argc) {
@@ -73,6 +76,7 @@ int main(int argc, char** argv) {
     }
   }
   options.state_dir = state_dir();
+  options.asset_dir = UNTANGLE_ASSET_DIR;
   if (options.headless) {
     if (options.frames <= 0) options.frames = 1;
     return untangle::app::run_headless(options);

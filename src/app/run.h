@@ -17,6 +17,8 @@ struct RunOptions {
   std::string interpolate_to;  // headless: interpolate from FILE's pose to this file's pose
   std::string select;       // headless: select this joint (by name)
   std::vector<std::string> pins;  // headless: pin these joints (by name)
+  double mouse_x = -1.0, mouse_y = -1.0;  // headless: the mouse rests here (>= 0), e.g. to show a hover
+  std::string asset_dir;     // the built-in assets (the "Poses" menu looks here after ./assets)
 };
 
 // Both return the process exit code and print what went wrong to stderr.

@@ -66,6 +66,7 @@ int run_window(const RunOptions& options) {
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   glfwSetDropCallback(window, on_drop);
   EditorApp& editor_app = **app;
+  editor_app.panels().asset_dirs = {"assets", options.asset_dir};
   if (!options.file.empty()) editor_app.open(options.file);
   if (editor_app.editor().autosave_available()) editor_app.panels().offer_autosave();
   if (options.play) editor_app.editor().play();

@@ -11,7 +11,10 @@ add_library(untangle_ui STATIC
   pose_drag.cc
   timeline.cc
   undo_stack.cc
-  viewport.cc)
+  viewport.cc
+  rotate_gizmo.cc
+  file_browser.cc
+  pose_library.cc)
 # render for the camera type (OrbitCamera, framing) only: ui makes no GL calls.
 target_link_libraries(untangle_ui PUBLIC untangle_runtime untangle_io untangle_render PkgConfig::IMGUI)
 target_compile_options(untangle_ui PRIVATE ${UNTANGLE_WARNINGS})

@@ -79,6 +79,17 @@ DragResult Editor::drag_to(const Vec3& target, bool pass_through) {
   return result;
 }
 
+DragResult Editor::turn_selected(int axis, double radians, bool pass_through) {
+  DragResult result;
+  result.pose = pose_;
+  if (!dragging_ || axis < 0 || axis > 2) return result;
+  DragOptions options;
+  options.collision_aware = !pass_through;
+  result = doc_->dragger->turn(pose_, 3 * selected_ + axis, radians, options);
+  pose_ = result.pose;
+  return result;
+}
+
 void Editor::end_drag() {
   if (!dragging_) return;
   dragging_ = false;

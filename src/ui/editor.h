@@ -59,6 +59,10 @@ class Editor {
   bool is_pinned(int joint) const;
   void toggle_pin(int joint);  // pins the joint where it is now
   void rotate_selected(int axis, double radians);  // keys: turn one coordinate, within limits
+  // The rotate gizmo, inside begin_drag/end_drag (one undo entry per drag): turns coordinate
+  // `axis` of the selected joint by up to `radians`, within limits and, unless pass_through,
+  // stopping short of other limbs (certified steps).
+  DragResult turn_selected(int axis, double radians, bool pass_through);
 
   void begin_drag();
   // Moves the selected joint toward target (world); pass_through turns certified stepping off.

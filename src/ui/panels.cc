@@ -42,13 +42,9 @@ void Panels::draw(Editor& editor, Viewport& viewport, double fps) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.KeyCtrl && !io.WantTextInput && path_dialog_ == PathDialog::kNone) {
     if (ImGui::IsKeyPressed(keys::kO, false)) {
-      path_dialog_ = PathDialog::kOpen;
-      copy_path(path_buffer_, sizeof(path_buffer_), editor.path());
-      open_path_popup_ = true;
+      show_file_dialog(PathDialog::kOpen, editor.path());
     } else if (ImGui::IsKeyPressed(keys::kS, false) && editor.has_character()) {
-      path_dialog_ = PathDialog::kSavePose;
-      copy_path(path_buffer_, sizeof(path_buffer_), stem_with(editor.path(), "_pose.glb"));
-      open_path_popup_ = true;
+      show_file_dialog(PathDialog::kSavePose, stem_with(editor.path(), "_pose.glb"));
     }
   }
   menu_bar(editor, viewport);
@@ -62,17 +58,12 @@ void Panels::draw(Editor& editor, Viewport& viewport, double fps) {
 void Panels::menu_bar(Editor& editor, Viewport& viewport) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) {
-      path_dialog_ = PathDialog::kOpen;
-      copy_path(path_buffer_, sizeof(path_buffer_), editor.path());
-      open_path_popup_ = true;
-    }
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) show_file_dialog(PathDialog::kOpen, editor.path());
     if (ImGui::BeginMenu("Open Recent", !editor.recent_files().empty())) {
       for (const std::string& p : editor.recent_files()) {
         if (ImGui::MenuItem(p.c_str())) {
           const std::string path = p;  // open() reorders the list
-          report(editor, editor.open(path), "Opened " + path);
-          viewport.frame(editor, false);
+          open_file(editor, viewport, path);
           break;
         }
       }
@@ -80,19 +71,16 @@ void Panels::menu_bar(Editor& editor, Viewport& viewport) {
     }
     ImGui::Separator();
     if (ImGui::MenuItem("Save Pose...", "Ctrl+S", false, editor.has_character())) {
-      path_dialog_ = PathDialog::kSavePose;
-      copy_path(path_buffer_, sizeof(path_buffer_), stem_with(editor.path(), "_pose.glb"));
-      open_path_popup_ = true;
+      show_file_dialog(PathDialog::kSavePose, stem_with(editor.path(), "_pose.glb"));
     }
     if (ImGui::MenuItem("Export Motion...", nullptr, false, !editor.timeline().empty())) {
-      path_dialog_ = PathDialog::kExportMotion;
-      copy_path(path_buffer_, sizeof(path_buffer_), stem_with(editor.path(), "_motion.glb"));
-      open_path_popup_ = true;
+      show_file_dialog(PathDialog::kExportMotion, stem_with(editor.path(), "_motion.glb"));
     }
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) request_close(editor);
     ImGui::EndMenu();
   }
+  poses_menu(editor, viewport);
   if (ImGui::BeginMenu("Edit")) {
     if (ImGui::MenuItem("Undo", "Ctrl+Z", false, editor.can_undo())) editor.undo();
     if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, editor.can_redo())) editor.redo();
@@ -103,6 +91,7 @@ void Panels::menu_bar(Editor& editor, Viewport& viewport) {
     ImGui::MenuItem("Capsules", nullptr, &viewport.toggles.capsules);
     ImGui::MenuItem("Joints and bones", nullptr, &viewport.toggles.joints);
     ImGui::MenuItem("Closest pairs", nullptr, &viewport.toggles.clearance);
+    ImGui::MenuItem("Rotate gizmo", nullptr, &viewport.toggles.gizmo);
     ImGui::Separator();
     if (ImGui::MenuItem("Front", "1")) viewport.camera.yaw = 0, viewport.camera.pitch = 0;
     if (ImGui::MenuItem("Side", "3")) viewport.camera.yaw = 0.5 * kPi, viewport.camera.pitch = 0;
@@ -111,6 +100,43 @@ void Panels::menu_bar(Editor& editor, Viewport& viewport) {
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();
+}
+
+void Panels::open_file(Editor& editor, Viewport& viewport, const std::string& path) {
+  report(editor, editor.open(path), "Opened " + path);
+  viewport.frame(editor, false);
+}
+
+const std::vector<PoseEntry>& Panels::pose_library() {
+  if (!poses_listed_) {
+    poses_ = find_pose_library(asset_dirs);
+    poses_listed_ = true;
+  }
+  return poses_;
+}
+
+void Panels::poses_menu(Editor& editor, Viewport& viewport) {
+  if (!ImGui::BeginMenu("Poses")) return;
+  if (ImGui::IsWindowAppearing()) poses_listed_ = false;  // files may have come or gone
+  const std::vector<PoseEntry> poses = pose_library();  // a copy: opening may not disturb the loop
+  if (poses.empty()) ImGui::TextDisabled("No assets/poses/*.glb found");
+  for (const PoseEntry& pose : poses) {
+    if (ImGui::MenuItem(pose.label.c_str(), nullptr, editor.path() == pose.path)) {
+      open_file(editor, viewport, pose.path);
+      break;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", pose.path.c_str());
+  }
+  ImGui::EndMenu();
+}
+
+void Panels::show_file_dialog(PathDialog which, const std::string& file) {
+  path_dialog_ = which;
+  browser_.start_at(file);
+  browser_.set_filter("");
+  const std::size_t slash = file.rfind('/');
+  copy_path(path_buffer_, sizeof(path_buffer_), slash == std::string::npos ? file : file.substr(slash + 1));
+  open_path_popup_ = true;
 }
 
 void Panels::solve_panel(Editor& editor) {
@@ -206,7 +232,7 @@ void Panels::pose_panel(Editor& editor, Viewport& viewport) {
   }
   ImGui::Text("%d pins", int(editor.pins().size()));
   ImGui::TextDisabled("drag: collision-aware; Ctrl: pass through");
-  ImGui::TextDisabled("arrows, PgUp/PgDn: rotate the joint");
+  ImGui::TextDisabled("drag a ring, or arrows, PgUp/PgDn: rotate");
   if (viewport.last_drag_blocked()) ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "a limb is in the way");
   ImGui::Checkbox("mesh", &viewport.toggles.mesh);
   ImGui::SameLine();
@@ -257,38 +283,79 @@ void Panels::status_bar(const Editor& editor, double fps) {
   ImGui::End();
 }
 
+void Panels::file_dialog(Editor& editor, Viewport& viewport) {
+  ImGui::SetNextWindowSize(ImVec2(560, 0), ImGuiCond_Appearing);
+  if (!ImGui::BeginPopupModal("File", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  const char* what = path_dialog_ == PathDialog::kOpen ? "Open character or pose (.glb/.gltf)"
+                     : path_dialog_ == PathDialog::kSavePose ? "Save pose as" : "Export motion as";
+  ImGui::Text("%s", what);
+  if (ImGui::Button("Up")) browser_.up();
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s", browser_.directory().c_str());
+  char filter[128];
+  copy_path(filter, sizeof(filter), browser_.filter());
+  ImGui::SetNextItemWidth(200);
+  if (ImGui::InputTextWithHint("##filter", "filter", filter, sizeof(filter))) browser_.set_filter(filter);
+
+  // Folders first (a click enters), then .glb/.gltf files (a click picks, a double click confirms).
+  std::string enter_folder;
+  bool confirm = false;
+  ImGui::BeginChild("##entries", ImVec2(540, 260), true);
+  const std::vector<BrowserEntry> entries = browser_.visible();
+  if (entries.empty()) ImGui::TextDisabled("no folders or .glb/.gltf files here");
+  for (const BrowserEntry& e : entries) {
+    if (e.folder) {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.95f, 0.80f, 0.45f, 1.0f));
+      if (ImGui::Selectable((e.name + "/").c_str(), false)) enter_folder = e.name;
+      ImGui::PopStyleColor();
+    } else {
+      const bool picked = e.name == path_buffer_;
+      if (ImGui::Selectable(e.name.c_str(), picked, ImGuiSelectableFlags_AllowDoubleClick)) {
+        copy_path(path_buffer_, sizeof(path_buffer_), e.name);
+        if (ImGui::IsMouseDoubleClicked(0)) confirm = true;
+      }
+    }
+  }
+  ImGui::EndChild();
+  if (!enter_folder.empty()) browser_.enter(enter_folder);
+
+  ImGui::SetNextItemWidth(540);
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  confirm |= ImGui::InputTextWithHint("##path", "name, or a path", path_buffer_, sizeof(path_buffer_),
+                                      ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::TextDisabled("a name is taken in this folder; a path with '/' as typed");
+  confirm |= ImGui::Button("OK", ImVec2(80, 0));
+  ImGui::SameLine();
+  const bool cancel = ImGui::Button("Cancel", ImVec2(80, 0));
+  if (confirm && browser_.names_folder(path_buffer_)) {
+    // A typed folder: go there instead of opening it.
+    browser_.set_directory(browser_.resolve(path_buffer_));
+    path_buffer_[0] = 0;
+  } else if (confirm && path_buffer_[0] != 0) {
+    const std::string path = browser_.resolve(path_buffer_);
+    if (path_dialog_ == PathDialog::kOpen) {
+      open_file(editor, viewport, path);
+    } else if (path_dialog_ == PathDialog::kSavePose) {
+      report(editor, editor.save_pose(path), "Saved " + path);
+    } else {
+      report(editor, editor.export_motion(path), "Exported " + path);
+    }
+    path_dialog_ = PathDialog::kNone;
+    ImGui::CloseCurrentPopup();
+  }
+  if (cancel) {
+    path_dialog_ = PathDialog::kNone;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
 void Panels::dialogs(Editor& editor, Viewport& viewport) {
   if (open_path_popup_) {
     ImGui::OpenPopup("File");
     open_path_popup_ = false;
   }
-  if (ImGui::BeginPopupModal("File", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    const char* what = path_dialog_ == PathDialog::kOpen ? "Open character or pose (.glb/.gltf)"
-                       : path_dialog_ == PathDialog::kSavePose ? "Save pose as" : "Export motion as";
-    ImGui::Text("%s", what);
-    ImGui::SetNextItemWidth(520);
-    const bool enter = ImGui::InputText("##path", path_buffer_, sizeof(path_buffer_),
-                                        ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ImGui::Button("OK") || enter) {
-      const std::string path = path_buffer_;
-      if (path_dialog_ == PathDialog::kOpen) {
-        report(editor, editor.open(path), "Opened " + path);
-        viewport.frame(editor, false);
-      } else if (path_dialog_ == PathDialog::kSavePose) {
-        report(editor, editor.save_pose(path), "Saved " + path);
-      } else {
-        report(editor, editor.export_motion(path), "Exported " + path);
-      }
-      path_dialog_ = PathDialog::kNone;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) {
-      path_dialog_ = PathDialog::kNone;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::EndPopup();
-  }
+  file_dialog(editor, viewport);
 
   if (message_.empty() && !editor.messages().empty()) {
     message_ = editor.messages().front();

@@ -3,8 +3,11 @@
 // frame, A/B slots, live plots), the Pose panel, the timeline, the status bar and the modal
 // dialogs (open/save paths, errors, unsaved changes, autosave restore).
 #include <string>
+#include <vector>
 
 #include "ui/editor.h"
+#include "ui/file_browser.h"
+#include "ui/pose_library.h"
 #include "ui/viewport.h"
 
 namespace untangle::ui {
@@ -22,6 +25,18 @@ class Panels {
   // The restore question is still open: the autosave must survive this session's exit.
   bool autosave_unanswered() const { return autosave_unanswered_; }
 
+  // Opens a file the way every menu does (File > Open, Open Recent, Poses): on failure the UI shows
+  // the message and what was open stays; on success the view frames the new pose.
+  void open_file(Editor& editor, Viewport& viewport, const std::string& path);
+
+  // Where the "Poses" menu looks for poses/*.glb, in order (the app adds the built-in asset dir).
+  std::vector<std::string> asset_dirs = {"assets"};
+  // The "Poses" menu's entries, listed on first use and again each time the menu opens.
+  const std::vector<PoseEntry>& pose_library();
+
+  // The file dialog's browser (tests drive its state; the modal draws it).
+  FileBrowser& browser() { return browser_; }
+
   // Where the Play button was drawn last frame (screen pixels): the scripted UI tests click it.
   float play_button_x = 0, play_button_y = 0;
   // Thumbnails of the A/B slots, rendered by the app (null: none).
@@ -34,16 +49,23 @@ class Panels {
   void timeline_panel(Editor& editor);
   void status_bar(const Editor& editor, double fps);
   void dialogs(Editor& editor, Viewport& viewport);
+  void file_dialog(Editor& editor, Viewport& viewport);
+  void poses_menu(Editor& editor, Viewport& viewport);
   void report(Editor& editor, const Status& status, const std::string& success);
 
   enum class PathDialog { kNone, kOpen, kSavePose, kExportMotion };
   PathDialog path_dialog_ = PathDialog::kNone;
+  // Opens the file dialog in the folder of `file`, with its name typed in.
+  void show_file_dialog(PathDialog which, const std::string& file);
   bool open_path_popup_ = false;
   char path_buffer_[1024] = {0};
   std::string message_;
   bool confirm_close_ = false, quit_ = false, discarded_ = false, offer_autosave_ = false;
   bool autosave_unanswered_ = false;
   std::string note_;  // last success, shown in the status bar
+  FileBrowser browser_;
+  std::vector<PoseEntry> poses_;
+  bool poses_listed_ = false;
 };
 
 }  // namespace untangle::ui

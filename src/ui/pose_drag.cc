@@ -1,5 +1,6 @@
 #include "ui/pose_drag.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace untangle::ui {
@@ -49,6 +50,35 @@ DragResult PoseDragger::drag(const VecX& q0, int joint, const Vec3& target, cons
   }
   rig::forward_kinematics(skeleton_, q, frames);
   out.distance = (frames.position[joint] - target).norm();
+  return out;
+}
+
+DragResult PoseDragger::turn(const VecX& q0, int k, double radians, const DragOptions& options) const {
+  DragResult out;
+  out.pose = q0;
+  if (k < 0 || k >= skeleton_.coordinate_count() || !skeleton_.is_free(k)) return out;
+  VecX& q = out.pose;
+  // The limits first: what is left is the turn the collisions may cut short.
+  double left = std::clamp(q[k] + radians, skeleton_.lower(k), skeleton_.upper(k)) - q[k];
+  std::vector<double> clearances;
+  for (int it = 0; it < 4 * options.iterations && std::abs(left) > 1e-12; ++it) {
+    const double piece = std::clamp(left, -options.max_step, options.max_step);
+    VecX step = VecX::Zero(q.size());
+    step[k] = piece;
+    if (options.collision_aware) {
+      const solver::EnergySample sample = energy_.evaluate(q, &clearances);
+      if (!std::isfinite(sample.energy)) {  // already touching: no certified step exists
+        out.blocked = true;
+        break;
+      }
+      const double s = solver::certified_fraction(bound_, skeleton_, clearances, step, options.keep);
+      if (s < 1.0) out.blocked = true;
+      step *= s;
+      if (std::abs(step[k]) < 1e-9) break;  // pressed against a limb: the next frame tries again
+    }
+    q[k] += step[k];
+    left -= step[k];
+  }
   return out;
 }
 

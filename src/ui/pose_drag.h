@@ -38,6 +38,11 @@ class PoseDragger {
   DragResult drag(const VecX& q, int joint, const Vec3& target, const std::vector<solver::Pin>& pins,
                   const DragOptions& options) const;
 
+  // Turns coordinate k of q by up to `radians`, within its limits; collision-aware, each piece
+  // (at most options.max_step) is scaled by the certified fraction of the current clearances, so
+  // the turn stops short of another limb instead of passing through it.
+  DragResult turn(const VecX& q, int k, double radians, const DragOptions& options) const;
+
  private:
   const rig::Skeleton& skeleton_;
   const rig::Body& body_;

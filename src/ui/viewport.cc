@@ -3,7 +3,9 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 
 #include "rig/forward_kinematics.h"
 #include "ui/keys.h"
@@ -25,6 +27,81 @@ void Viewport::frame(const Editor& editor, bool selected_only) {
     camera.distance *= 1.25;
   }
   floor_height = render::lowest_point(editor.body(), rig::JointFrames(editor.bind_frames()));
+}
+
+bool Viewport::place_gizmo(const Editor& editor, int width, int height) {
+  const int j = editor.selected();
+  if (!toggles.gizmo || !editor.has_character() || j <= 0 || editor.view() != View::kEdit) return false;
+  const rig::Skeleton& skeleton = editor.character().skeleton;
+  if (j >= skeleton.joint_count()) return false;
+  rig::JointFrames frames;
+  rig::forward_kinematics(skeleton, editor.pose(), frames);
+  const std::array<bool, 3> enabled = {skeleton.is_free(3 * j), skeleton.is_free(3 * j + 1),
+                                       skeleton.is_free(3 * j + 2)};
+  if (!enabled[0] && !enabled[1] && !enabled[2]) return false;
+  gizmo_.place(frames.position[j], frames.axes[j], camera, width, height, enabled);
+  return true;
+}
+
+void Viewport::draw_gizmo(const Editor& editor, int width, int height) {
+  if (!place_gizmo(editor, width, height)) return;
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  // x, y, z as in Blender: red, green, blue.
+  const ImVec4 base[3] = {ImVec4(0.93f, 0.27f, 0.27f, 1.0f), ImVec4(0.47f, 0.82f, 0.24f, 1.0f),
+                          ImVec4(0.27f, 0.52f, 0.98f, 1.0f)};
+  const int active = turning_ >= 0 ? turning_ : hovered_ring_;
+  auto pixel = [&](const Vec3& p) {
+    const Eigen::Vector2d px = gizmo_.to_pixel(p);
+    return ImVec2(float(px.x()), float(px.y()));
+  };
+  // Pass 0: the halves behind the joint, dim and thin; pass 1: the front halves over a dark
+  // outline that keeps them legible on the skin and the floor. The highlighted ring goes last.
+  int order[3] = {0, 1, 2};
+  if (active >= 0) std::swap(order[active], order[2]);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int a : order) {
+      if (!gizmo_.enabled(a)) continue;
+      const bool lit = a == active;
+      ImVec4 c = base[a];
+      if (lit) c = ImVec4(0.55f * c.x + 0.45f, 0.55f * c.y + 0.45f, 0.55f * c.z + 0.45f, 1.0f);
+      const std::vector<Vec3> points = gizmo_.ring_points(a, 96);
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const Vec3& p = points[i];
+        const Vec3& q = points[(i + 1) % points.size()];
+        const bool front = gizmo_.faces_camera(0.5 * (p + q));
+        if (front != (pass == 1)) continue;
+        if (front) {
+          draw->AddLine(pixel(p), pixel(q), IM_COL32(0, 0, 0, 110), lit ? 6.0f : 4.5f);
+          draw->AddLine(pixel(p), pixel(q), ImGui::ColorConvertFloat4ToU32(c), lit ? 3.5f : 2.2f);
+        } else {
+          c.w = lit ? 0.6f : 0.32f;
+          draw->AddLine(pixel(p), pixel(q), ImGui::ColorConvertFloat4ToU32(c), lit ? 2.0f : 1.3f);
+        }
+      }
+    }
+  }
+  if (turning_ >= 0) {
+    // The spoke to where the drag holds the ring, and the coordinate's value.
+    const ImVec2 center = pixel(gizmo_.center()), grab = pixel(gizmo_.grab_point());
+    draw->AddLine(center, grab, IM_COL32(255, 255, 255, 200), 1.5f);
+    draw->AddCircleFilled(grab, 4.0f, IM_COL32(255, 255, 255, 230));
+    const int k = 3 * editor.selected() + turning_;
+    const rig::Skeleton& skeleton = editor.character().skeleton;
+    char text[96];
+    const char* names = "xyz";
+    if (std::isfinite(skeleton.lower(k)) && std::isfinite(skeleton.upper(k))) {
+      std::snprintf(text, sizeof(text), "%c %.1f deg  [%.0f, %.0f]%s", names[turning_], editor.pose()[k] * kRadToDeg,
+                    skeleton.lower(k) * kRadToDeg, skeleton.upper(k) * kRadToDeg, blocked_ ? "  blocked" : "");
+    } else {
+      std::snprintf(text, sizeof(text), "%c %.1f deg%s", names[turning_], editor.pose()[k] * kRadToDeg,
+                    blocked_ ? "  blocked" : "");
+    }
+    const float r = float(RotateGizmo::kRadiusPixels);
+    const ImVec2 at(center.x + 0.75f * r, center.y - r - 18.0f);
+    draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + ImGui::CalcTextSize(text).x + 4, at.y + 16),
+                        IM_COL32(20, 22, 28, 190), 3.0f);
+    draw->AddText(at, IM_COL32(255, 255, 255, 255), text);
+  }
 }
 
 void Viewport::handle_input(Editor& editor, int width, int height) {
@@ -56,7 +133,15 @@ void Viewport::handle_input(Editor& editor, int width, int height) {
 
   // --- selection and dragging ---
   if (editor.has_character() && mouse_valid) {
-    if (mouse_free && io.MouseClicked[0] && !io.KeyAlt) {
+    const bool gizmo_shown = place_gizmo(editor, width, height);
+    if (!editor.dragging()) hovered_ring_ = gizmo_shown && mouse_free ? gizmo_.pick(mouse) : -1;
+    if (mouse_free && io.MouseClicked[0] && !io.KeyAlt && hovered_ring_ >= 0) {
+      // A ring of the gizmo: turn that coordinate of the selected joint.
+      turning_ = hovered_ring_;
+      gizmo_.begin(turning_, mouse);
+      turn_target_ = editor.pose()[3 * editor.selected() + turning_];
+      editor.begin_drag();
+    } else if (mouse_free && io.MouseClicked[0] && !io.KeyAlt) {
       rig::JointFrames frames;
       rig::forward_kinematics(editor.character().skeleton, editor.shown_pose(), frames);
       const Ray ray = camera_ray(camera, width, height, mouse);
@@ -68,7 +153,22 @@ void Viewport::handle_input(Editor& editor, int width, int height) {
         drag_point_ = frames.position[joint];
       }
     }
-    if (editor.dragging()) {
+    if (editor.dragging() && turning_ >= 0) {
+      if (io.MouseDown[0]) {
+        const int k = 3 * editor.selected() + turning_;
+        const rig::Skeleton& skeleton = editor.character().skeleton;
+        if (dx != 0.0 || dy != 0.0) {
+          turn_target_ = std::clamp(turn_target_ + gizmo_.drag(mouse), skeleton.lower(k), skeleton.upper(k));
+        }
+        // Every frame: a turn stopped by another limb keeps pressing toward the cursor's angle.
+        blocked_ = editor.turn_selected(turning_, turn_target_ - editor.pose()[k], io.KeyCtrl).blocked;
+      } else {
+        editor.end_drag();
+        gizmo_.end();
+        turning_ = -1;
+        blocked_ = false;
+      }
+    } else if (editor.dragging()) {
       if (io.MouseDown[0]) {
         if (dx != 0.0 || dy != 0.0) {
           drag_point_ = view_plane_point(camera_ray(camera, width, height, mouse), camera, drag_point_);

@@ -5,6 +5,7 @@
 // (collision-aware; hold Ctrl to pass through), shortcuts for undo, pins and play.
 #include "render/scene_renderer.h"
 #include "ui/editor.h"
+#include "ui/rotate_gizmo.h"
 
 namespace untangle::ui {
 
@@ -13,6 +14,7 @@ struct ViewportToggles {
   bool capsules = false;  // the solver's bodies
   bool joints = true;     // joints and bones
   bool clearance = true;  // closest pairs coloured by clearance
+  bool gizmo = true;      // the rotate gizmo on the selected joint
 };
 
 class Viewport {
@@ -26,8 +28,20 @@ class Viewport {
   // Called once per frame after the panels, with the framebuffer size in ImGui's pixels.
   void handle_input(Editor& editor, int width, int height);
   bool last_drag_blocked() const { return blocked_; }
+  // The rotate gizmo (rings of the selected joint's x, y, z coordinates; drag one to turn it).
+  // Draws it into ImGui's background list (over the scene, under the panels); after handle_input.
+  void draw_gizmo(const Editor& editor, int width, int height);
+  const RotateGizmo& gizmo() const { return gizmo_; }
+  int hovered_ring() const { return hovered_ring_; }
+  int turning_ring() const { return turning_; }  // -1 unless a ring is being dragged
 
  private:
+  // Places the gizmo on the selected joint of the edit pose; false when there is none to show.
+  bool place_gizmo(const Editor& editor, int width, int height);
+
+  RotateGizmo gizmo_;
+  int hovered_ring_ = -1, turning_ = -1;
+  double turn_target_ = 0.0;  // the coordinate value the drag asks for (within limits)
   Vec3 drag_point_ = Vec3::Zero();  // where the dragged joint should go, on the view plane
   bool blocked_ = false;
   bool orbiting_ = false;

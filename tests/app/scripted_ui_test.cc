@@ -139,6 +139,92 @@ TEST_F(ScriptedUiTest, SelectDragUndoThenPlayUnfolds) {
   EXPECT_FALSE(app_->panels().quit());
 }
 
+TEST_F(ScriptedUiTest, HoveringARingHighlightsItAndDraggingItTurnsThatCoordinate) {
+  ui::Editor& editor = app_->editor();
+  const rig::Skeleton& skeleton = editor.character().skeleton;
+  const int arm = skeleton.find("LeftArm");
+  ASSERT_GT(arm, 0);
+  mouse(5, kHeight / 2, false);  // away from everything
+  editor.select(arm);
+  frame();
+  EXPECT_EQ(app_->viewport().hovered_ring(), -1);
+  const ui::RotateGizmo gizmo = app_->viewport().gizmo();
+  const VecX start = editor.pose();
+  // The first free coordinate with a ring point clear of the others and of the panels, and room
+  // to turn 20 degrees one way or the other.
+  for (int a = 0; a < 3; ++a) {
+    const int k = 3 * arm + a;
+    if (!skeleton.is_free(k)) continue;
+    const std::vector<Vec3> ring = gizmo.ring_points(a, 72);
+    int first = -1;
+    for (int i = 0; i < 72 && first < 0; ++i) {
+      const Eigen::Vector2d px = gizmo.to_pixel(ring[i]);
+      if (gizmo.pick(px) == a && px.x() > 320 && px.x() < kWidth - 310) first = i;
+    }
+    if (first < 0) continue;
+    const int direction = start[k] + 0.4 < skeleton.upper(k) ? 1 : -1;
+    const Eigen::Vector2d at = gizmo.to_pixel(ring[first]);
+    mouse(at.x(), at.y(), false);
+    EXPECT_EQ(app_->viewport().hovered_ring(), a) << "hovering highlights the ring";
+    mouse(at.x(), at.y(), true);
+    EXPECT_EQ(app_->viewport().turning_ring(), a);
+    EXPECT_EQ(editor.selected(), arm) << "a click on a ring keeps the joint selected";
+    // Along the ring, 4 x 5 degrees, with a few more frames held still at the end.
+    Eigen::Vector2d px = at;
+    for (int i = 1; i <= 4; ++i) {
+      px = gizmo.to_pixel(ring[((first + direction * i) % 72 + 72) % 72]);
+      mouse(px.x(), px.y(), true);
+    }
+    mouse(px.x(), px.y(), true);
+    mouse(px.x(), px.y(), false);
+    EXPECT_EQ(app_->viewport().turning_ring(), -1);
+    const VecX delta = editor.pose() - start;
+    // Collision-aware the turn may stop short of a limb, but it turns and only this coordinate.
+    EXPECT_GT(direction * delta[k], 2.0 * kDegToRad) << "coordinate " << a;
+    EXPECT_LT(direction * delta[k], 20.0 * kDegToRad + 1e-3);
+    VecX others = delta;
+    others[k] = 0.0;
+    EXPECT_EQ(others.norm(), 0.0);
+    double clearance = 0.0;
+    editor.energy_of(editor.pose(), &clearance);
+    EXPECT_GT(clearance, 0.0);
+    editor.undo();
+    EXPECT_TRUE(editor.pose().isApprox(start)) << "one undo entry for the drag";
+    EXPECT_FALSE(editor.can_undo());
+    return;
+  }
+  FAIL() << "no ring of LeftArm could be grabbed";
+}
+
+TEST_F(ScriptedUiTest, CtrlOBrowsesTheCurrentFilesFolderAndATypedNameOpensThere) {
+  ui::Editor& editor = app_->editor();
+  const fs::path folder = fs::absolute(UNTANGLE_BENCH_DIR "/unfold").lexically_normal();
+  ImGuiIO& io = ImGui::GetIO();
+  mouse(5, kHeight / 2, false);
+  io.KeyCtrl = true;
+  io.KeysDown[ui::keys::kO] = true;
+  frame();
+  io.KeysDown[ui::keys::kO] = false;
+  io.KeyCtrl = false;
+  frame();
+  frame();
+  ui::FileBrowser& browser = app_->panels().browser();
+  EXPECT_EQ(fs::path(browser.directory()), folder) << "the dialog starts in the open file's folder";
+  bool listed = false;
+  for (const ui::BrowserEntry& e : browser.entries()) listed |= e.name == "pose_000.glb" && !e.folder;
+  EXPECT_TRUE(listed);
+  // The name field holds the file's bare name: Enter opens it from the listed folder (not from
+  // the working directory, where no pose_000.glb is).
+  ASSERT_FALSE(fs::exists("pose_000.glb"));
+  io.KeysDown[ui::keys::kEnter] = true;
+  frame();
+  io.KeysDown[ui::keys::kEnter] = false;
+  frame();
+  EXPECT_TRUE(editor.messages().empty()) << editor.messages().front();
+  EXPECT_EQ(fs::path(editor.path()), folder / "pose_000.glb");
+  EXPECT_TRUE(editor.has_character());
+}
+
 TEST_F(ScriptedUiTest, ClosingWithNothingUnsavedQuitsAtOnce) {
   app_->panels().request_close(app_->editor());
   EXPECT_TRUE(app_->panels().quit());
