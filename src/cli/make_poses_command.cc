@@ -1,6 +1,5 @@
 // untangle-cli make-poses CHARACTER.glb SCRIPT.txt -o DIR: walks every pose of the script on the
 // character and writes the tangled ones as DIR/NAME.glb.
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -40,9 +39,7 @@ int run_make_poses(const Options& options) {
       if (made->stage_progress[k] < 0.999) human << " (" << pair_name(loaded->body, made->stage_closest_pair[k]) << ")";
     }
     if (!made->tangled || made->min_clearance <= 0.003) {
-      human << ", NOT TANGLED (slerp to rest is clear), not written\n";
-      if (std::getenv("UNTANGLE_POSE_DEBUG"))
-        (void)io::save_pose(loaded->character, made->q, (std::filesystem::path(options.output) / (recipe.name + "_rejected.glb")).string());
+      human << ", " << (made->tangled ? "TOO CLOSE (clearance 3 mm or less)" : "NOT TANGLED (slerp to rest is clear)") << ", not written\n";
       ++failed;
       failures += (failures.empty() ? "" : ",") + recipe.name;
       continue;

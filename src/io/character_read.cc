@@ -228,7 +228,9 @@ StatusOr<Character> load_character(const std::string& path) {
     if (!has_radius[j]) missing.push_back(j);
   if (!missing.empty()) {
     std::vector<std::string> fit_notes;
-    const std::vector<double> fitted = mesh::fit_capsule_radii(ch.skeleton, ch.skin, &fit_notes);
+    // Area-weighted (OpenMesh one-ring areas), so a densely tessellated face or hand does not
+    // outvote the rest of its limb; a skin without triangles falls back to counting vertices.
+    const std::vector<double> fitted = mesh::fit_capsule_radii_area_weighted(ch.skeleton, ch.skin, &fit_notes);
     std::vector<std::string> names, unsupported;
     for (const int j : missing) {
       if (fitted[j] >= 0.0) {

@@ -1,8 +1,11 @@
-# Mesh processing on the skin: capsule fitting now, OpenMesh-based work later.
+# Mesh processing on the skin: capsule fitting (the area-weighted fit builds an OpenMesh TriMesh).
 add_library(untangle_mesh STATIC
   capsule_fit.cc
+  capsule_fit_area.cc
   character_model.cc)
 target_link_libraries(untangle_mesh PUBLIC untangle_rig)
+# OpenMesh only inside capsule_fit_area.cc (the one-ring areas of the area-weighted fit).
+target_link_libraries(untangle_mesh PRIVATE OpenMeshCore)
 target_compile_options(untangle_mesh PRIVATE ${UNTANGLE_WARNINGS})
 
 # Character generation: the VTK body surface and the OpenMesh skinning, each kept in one .cc file

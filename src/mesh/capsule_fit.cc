@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "rig/forward_kinematics.h"
 
@@ -59,10 +60,39 @@ std::string format_metres(double r) {
   return buf;
 }
 
+// Quantile of `values` where each value counts with its weight: the value at which the cumulative
+// weight (each sample centred on its own weight) reaches `fraction` of the total, interpolated.
+double weighted_quantile(std::vector<std::pair<double, double>>& samples, double fraction) {
+  std::sort(samples.begin(), samples.end());
+  double total = 0.0;
+  for (const auto& s : samples) total += s.second;
+  const double goal = fraction * total;
+  double before = 0.0, prev_mid = 0.0, prev_value = samples.front().first;
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const double mid = before + 0.5 * samples[k].second;
+    if (mid >= goal) {
+      if (k == 0 || mid <= prev_mid) return samples[k].first;
+      const double f = (goal - prev_mid) / (mid - prev_mid);
+      return prev_value * (1.0 - f) + samples[k].first * f;
+    }
+    before += samples[k].second;
+    prev_mid = mid;
+    prev_value = samples[k].first;
+  }
+  return samples.back().first;
+}
+
 }  // namespace
 
 std::vector<double> fit_capsule_radii(const rig::Skeleton& skeleton, const rig::SkinMesh& skin,
                                       std::vector<std::string>* notes) {
+  return fit_capsule_radii_weighted(skeleton, skin, {}, notes);
+}
+
+std::vector<double> fit_capsule_radii_weighted(const rig::Skeleton& skeleton, const rig::SkinMesh& skin,
+                                               const std::vector<double>& vertex_weight,
+                                               std::vector<std::string>* notes) {
+  const bool weighted = !vertex_weight.empty();
   const int n = skeleton.joint_count();
   std::vector<double> radii(n, -1.0);
   if (n == 0) return radii;
@@ -71,6 +101,7 @@ std::vector<double> fit_capsule_radii(const rig::Skeleton& skeleton, const rig::
 
   // Distances from each child segment's axis of the vertices assigned to it.
   std::vector<std::vector<double>> distances(n);
+  std::vector<std::vector<std::pair<double, double>>> samples(n);  // (distance, vertex weight)
   for (size_t v = 0; v < skin.positions.size(); ++v) {
     const int owner = dominant_joint(skin, v, n);
     if (owner < 0) continue;
@@ -89,6 +120,8 @@ std::vector<double> fit_capsule_radii(const rig::Skeleton& skeleton, const rig::
     // Vertices past either end (the cap of a hand, the crotch) measure the joint, not the bone.
     if (best_child < 0 || best.t < 0.0 || best.t > 1.0) continue;
     distances[best_child].push_back(best.axis_distance);
+    const double w = weighted && v < vertex_weight.size() ? std::max(0.0, vertex_weight[v]) : 1.0;
+    samples[best_child].push_back({best.axis_distance, w});
   }
 
   for (int c = 1; c < n; ++c) {
@@ -99,7 +132,11 @@ std::vector<double> fit_capsule_radii(const rig::Skeleton& skeleton, const rig::
         notes->push_back("segment to '" + name + "': no skin vertex supports it, no radius fitted");
       continue;
     }
-    const double raw = quantile(distances[c], kRadiusQuantile);
+    double total_weight = 0.0;
+    for (const auto& sample : samples[c]) total_weight += sample.second;
+    // Without weights (or where none of the segment's vertices lies on a triangle) every vertex counts once.
+    const double raw = weighted && total_weight > 0.0 ? weighted_quantile(samples[c], kRadiusQuantile)
+                                                      : quantile(distances[c], kRadiusQuantile);
     const double hi = std::max(kMinFittedRadius, kMaxRadiusPerLength * length);
     const double r = std::clamp(raw, kMinFittedRadius, hi);
     if (notes && r != raw)

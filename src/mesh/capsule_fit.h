@@ -29,4 +29,22 @@ constexpr double kRadiusQuantile = 0.75;
 std::vector<double> fit_capsule_radii(const rig::Skeleton& skeleton, const rig::SkinMesh& skin,
                                       std::vector<std::string>* notes);
 
+// The same fit with each vertex counting with `vertex_weight[v]` in the quantile (empty: every
+// vertex counts once). Vertices of weight 0 make no difference, except that a segment whose
+// vertices all weigh 0 falls back to counting each of them once.
+std::vector<double> fit_capsule_radii_weighted(const rig::Skeleton& skeleton, const rig::SkinMesh& skin,
+                                               const std::vector<double>& vertex_weight,
+                                               std::vector<std::string>* notes);
+
+// Each vertex's one-ring area (a third of the area of every triangle around it), computed on an
+// OpenMesh TriMesh built from the skin's positions and triangles; 0 for vertices on no triangle.
+// Empty when the skin has no usable triangle.
+std::vector<double> vertex_ring_areas(const rig::SkinMesh& skin);
+
+// fit_capsule_radii with every vertex weighted by its one-ring area, so that densely tessellated
+// regions do not outvote sparse ones; a skin without triangles is fitted as fit_capsule_radii does.
+// This is the fit the glTF reader uses for radii a file does not give.
+std::vector<double> fit_capsule_radii_area_weighted(const rig::Skeleton& skeleton, const rig::SkinMesh& skin,
+                                                    std::vector<std::string>* notes);
+
 }  // namespace untangle::mesh

@@ -36,6 +36,13 @@ TEST(PoseLibrary, HasTenPosesOfTheDefaultCharacter) {
   }
 }
 
+TEST(PoseLibrary, HasTheKindsTheIssueNames) {
+  // Issue 4's kinds, each by the name poses.txt gives it (the rest of the checks apply to all).
+  for (const char* name : {"legs_crossed", "ankles_crossed", "hands_behind_back", "hug_knee", "hug_knees", "lotus",
+                           "eagle", "arms_folded", "arm_through_legs"})
+    EXPECT_TRUE(fs::exists(std::string(UNTANGLE_SOURCE_DIR) + "/assets/poses/" + name + ".glb")) << name;
+}
+
 TEST(PoseLibrary, EveryPoseIsClearAndTangled) {
   for (const std::string& f : pose_files()) {
     auto c = io::load_character(f);

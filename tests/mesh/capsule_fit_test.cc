@@ -141,5 +141,76 @@ TEST(CapsuleFit, RobustToAFewStrayVertices) {
   EXPECT_NEAR(r[1], 0.1, 0.01);
 }
 
+// A triangulated open tube of `radius` around [a + t0 (b - a), a + t1 (b - a)]: `rings` rings of
+// `around` vertices (ends included), quads split in two, every vertex weighted fully to `owner`.
+void add_tube(rig::SkinMesh& skin, const Vec3& a, const Vec3& b, double t0, double t1, double radius, int owner,
+              int rings, int around) {
+  const Vec3 axis = (b - a).normalized();
+  const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
+  const int first = static_cast<int>(skin.positions.size());
+  for (int r = 0; r < rings; ++r) {
+    const double t = t0 + (t1 - t0) * r / (rings - 1);
+    for (int k = 0; k < around; ++k) {
+      const double phi = 2.0 * kPi * k / around;
+      skin.positions.push_back(a + t * (b - a) + radius * (std::cos(phi) * u + std::sin(phi) * v));
+      skin.joints.push_back({owner, 0, 0, 0});
+      skin.weights.push_back(Vec4(1, 0, 0, 0));
+    }
+  }
+  auto at = [&](int r, int k) { return first + r * around + (k % around); };
+  for (int r = 0; r + 1 < rings; ++r)
+    for (int k = 0; k < around; ++k) {
+      skin.triangles.push_back({at(r, k), at(r, k + 1), at(r + 1, k + 1)});
+      skin.triangles.push_back({at(r, k), at(r + 1, k + 1), at(r + 1, k)});
+    }
+}
+
+TEST(CapsuleFit, RingAreasOfATubeSumToItsSurface) {
+  rig::SkinMesh skin;
+  add_tube(skin, Vec3::Zero(), Vec3(0, 1, 0), 0.0, 1.0, 0.1, 0, 21, 48);
+  skin.positions.push_back(Vec3(5, 5, 5));  // on no triangle
+  skin.joints.push_back({0, 0, 0, 0});
+  skin.weights.push_back(Vec4(1, 0, 0, 0));
+  const std::vector<double> area = vertex_ring_areas(skin);
+  ASSERT_EQ(area.size(), skin.positions.size());
+  double total = 0.0;
+  for (const double a : area) total += a;
+  // The lateral area of the inscribed 48-gon prism: 48 sides of width 2 r sin(pi / 48), 1 m long.
+  const double prism = 48.0 * 2.0 * 0.1 * std::sin(kPi / 48.0) * 1.0;
+  EXPECT_NEAR(total, prism, 1e-9);
+  EXPECT_EQ(area.back(), 0.0);
+  EXPECT_TRUE(vertex_ring_areas(rig::SkinMesh{}).empty());
+}
+
+TEST(CapsuleFit, AreaWeightingIsNotFooledByDenseTessellation) {
+  // A 1 m limb of radius 0.1 over 80% of its length, sparsely meshed, and a narrow 0.06 end (a
+  // wrist) meshed twenty times more densely: by vertex count the narrow end is 95% of the skin, by
+  // area 13%. The limb's radius is 0.1 (most of its surface is there); a plain vertex quantile
+  // follows the dense vertices down to the wrist, the area-weighted one does not.
+  const rig::Skeleton s = chain();
+  rig::SkinMesh skin;
+  add_tube(skin, Vec3::Zero(), Vec3(0, 1, 0), 0.0, 0.8, 0.1, 0, 9, 16);
+  add_tube(skin, Vec3::Zero(), Vec3(0, 1, 0), 0.8, 0.99, 0.06, 0, 40, 64);
+  const double plain = fit_capsule_radii(s, skin, nullptr)[1];
+  const double weighted = fit_capsule_radii_area_weighted(s, skin, nullptr)[1];
+  EXPECT_NEAR(weighted, 0.1, 0.005);  // within 5%
+  EXPECT_LT(plain, 0.08);             // biased towards the dense wrist
+}
+
+TEST(CapsuleFit, AreaWeightedFitOfAnEvenMeshMatchesThePlainFit) {
+  // Evenly tessellated: every vertex has the same ring area (the end rings half), so both fits
+  // find the cylinder's radius; and without triangles the area fit is the plain fit.
+  const rig::Skeleton s = chain();
+  rig::SkinMesh skin;
+  add_tube(skin, Vec3::Zero(), Vec3(0, 1, 0), 0.0, 0.99, 0.1, 0, 30, 24);
+  add_tube(skin, Vec3(0, 1, 0), Vec3(0, 1.5, 0), 0.0, 0.99, 0.04, 1, 15, 24);
+  const std::vector<double> r = fit_capsule_radii_area_weighted(s, skin, nullptr);
+  EXPECT_NEAR(r[1], 0.1, 0.002);
+  EXPECT_NEAR(r[2], 0.04, 0.001);
+  rig::SkinMesh points = skin;
+  points.triangles.clear();
+  EXPECT_EQ(fit_capsule_radii_area_weighted(s, points, nullptr), fit_capsule_radii(s, points, nullptr));
+}
+
 }  // namespace
 }  // namespace untangle::mesh
