@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 
 namespace untangle::solver {
 
@@ -54,7 +55,42 @@ Projection project_step(const rig::Skeleton& skeleton, const rig::JointFrames& f
   for (int k = 0; k < n; ++k) held[k] = !skeleton.is_free(k);
 
   Projection out;
+  // Without pins the projection is one row at most: closed form, no matrices (the interpolation's
+  // hot path).
+  auto solve_unpinned = [&](const VecX& start, bool with_energy_row) {
+    VecX x = start;
+    for (int round = 0; round < 8; ++round) {
+      for (int k = 0; k < n; ++k)
+        if (held[k]) x[k] = 0.0;
+      if (with_energy_row) {
+        VecX g = *gradient;
+        for (int k = 0; k < n; ++k)
+          if (held[k]) g[k] = 0.0;
+        const double gg = g.squaredNorm();
+        if (gg < 1e-20) {
+          out.energy_row_singular = true;
+          return VecX(VecX::Zero(n));
+        }
+        const double target = options.sigma * std::sqrt(gg) * x.norm();
+        x -= g * ((g.dot(x) - target) / gg);
+      }
+      bool changed = false;
+      for (int k = 0; k < n; ++k) {
+        if (!held[k] && pushes_past_limit(skeleton, q, k, x[k])) {
+          held[k] = true;
+          changed = true;
+          ++out.active_limits;
+        }
+      }
+      if (!changed) break;
+      x = start;
+    }
+    for (int k = 0; k < n; ++k)
+      if (held[k]) x[k] = 0.0;
+    return x;
+  };
   auto solve = [&](const VecX& start, bool with_energy_row) {
+    if (pins.empty()) return solve_unpinned(start, with_energy_row);
     // Active set: hold every coordinate that the projected step pushes past a limit, then redo.
     VecX x = start;
     for (int round = 0; round < 8; ++round) {
