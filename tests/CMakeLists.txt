@@ -1,14 +1,21 @@
 include(GoogleTest)
 
 # One executable per module keeps link time low on two cores; one <name>_test.cc per source file.
+# SERIAL: the module's timing checks judge the frame loop, not the machine, so its tests run with
+# no other test beside them.
 function(untangle_test_module name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     UNTANGLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     UNTANGLE_BENCH_DIR="${PROJECT_SOURCE_DIR}/../shared/bench")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  if(ARG_SERIAL)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                         PROPERTIES RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 add_library(untangle_test_support STATIC support/test_rig.cc)
@@ -55,7 +62,7 @@ untangle_test_module(render_tests
   LIBS untangle_render untangle_io)
 
 # --- runtime tests (also run under the thread sanitizer: cmake --preset tsan) ---
-untangle_test_module(runtime_tests
+untangle_test_module(runtime_tests SERIAL
   SOURCES runtime/solver_thread_test.cc
   LIBS untangle_runtime untangle_test_support)
 
@@ -84,9 +91,10 @@ target_include_directories(asset_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(asset_cli_tests untangle-cli)
 
 # --- the editor headless: scripted ImGui input, and the frame loop never waiting on the solver ---
-untangle_test_module(app_tests
+untangle_test_module(app_tests SERIAL
   SOURCES app/scripted_ui_test.cc
   LIBS untangle_app)
+
 
 # --- the module map: includes that would point up or leak heavy headers fail this test ---
 add_test(NAME ModuleMap.IncludesFollowTheMap
