@@ -55,6 +55,18 @@ Projection project_step(const rig::Skeleton& skeleton, const rig::JointFrames& f
   for (int k = 0; k < n; ++k) held[k] = !skeleton.is_free(k);
 
   Projection out;
+  // Active set: holds every coordinate the step x pushes past a limit; true if any was added.
+  auto hold_new_limits = [&](const VecX& x) {
+    bool changed = false;
+    for (int k = 0; k < n; ++k) {
+      if (!held[k] && pushes_past_limit(skeleton, q, k, x[k])) {
+        held[k] = true;
+        changed = true;
+        ++out.active_limits;
+      }
+    }
+    return changed;
+  };
   // Without pins the projection is one row at most: closed form, no matrices (the interpolation's
   // hot path).
   auto solve_unpinned = [&](const VecX& start, bool with_energy_row) {
@@ -74,15 +86,7 @@ Projection project_step(const rig::Skeleton& skeleton, const rig::JointFrames& f
         const double target = options.sigma * std::sqrt(gg) * x.norm();
         x -= g * ((g.dot(x) - target) / gg);
       }
-      bool changed = false;
-      for (int k = 0; k < n; ++k) {
-        if (!held[k] && pushes_past_limit(skeleton, q, k, x[k])) {
-          held[k] = true;
-          changed = true;
-          ++out.active_limits;
-        }
-      }
-      if (!changed) break;
+      if (!hold_new_limits(x)) break;
       x = start;
     }
     for (int k = 0; k < n; ++k)
@@ -119,15 +123,7 @@ Projection project_step(const rig::Skeleton& skeleton, const rig::JointFrames& f
       }
       x.setZero(n);
       for (int i = 0; i < m; ++i) x[cols[i]] = xr[i];
-      bool changed = false;
-      for (int k = 0; k < n; ++k) {
-        if (!held[k] && pushes_past_limit(skeleton, q, k, x[k])) {
-          held[k] = true;
-          changed = true;
-          ++out.active_limits;
-        }
-      }
-      if (!changed) break;
+      if (!hold_new_limits(x)) break;
     }
     return x;
   };

@@ -7,6 +7,7 @@ add_library(untangle_ui STATIC
   editor.cc
   editor_files.cc
   panels.cc
+  panels_dialogs.cc
   picking.cc
   pose_drag.cc
   timeline.cc

@@ -1,0 +1,17 @@
+#pragma once
+// Small text helpers shared by the panels and the dialogs (ImGui edits fixed char buffers).
+#include <cstddef>
+#include <cstdio>
+#include <string>
+
+namespace untangle::ui {
+
+inline void copy_path(char* buffer, std::size_t size, const std::string& s) { std::snprintf(buffer, size, "%s", s.c_str()); }
+
+// "dir/name.glb" with its extension replaced by `suffix` ("dir/name_pose.glb").
+inline std::string stem_with(const std::string& path, const char* suffix) {
+  const std::size_t dot = path.rfind('.');
+  return (dot == std::string::npos ? path : path.substr(0, dot)) + suffix;
+}
+
+}  // namespace untangle::ui
