@@ -124,6 +124,27 @@ int main(int argc, char** argv) {
     pair_corner.push_back(row.corner);
     print_row(label, row, solver::route_name(r.route));
   }
+  // Robustness beyond the six given pairs: every pair of the 24 benchmark poses.
+  {
+    std::vector<VecX> all;
+    for (const char* folder : {"unfold", "pairs"})
+      for (int i = 0; i < 12; ++i) all.push_back(*io::match_pose(rig_file, load_or_die(pose_file(dir, folder, i))));
+    int direct = 0, through_unfolded = 0, failed = 0, uncertified = 0;
+    const solver::MotionChecker checker(skeleton, body);
+    for (size_t i = 0; i < all.size(); ++i)
+      for (size_t j = i + 1; j < all.size(); ++j) {
+        const solver::InterpolateResult r = solver::interpolate(skeleton, body, all[i], all[j]);
+        if (!r.success) {
+          ++failed;
+          continue;
+        }
+        (r.route == solver::Route::kDirect ? direct : through_unfolded) += 1;
+        if (!checker.check_path(r.path).intersection_free) ++uncertified;
+      }
+    std::printf("\nall %zu pairs of the 24 bench poses: %d direct, %d through the unfolded poses, %d failed, "
+                "%d paths failing their check\n", all.size() * (all.size() - 1) / 2, direct, through_unfolded,
+                failed, uncertified);
+  }
   std::printf("\nunfold median %.2f ms (target <= 20 ms)\n", median(unfold_ms));
   std::printf("pairs: %zu/6 interpolated, median %.2f ms (target <= 10 ms)\n", pair_length.size(), median(pair_ms));
   if (!pair_length.empty())

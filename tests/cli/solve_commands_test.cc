@@ -86,6 +86,23 @@ TEST_P(InterpolateBench, InterpolatesIntoAVerifiedMotionBetweenBothPoses) {
 
 INSTANTIATE_TEST_SUITE_P(AllPairs, InterpolateBench, ::testing::Range(0, 6));
 
+// Two tangled poses whose direct walk stalls (0.49 rad apart after ~1200 iterations): the fallback
+// goes through both unfolded poses, says so, and the motion still verifies and ends on both poses.
+TEST(SolveCommands, StalledInterpolationFallsBackThroughTheUnfoldedPoses) {
+  const std::string a = bench("unfold/pose_000.glb"), b = bench("unfold/pose_004.glb");
+  const std::string output = make_temp_dir("fallback") + "/motion.glb";
+  const CliRun run = run_cli("interpolate " + a + " " + b + " -o " + output + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.summary["route"].get<std::string>(), "through unfolded poses");
+  EXPECT_NE(run.summary["detail"].get<std::string>().find("stalled"), std::string::npos);
+  EXPECT_EQ(run_cli("verify " + output).exit_code, 0);
+  StatusOr<io::Character> motion = io::load_character(output);
+  ASSERT_TRUE(motion.is_ok());
+  const int last = static_cast<int>(motion->animations[0].keys.times.size()) - 1;
+  EXPECT_LT(degrees_from(*motion, pose_on(*motion, a), 0), 0.01);
+  EXPECT_LT(degrees_from(*motion, pose_on(*motion, b), last), 0.01);
+}
+
 TEST(SolveCommands, SameInputWritesTheSameBytes) {
   const std::string input = bench("unfold/pose_003.glb");
   const std::string dir = make_temp_dir("determinism");
