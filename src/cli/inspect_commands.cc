@@ -83,7 +83,8 @@ int run_info(const Options& options) {
           << "\n";
   }
   for (const rig::SkippedBone& skipped : body.skipped) human << "    skipped " << skipped.name << ": " << skipped.reason << "\n";
-  human << "  pairs: " << body.pairs.size() << " (" << body.rest_overlap_pairs << " left out as overlapping at rest)\n"
+  human << "  pairs: " << body.pairs.size() << " (" << body.rest_overlap_pairs << " left out as overlapping at rest, "
+        << body.extremity_pairs << " as inside one hand or foot)\n"
         << "  energy: " << e.energy << "\n  min clearance: " << e.min_clearance * 1000.0 << " mm between "
         << pair_name(body, e.closest_pair) << "\n  animations: " << character->animations.size();
   for (const std::string& note : character->notes) human << "\n  note: " << note;
@@ -96,6 +97,7 @@ int run_info(const Options& options) {
   s.set("fitted_capsules", fitted);
   s.set("skipped_bones", static_cast<int>(body.skipped.size()));
   s.set("pairs", static_cast<int>(body.pairs.size()));
+  s.set("extremity_pairs_left_out", body.extremity_pairs);
   s.set("energy", e.energy);
   s.set("min_clearance", e.min_clearance);
   s.set("closest_pair", pair_name(body, e.closest_pair));

@@ -23,6 +23,22 @@ std::string segment_name(const Skeleton& skeleton, int joint, int child) {
   return skeleton.joint(joint).name + "->" + skeleton.joint(child).name;
 }
 
+// Largest distance at rest from each joint to any joint of its subtree (children come after parents).
+std::vector<double> subtree_reach(const Skeleton& skeleton, const std::vector<Vec3>& rest) {
+  std::vector<double> reach(skeleton.joint_count(), 0.0);
+  for (int j = skeleton.joint_count() - 1; j > 0; --j) {
+    for (int a = skeleton.joint(j).parent; a >= 0; a = skeleton.joint(a).parent)
+      reach[a] = std::max(reach[a], (rest[j] - rest[a]).norm());
+  }
+  return reach;
+}
+
+int lowest_common_ancestor(const Skeleton& skeleton, int a, int b) {
+  for (int j = a; j >= 0; j = skeleton.joint(j).parent)
+    if (skeleton.is_ancestor_or_self(j, b)) return j;
+  return 0;
+}
+
 bool share_joint(const Segment& s, const Segment& t) {
   return s.joint == t.joint || s.joint == t.child || s.child == t.joint || s.child == t.child;
 }
@@ -46,10 +62,18 @@ Body build_body(const Skeleton& skeleton) {
   }
   JointFrames rest;
   forward_kinematics(skeleton, rest_pose(skeleton), rest);
+  const std::vector<double> reach = subtree_reach(skeleton, rest.position);
+  const double extremity = kExtremityFraction * rest_height(skeleton);
   const int n = static_cast<int>(body.segments.size());
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
       if (share_joint(body.segments[a], body.segments[b])) continue;
+      // Fingers of one hand (toes of one foot) sit millimetres apart by design: inside one small
+      // extremity their pairs would dominate the energy without untangling anything.
+      if (reach[lowest_common_ancestor(skeleton, body.segments[a].joint, body.segments[b].joint)] < extremity) {
+        ++body.extremity_pairs;
+        continue;
+      }
       const SegmentPair pair{a, b};
       if (pair_clearance(body, rest, pair) <= 0.0) {
         ++body.rest_overlap_pairs;

@@ -3,7 +3,8 @@
 // origin, carried rigidly by that joint's frame) and the segment pairs that repel each other.
 //
 // Pairs: every pair of segments except those sharing a joint and those whose capsules already
-// overlap in the rest pose (the convention of ../shared/bench/README.md).
+// overlap in the rest pose (the convention of ../shared/bench/README.md), and pairs inside one hand
+// or foot (finger against finger: see kExtremityFraction).
 #include <array>
 #include <string>
 #include <vector>
@@ -36,11 +37,16 @@ struct Body {
   std::vector<SegmentPair> pairs;
   std::vector<SkippedBone> skipped;
   int rest_overlap_pairs = 0;  // pairs left out because they overlap at rest
+  int extremity_pairs = 0;     // pairs left out because both lie inside one hand or foot
 };
 
 // Segments shorter than this fraction of the skeleton's rest height are skipped (finger and toe
 // tips): their capsules would be thinner than the joints around them and dominate the energy.
 constexpr double kMinSegmentFraction = 0.02;
+
+// Pairs whose two segments both lie inside a subtree reaching less than this fraction of the rest
+// height (a hand with its fingers, a foot with its toes) are left out.
+constexpr double kExtremityFraction = 0.15;
 
 // Builds segments from the joints' radii (Joint::radius of each child joint, which must be >= 0
 // for every segment kept) and the pair list.

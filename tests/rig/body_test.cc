@@ -49,3 +49,45 @@ TEST(Body, TinyBonesAndBonesWithoutRadiusAreSkippedWithAReason) {
 
 }  // namespace
 }  // namespace untangle::rig
+
+namespace untangle::rig {
+namespace {
+
+// A Mixamo-like hand: five three-link fingers on the left hand, links long enough to keep their
+// capsules. Finger-against-finger pairs are left out; fingers still repel the rest of the body.
+TEST(Body, PairsInsideOneHandAreLeftOutButFingersStillMeetTheBody) {
+  std::vector<Joint> joints = testing::make_humanoid().joints();
+  const int hand = [&] {
+    for (size_t j = 0; j < joints.size(); ++j)
+      if (joints[j].name == "LeftHand") return static_cast<int>(j);
+    return -1;
+  }();
+  for (int f = 0; f < 5; ++f) {
+    int parent = hand;
+    for (int link = 0; link < 3; ++link) {
+      Joint j;
+      j.name = "LeftFinger" + std::to_string(f) + "_" + std::to_string(link);
+      j.parent = parent;
+      j.offset = link == 0 ? Vec3(0.09, 0.0, 0.02 * (f - 2)) : Vec3(0.045, 0.0, 0.0);
+      j.radius = 0.008;
+      joints.push_back(j);
+      parent = static_cast<int>(joints.size()) - 1;
+    }
+  }
+  const Skeleton s(joints, Eigen::Isometry3d::Identity());
+  const Body body = build_body(s);
+  const Body plain = build_body(testing::make_humanoid());
+  EXPECT_GT(body.extremity_pairs, 0);
+  EXPECT_EQ(plain.extremity_pairs, 0);  // the benchmark's convention is untouched
+  auto in_hand = [&](const Segment& seg) { return s.is_ancestor_or_self(hand, seg.joint); };
+  int finger_body_pairs = 0;
+  for (const SegmentPair& p : body.pairs) {
+    const bool a = in_hand(body.segments[p.a]), b = in_hand(body.segments[p.b]);
+    EXPECT_FALSE(a && b) << body.segments[p.a].name << " / " << body.segments[p.b].name;
+    if (a != b) ++finger_body_pairs;
+  }
+  EXPECT_GT(finger_body_pairs, 50);
+}
+
+}  // namespace
+}  // namespace untangle::rig
