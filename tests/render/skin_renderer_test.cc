@@ -1,4 +1,5 @@
-// The benchmark rig skinned on the GPU, headless, at a fixed camera, against a golden image.
+// The default character and the benchmark rig skinned on the GPU, headless, at a fixed camera,
+// against golden images.
 // Tolerance: a pixel matches when every channel differs by at most 8; at least 99.5% must match
 // (llvmpipe versions may differ in rasterisation at edges, not in what is drawn).
 // Regenerate after an intended change: UNTANGLE_UPDATE_GOLDEN=1 ./build/tests/render_skin_tests
@@ -7,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <cstdlib>
+#include <string>
 
 #include "io/character.h"
 #include "render/osmesa_context.h"
@@ -20,7 +21,6 @@ namespace untangle::render {
 namespace {
 
 constexpr int kWidth = 320, kHeight = 320;
-const char* kGolden = UNTANGLE_SOURCE_DIR "/tests/golden/bench_rig_skinned.png";
 
 TEST(SkinRendererTest, SkinningMatricesAreIdentityAtTheBindPose) {
   auto character = io::load_character(UNTANGLE_BENCH_DIR "/rig.glb");
@@ -30,12 +30,12 @@ TEST(SkinRendererTest, SkinningMatricesAreIdentityAtTheBindPose) {
   for (const Eigen::Matrix4f& m : skinning_matrices(bind, bind)) EXPECT_TRUE(m.isIdentity(1e-5f));
 }
 
-TEST(SkinRendererTest, PoseMatchesTheGoldenImage) {
+void expect_matches_golden(const std::string& pose_file, const std::string& golden_file) {
   auto context = OsmesaContext::create(kWidth, kHeight);
   if (!context.is_ok()) GTEST_SKIP() << "No OSMesa context: " << context.status().message();
   GlApi gl;
   ASSERT_TRUE(load_gl_api(&OsmesaContext::get_proc, gl).is_ok());
-  auto character = io::load_character(UNTANGLE_BENCH_DIR "/unfold/pose_000.glb");
+  auto character = io::load_character(pose_file);
   ASSERT_TRUE(character.is_ok()) << character.status().message();
   ASSERT_FALSE(character->skin.empty());
   const rig::Body body = rig::build_body(character->skeleton);
@@ -56,10 +56,10 @@ TEST(SkinRendererTest, PoseMatchesTheGoldenImage) {
   }
   const std::vector<std::uint8_t> frame = (*context)->read_rgba();
   if (std::getenv("UNTANGLE_UPDATE_GOLDEN") != nullptr) {
-    ASSERT_TRUE(png_write(kGolden, kWidth, kHeight, frame).is_ok());
-    GTEST_SKIP() << "wrote " << kGolden;
+    ASSERT_TRUE(png_write(golden_file.c_str(), kWidth, kHeight, frame).is_ok());
+    GTEST_SKIP() << "wrote " << golden_file;
   }
-  auto golden = png_read(kGolden);
+  auto golden = png_read(golden_file);
   ASSERT_TRUE(golden.is_ok()) << golden.status().message();
   ASSERT_EQ(golden->width, kWidth);
   ASSERT_EQ(golden->height, kHeight);
@@ -73,6 +73,15 @@ TEST(SkinRendererTest, PoseMatchesTheGoldenImage) {
   }
   EXPECT_GE(matching, int(0.995 * kWidth * kHeight)) << "of " << kWidth * kHeight << " pixels";
   EXPECT_GT(skin_pixels, kWidth * kHeight / 50) << "the body must be drawn";
+}
+
+TEST(SkinRendererTest, DefaultCharacterMatchesItsGoldenImage) {
+  expect_matches_golden(UNTANGLE_SOURCE_DIR "/assets/poses/eagle.glb",
+                        UNTANGLE_SOURCE_DIR "/tests/golden/default_character_eagle.png");
+}
+
+TEST(SkinRendererTest, BenchRigMatchesItsGoldenImage) {
+  expect_matches_golden(UNTANGLE_BENCH_DIR "/unfold/pose_000.glb", UNTANGLE_SOURCE_DIR "/tests/golden/bench_rig_skinned.png");
 }
 
 }  // namespace
