@@ -1,5 +1,7 @@
 #pragma once
 // Closest points between two line segments: the distance between two capsule axes.
+#include <algorithm>
+
 #include "core/types.h"
 
 namespace untangle::rig {
@@ -13,5 +15,42 @@ struct ClosestPoints {
 
 // Segments [p1, q1] and [p2, q2]; handles degenerate (point) and parallel segments.
 ClosestPoints closest_points(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2);
+
+// The kernel of closest_points on segments given as start p, axis d and a = |d|^2 (the energy's
+// hot loop precomputes these once per segment). Sets s, t and separation = on1 - on2.
+// Minimises |p1 + s d1 - p2 - t d2|^2 over the unit square: solve the unconstrained 2x2 system,
+// clamp s, recompute the best t for that s, clamp it, and recompute s for that t. For convex
+// quadratics on a box this two-pass clamp finds the minimiser.
+inline void closest_parameters(const Vec3& p1, const Vec3& d1, double a, const Vec3& p2, const Vec3& d2, double e,
+                               double& s, double& t, Vec3& separation) {
+  constexpr double kTiny = 1e-14;
+  const Vec3 r = p1 - p2;
+  const double f = d2.dot(r);
+  s = 0.0;
+  t = 0.0;
+  if (a <= kTiny && e <= kTiny) {
+    // both points
+  } else if (a <= kTiny) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= kTiny) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2);
+      const double denom = a * e - b * b;  // >= 0; 0 when parallel
+      s = denom > kTiny * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  separation = r + s * d1 - t * d2;
+}
 
 }  // namespace untangle::rig

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include <algorithm>
+#include "rig/segment_distance.h"
 
 namespace untangle::solver {
 
@@ -34,38 +34,6 @@ EnergySample RepulsiveEnergy::evaluate_with_gradient(const VecX& q, VecX& gradie
   return sample;
 }
 
-namespace {
-
-// Closest points of segments [p1, p1 + d1] and [p2, p2 + d2] with a = |d1|^2, e = |d2|^2 given:
-// as rig::closest_points, inlined on precomputed segment data for the hot loop. Returns s and the
-// separation on1 - on2.
-inline double closest(const Vec3& p1, const Vec3& d1, double a, const Vec3& p2, const Vec3& d2, double e,
-                      Vec3& separation) {
-  constexpr double kTiny = 1e-14;
-  const Vec3 r = p1 - p2;
-  const double b = d1.dot(d2), c = d1.dot(r), f = d2.dot(r);
-  double s = 0.0, t = 0.0;
-  const double denom = a * e - b * b;
-  if (a > kTiny && e > kTiny) {
-    s = denom > kTiny * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-    t = (b * s + f) / e;
-    if (t < 0.0) {
-      t = 0.0;
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else if (t > 1.0) {
-      t = 1.0;
-      s = std::clamp((b - c) / a, 0.0, 1.0);
-    }
-  } else if (a > kTiny) {
-    s = std::clamp(-c / a, 0.0, 1.0);
-  } else if (e > kTiny) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  }
-  separation = r + s * d1 - t * d2;
-  return s;
-}
-
-}  // namespace
 
 EnergySample RepulsiveEnergy::accumulate(const VecX& q, bool with_gradient,
                                          std::vector<double>* clearances) const {
@@ -91,7 +59,8 @@ EnergySample RepulsiveEnergy::accumulate(const VecX& q, bool with_gradient,
   for (size_t i = 0; i < body_.pairs.size(); ++i) {
     const int ia = body_.pairs[i].a, ib = body_.pairs[i].b;
     Vec3 separation;
-    const double s = closest(start_[ia], axis_[ia], length2_[ia], start_[ib], axis_[ib], length2_[ib], separation);
+    double s, t;
+    rig::closest_parameters(start_[ia], axis_[ia], length2_[ia], start_[ib], axis_[ib], length2_[ib], s, t, separation);
     const double distance = separation.norm();
     const rig::Segment& sa = body_.segments[ia];
     const rig::Segment& sb = body_.segments[ib];
