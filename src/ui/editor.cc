@@ -130,23 +130,27 @@ void Editor::play() {
     messages_.push_back("Interpolate needs two poses: set A and B from the current pose first.");
     return;
   }
+  start_run(/*paused=*/false);
+  rate_clock_ = 0.0;
+  rate_step_ = 0;
+}
+
+void Editor::start_run(bool paused) {
   samples_.clear();
   // Keep the version: fetch only copies what the thread publishes from now on.
   const std::uint64_t version = snapshot_.version;
   snapshot_ = {};
   snapshot_.version = version;
-  snapshot_.state = runtime::RunState::kRunning;
+  snapshot_.state = paused ? runtime::RunState::kPaused : runtime::RunState::kRunning;
   motion_taken_ = false;
   timeline_.clear();
   solver_->set_steps_per_batch(steps_per_frame_);
   if (mode_ == SolveMode::kUnfold) {
-    solver_->start_unfold(pose_, pins_);
+    solver_->start_unfold(pose_, pins_, paused);
   } else {
-    solver_->start_interpolate(slots_[0], slots_[1], pins_);
+    solver_->start_interpolate(slots_[0], slots_[1], pins_, paused);
   }
   view_ = View::kSolving;
-  rate_clock_ = 0.0;
-  rate_step_ = 0;
 }
 
 void Editor::pause() {
@@ -158,17 +162,7 @@ void Editor::step() {
   if (view_ != View::kSolving || snapshot_.state == runtime::RunState::kFinished ||
       snapshot_.state == runtime::RunState::kFailed) {
     if (mode_ == SolveMode::kInterpolate && (!has_slot(0) || !has_slot(1))) return;
-    samples_.clear();
-    const std::uint64_t version = snapshot_.version;
-    snapshot_ = {};
-    snapshot_.version = version;
-    snapshot_.state = runtime::RunState::kPaused;
-    motion_taken_ = false;
-    timeline_.clear();
-    solver_->set_steps_per_batch(steps_per_frame_);
-    if (mode_ == SolveMode::kUnfold) solver_->start_unfold(pose_, pins_, true);
-    else solver_->start_interpolate(slots_[0], slots_[1], pins_, true);
-    view_ = View::kSolving;
+    start_run(/*paused=*/true);
   }
   solver_->step_once();
 }

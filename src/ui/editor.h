@@ -120,6 +120,8 @@ class Editor {
   EditState edit_state() const { return {pose_, pins_}; }
   void restore(const EditState& state);
   void cancel_run();
+  // A new run of the current mode from the edit pose (or slots A and B).
+  void start_run(bool paused);
   void remember_recent(const std::string& path);
   void install(std::unique_ptr<Document> doc, const std::string& path);
 
