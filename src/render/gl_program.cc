@@ -57,4 +57,16 @@ Status check_gl(const GlApi& gl, const char* where) {
   return Status(StatusCode::kInternal, message);
 }
 
+void begin_translucent(const GlApi& gl, double alpha) {
+  if (alpha >= 1.0) return;
+  gl.enable(GL_BLEND);
+  gl.blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl.depth_mask(GL_FALSE);
+}
+
+void end_translucent(const GlApi& gl) {
+  gl.disable(GL_BLEND);
+  gl.depth_mask(GL_TRUE);
+}
+
 }  // namespace untangle::render

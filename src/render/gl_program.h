@@ -11,4 +11,9 @@ StatusOr<GLuint> link_program(const GlApi& gl, const char* vert, const char* fra
 // Ok, or a status naming the first pending GL error and `where` it was found.
 Status check_gl(const GlApi& gl, const char* where);
 
+// Ghosts (alpha < 1) blend over what is drawn without hiding what lies behind them; opaque draws
+// change nothing. end_translucent restores the opaque state every renderer starts from.
+void begin_translucent(const GlApi& gl, double alpha);
+void end_translucent(const GlApi& gl);
+
 }  // namespace untangle::render

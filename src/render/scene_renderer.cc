@@ -215,12 +215,7 @@ void SceneRenderer::draw_capsules(const rig::Body& body, const rig::JointFrames&
                                   const SceneStyle& style, int width, int height, const Vec3& color,
                                   double alpha) {
   const Eigen::Matrix4f view_projection = to_float(camera.projection(double(width) / height) * camera.view());
-  if (alpha < 1.0) {
-    // Ghosts: blended over what is drawn, without hiding what lies behind them.
-    gl_.enable(GL_BLEND);
-    gl_.blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    gl_.depth_mask(GL_FALSE);
-  }
+  begin_translucent(gl_, alpha);
   gl_.use_program(capsule_program_);
   auto at = [&](const char* name) { return gl_.get_uniform_location(capsule_program_, name); };
   gl_.uniform_matrix4fv(at("u_view_projection"), 1, GL_FALSE, view_projection.data());
@@ -238,8 +233,7 @@ void SceneRenderer::draw_capsules(const rig::Body& body, const rig::JointFrames&
   }
   gl_.bind_vertex_array(0);
   gl_.use_program(0);
-  gl_.disable(GL_BLEND);
-  gl_.depth_mask(GL_TRUE);
+  end_translucent(gl_);
 }
 
 }  // namespace untangle::render

@@ -99,11 +99,7 @@ void SkinRenderer::draw(const std::vector<Eigen::Matrix4f>& skinning, const Orbi
                         const SceneStyle& style, int width, int height, const Vec3& color, double alpha) {
   if (index_count_ == 0 || skinning.empty() || int(skinning.size()) > kMaxSkinJoints) return;
   const Eigen::Matrix4f view_projection = (camera.projection(double(width) / height) * camera.view()).cast<float>();
-  if (alpha < 1.0) {
-    gl_.enable(GL_BLEND);
-    gl_.blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    gl_.depth_mask(GL_FALSE);
-  }
+  begin_translucent(gl_, alpha);
   gl_.use_program(program_);
   auto at = [&](const char* name) { return gl_.get_uniform_location(program_, name); };
   gl_.uniform_matrix4fv(at("u_view_projection"), 1, GL_FALSE, view_projection.data());
@@ -119,8 +115,7 @@ void SkinRenderer::draw(const std::vector<Eigen::Matrix4f>& skinning, const Orbi
   gl_.draw_elements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
   gl_.bind_vertex_array(0);
   gl_.use_program(0);
-  gl_.disable(GL_BLEND);
-  gl_.depth_mask(GL_TRUE);
+  end_translucent(gl_);
 }
 
 }  // namespace untangle::render
