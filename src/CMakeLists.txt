@@ -11,6 +11,7 @@ add_library(untangle_rig STATIC
   rig/forward_kinematics.cc
   rig/motion.cc
   rig/segment_distance.cc
+  rig/skin_coverage.cc
   rig/skinning.cc
   rig/skeleton.cc)
 target_link_libraries(untangle_rig PUBLIC untangle_core)

@@ -147,8 +147,8 @@ void EditorApp::draw_scene(int width, int height) {
     for (std::size_t i = 0; i < shown_pairs; ++i) {
       const rig::SegmentPair& p = body.pairs[order[i]];
       const rig::Segment &a = body.segments[p.a], &b = body.segments[p.b];
-      const rig::ClosestPoints cp = rig::closest_points(frames.position[a.joint], frames.position[a.child],
-                                                        frames.position[b.joint], frames.position[b.child]);
+      const rig::ClosestPoints cp = rig::closest_points(rig::segment_start(frames, a), rig::segment_end(frames, a),
+                                                        rig::segment_start(frames, b), rig::segment_end(frames, b));
       const double u = std::clamp(clearance[order[i]] / 0.10, 0.0, 1.0);
       const Vec4 color(1.0 - 0.8 * u, 0.2 + 0.7 * u, 0.2, 0.95);
       overlay.line(cp.on1, cp.on2, color, color);

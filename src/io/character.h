@@ -26,11 +26,13 @@ struct Character {
   std::string path;                    // the file it came from, for messages
   rig::Skeleton skeleton;              // radii filled (from extras or fitted from the skin)
   VecX pose;                           // q of the file's node rotations (skeleton.h)
-  rig::SkinMesh skin;                  // every skinned primitive of the skin, bind pose, world space
+  rig::SkinMesh skin;                  // every skinned primitive of the character's skins, rest pose (q = 0), world
   std::vector<NamedAnimation> animations;
   std::vector<std::string> notes;      // what the loader folded, fitted, merged or skipped
   std::vector<int> joint_nodes;        // glTF node index of each skeleton joint
   std::vector<bool> radius_fitted;     // per joint: radius fitted from the skin (not from extras)
+  std::vector<bool> tip_fitted;        // per joint: tip capsule fitted from the skin
+  std::vector<double> node_scale;      // per joint: metres per unit of the joint node's own frame at rest
   std::shared_ptr<const Document> document;
 };
 

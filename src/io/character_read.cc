@@ -2,77 +2,70 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <map>
+#include <set>
 
 #include "io/accessor.h"
 #include "io/character.h"
 #include "io/node_transform.h"
 #include "io/read_parts.h"
 #include "mesh/capsule_fit.h"
+#include "rig/body.h"
 #include "rig/forward_kinematics.h"
 
 namespace untangle::io {
 
 namespace {
 
-// The skin Untangle works on: the one the first skinned mesh node uses, else the first skin.
-StatusOr<int> choose_skin(const tinygltf::Model& m, const std::string& path) {
+std::string skin_label(const tinygltf::Model& m, int skin) {
+  return "skin " + std::to_string(skin) + (m.skins[skin].name.empty() ? "" : " '" + m.skins[skin].name + "'");
+}
+
+// The skins of one character: the one the first skinned mesh node uses (else skin 0), and every
+// other skin used by a mesh that shares a joint with those (Ready Player Me and Blender split one
+// body into several skinned meshes, often one skin each). Skins of other characters are left out.
+StatusOr<std::vector<int>> character_skins(const tinygltf::Model& m, const std::string& path,
+                                           std::vector<std::string>* notes) {
+  std::vector<int> used;
   for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n) {
     const tinygltf::Node& node = m.nodes[n];
     if (node.mesh < 0 || node.skin < 0) continue;
     if (node.skin >= static_cast<int>(m.skins.size()))
       return file_error(path, node_label(m, n) + " uses skin " + std::to_string(node.skin) + ", which does not exist");
-    return node.skin;
+    if (std::find(used.begin(), used.end(), node.skin) == used.end()) used.push_back(node.skin);
   }
   if (m.skins.empty()) return file_error(path, "has no skin: Untangle needs a rigged character");
-  return 0;
+  if (used.empty()) return std::vector<int>{0};
+  std::vector<int> chosen{used[0]};
+  std::set<int> joints(m.skins[used[0]].joints.begin(), m.skins[used[0]].joints.end());
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const int s : used) {
+      if (std::find(chosen.begin(), chosen.end(), s) != chosen.end()) continue;
+      const std::vector<int>& js = m.skins[s].joints;
+      if (std::none_of(js.begin(), js.end(), [&](int n) { return joints.count(n) > 0; })) continue;
+      chosen.push_back(s);
+      joints.insert(js.begin(), js.end());
+      grew = true;
+    }
+  }
+  for (const int s : used)
+    if (std::find(chosen.begin(), chosen.end(), s) == chosen.end() && notes)
+      notes->push_back("left out " + skin_label(m, s) + ": it shares no joint with the character's skeleton");
+  return chosen;
 }
 
-std::string skin_label(const tinygltf::Model& m, int skin) {
-  return "skin " + std::to_string(skin) + (m.skins[skin].name.empty() ? "" : " '" + m.skins[skin].name + "'");
-}
+// What a joint node's extras say: limits_deg, radius, tip and tip_radius (README.md, "Capsules").
+struct JointExtras {
+  bool has_radius = false;
+  bool has_tip = false;
+  Vec3 tip_in_node = Vec3::Zero();  // the node's own units
+};
 
-// Joints in topological order: BFS from the root, children in node order, so that the order
-// does not depend on how the file happens to list the skin's joints.
-StatusOr<std::vector<int>> order_joints(const tinygltf::Model& m, int skin, const std::vector<int>& parents,
-                                        const std::string& path) {
-  const std::vector<int>& joints = m.skins[skin].joints;
-  if (joints.empty()) return file_error(path, skin_label(m, skin) + " has no joints");
-  std::vector<bool> is_joint(m.nodes.size(), false);
-  for (const int n : joints) {
-    if (n < 0 || n >= static_cast<int>(m.nodes.size()))
-      return file_error(path, skin_label(m, skin) + " lists joint node " + std::to_string(n) + ", which does not exist");
-    if (is_joint[n]) return file_error(path, skin_label(m, skin) + " lists " + node_label(m, n) + " twice");
-    is_joint[n] = true;
-  }
-  std::vector<int> roots;
-  for (const int n : joints)
-    if (parents[n] < 0 || !is_joint[parents[n]]) roots.push_back(n);
-  if (roots.size() != 1) {
-    std::string names;
-    for (const int r : roots) names += (names.empty() ? "" : ", ") + node_label(m, r);
-    return file_error(path, skin_label(m, skin) + " has " + std::to_string(roots.size()) +
-                                " root joints (" + names + "): Untangle needs the joints to form one tree");
-  }
-  std::vector<int> order;
-  std::deque<int> queue{roots[0]};
-  while (!queue.empty()) {
-    const int n = queue.front();
-    queue.pop_front();
-    order.push_back(n);
-    std::vector<int> children;
-    for (const int c : m.nodes[n].children)
-      if (is_joint[c]) children.push_back(c);
-    std::sort(children.begin(), children.end());
-    queue.insert(queue.end(), children.begin(), children.end());
-  }
-  return order;
-}
-
-// extras.limits_deg and extras.radius of a joint node.
-Status read_joint_extras(const tinygltf::Model& m, int n, rig::Joint& joint, bool& has_radius, const std::string& path) {
-  has_radius = false;
+StatusOr<JointExtras> read_joint_extras(const tinygltf::Model& m, int n, rig::Joint& joint, const std::string& path) {
+  JointExtras out;
   const tinygltf::Value& extras = m.nodes[n].extras;
-  if (!extras.IsObject()) return Status::ok();
+  if (!extras.IsObject()) return out;
   if (extras.Has("limits_deg")) {
     const tinygltf::Value& v = extras.Get("limits_deg");
     const Status bad = file_error(path, node_label(m, n) +
@@ -89,20 +82,41 @@ Status read_joint_extras(const tinygltf::Model& m, int n, rig::Joint& joint, boo
     }
     joint.has_limits = true;
   }
-  if (extras.Has("radius")) {
-    const tinygltf::Value& v = extras.Get("radius");
+  auto length = [&](const char* key) -> StatusOr<double> {
+    const tinygltf::Value& v = extras.Get(key);
     if (!v.IsNumber() || !std::isfinite(v.GetNumberAsDouble()) || v.GetNumberAsDouble() < 0.0)
-      return file_error(path, node_label(m, n) + ": extras.radius must be a number >= 0 (metres)");
-    joint.radius = v.GetNumberAsDouble();
-    has_radius = true;
+      return file_error(path, node_label(m, n) + ": extras." + key + " must be a number >= 0 (metres)");
+    return v.GetNumberAsDouble();
+  };
+  if (extras.Has("radius")) {
+    auto r = length("radius");
+    if (!r.is_ok()) return r.status();
+    joint.radius = *r;
+    out.has_radius = true;
   }
-  return Status::ok();
+  if (extras.Has("tip") || extras.Has("tip_radius")) {
+    const tinygltf::Value& v = extras.Get("tip");
+    const Status bad = file_error(path, node_label(m, n) +
+                                            ": extras.tip must be [x, y, z] (the far end in the node's own units) "
+                                            "beside extras.tip_radius (metres)");
+    if (!extras.Has("tip") || !extras.Has("tip_radius") || !v.IsArray() || v.ArrayLen() != 3) return bad;
+    for (int a = 0; a < 3; ++a) {
+      if (!v.Get(a).IsNumber() || !std::isfinite(v.Get(a).GetNumberAsDouble())) return bad;
+      out.tip_in_node[a] = v.Get(a).GetNumberAsDouble();
+    }
+    auto r = length("tip_radius");
+    if (!r.is_ok()) return r.status();
+    joint.tip_radius = *r;
+    out.has_tip = true;
+  }
+  return out;
 }
 
-// The bind matrices (inverse of each IBM), indexed like skin.joints; empty without IBMs.
-StatusOr<std::vector<Mat4>> bind_matrices(const tinygltf::Model& m, int skin, const std::string& path) {
+// Each skin's inverse bind matrices by node (empty for a skin without them: the spec's identity).
+StatusOr<std::map<int, Mat4>> inverse_binds(const tinygltf::Model& m, int skin, const std::string& path) {
   const tinygltf::Skin& s = m.skins[skin];
-  if (s.inverseBindMatrices < 0) return std::vector<Mat4>{};
+  std::map<int, Mat4> out;
+  if (s.inverseBindMatrices < 0) return out;
   const std::string what = "inverse bind matrices of " + skin_label(m, skin);
   auto data = read_accessor(m, s.inverseBindMatrices, {{TINYGLTF_TYPE_MAT4}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false},
                             path, what);
@@ -110,20 +124,123 @@ StatusOr<std::vector<Mat4>> bind_matrices(const tinygltf::Model& m, int skin, co
   if (data->count < s.joints.size())
     return file_error(path, "accessor " + std::to_string(s.inverseBindMatrices) + " (" + what + ") has " +
                                 std::to_string(data->count) + " matrices for " + std::to_string(s.joints.size()) + " joints");
-  std::vector<Mat4> bind(s.joints.size());
   for (size_t k = 0; k < s.joints.size(); ++k) {
+    const int n = s.joints[k];
+    if (n < 0 || n >= static_cast<int>(m.nodes.size()))
+      return file_error(path, skin_label(m, skin) + " lists joint node " + std::to_string(n) + ", which does not exist");
+    if (out.count(n)) return file_error(path, skin_label(m, skin) + " lists " + node_label(m, n) + " twice");
     const Mat4 ibm = Eigen::Map<const Mat4>(data->values.data() + 16 * k);  // column-major, like Eigen
     if (std::abs(ibm.topLeftCorner<3, 3>().determinant()) < 1e-12)
-      return file_error(path, what + ": the matrix of " + node_label(m, s.joints[k]) + " is singular");
-    bind[k] = ibm.inverse();
+      return file_error(path, what + ": the matrix of " + node_label(m, n) + " is singular");
+    out[n] = ibm;
   }
-  return bind;
+  return out;
 }
 
 std::string join_names(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
+}
+
+// Relative precision of float inverse bind matrices, with room for the inversion.
+constexpr double kFloatBindSlack = 1e-5;
+
+// Below this a vertex weight is rounding, not skinning.
+constexpr double kWeightEpsilon = 1e-4;
+
+// Which joint nodes form the skeleton, in topological order (BFS from the root, children in node
+// order, so the order does not depend on how the skins list their joints).
+//
+// The root is the lowest common ancestor of the joints that move skin; joints above it (a control
+// root, the armature) are folded into the root frame. Helpers are left out: joints that move no
+// skin, have no joint below them that does, and hang under a joint that moves none either (IK
+// targets and poles, controls, sockets). An end bone under a skinned joint stays: it ends that
+// joint's bone. A skin with no weighted vertex keeps every joint and needs them to form one tree.
+StatusOr<std::vector<int>> skeleton_nodes(const tinygltf::Model& m, const std::vector<int>& skins,
+                                          const std::vector<int>& parents, const std::vector<bool>& weighted,
+                                          const std::string& path, std::vector<std::string>* notes) {
+  std::vector<bool> is_joint(m.nodes.size(), false);
+  for (const int s : skins)
+    for (const int n : m.skins[s].joints) is_joint[n] = true;
+  const int node_count = static_cast<int>(m.nodes.size());
+  std::vector<bool> below(node_count, false);  // the node or a joint node under it moves skin
+  for (int n = 0; n < node_count; ++n)
+    if (is_joint[n] && weighted[n])
+      for (int a = n; a >= 0 && !below[a]; a = parents[a]) below[a] = true;
+  int root = -1;
+  std::vector<int> roots;
+  const bool any_weight = std::find(below.begin(), below.end(), true) != below.end();
+  if (any_weight) {
+    // Descend from the top while exactly one child leads to skin, stopping at a joint that moves
+    // skin itself or branches.
+    for (int n = 0; n < node_count; ++n)
+      if (parents[n] < 0 && below[n]) roots.push_back(n);
+    if (roots.size() == 1) {
+      int n = roots[0];
+      for (;;) {
+        if (is_joint[n] && weighted[n]) break;
+        std::vector<int> next;
+        for (const int c : m.nodes[n].children)
+          if (below[c]) next.push_back(c);
+        if (next.size() != 1) break;
+        n = next[0];
+      }
+      root = n;
+      if (!is_joint[root]) roots = {root};
+    }
+  } else {
+    for (int n = 0; n < node_count; ++n)
+      if (is_joint[n] && (parents[n] < 0 || !is_joint[parents[n]])) roots.push_back(n);
+    if (roots.size() == 1) root = roots[0];
+  }
+  if (root < 0 || !is_joint[root]) {
+    std::vector<std::string> names;
+    for (int n = 0; n < node_count; ++n)
+      if (is_joint[n] && (any_weight ? weighted[n] : true) && (parents[n] < 0 || !is_joint[parents[n]]))
+        names.push_back(node_label(m, n));
+    return file_error(path, std::string(any_weight ? "the joints that move its skin" : "its skin's joints") +
+                                " do not hang under one joint (" + join_names(names) +
+                                "): Untangle needs one skeleton tree");
+  }
+  std::vector<int> order;
+  std::vector<std::string> helpers;
+  std::deque<int> queue{root};
+  while (!queue.empty()) {
+    const int n = queue.front();
+    queue.pop_front();
+    order.push_back(n);
+    std::vector<int> children;
+    for (const int c : m.nodes[n].children) {
+      if (!is_joint[c]) continue;
+      if (any_weight && !below[c] && !weighted[n]) {
+        helpers.push_back(node_label(m, c));
+        continue;
+      }
+      children.push_back(c);
+    }
+    std::sort(children.begin(), children.end());
+    queue.insert(queue.end(), children.begin(), children.end());
+  }
+  if (notes) {
+    std::vector<std::string> outside;
+    for (int n = 0; n < node_count; ++n) {
+      if (!is_joint[n] || n == root) continue;
+      bool under_root = false;
+      for (int a = parents[n]; a >= 0; a = parents[a]) under_root = under_root || a == root;
+      if (!under_root) outside.push_back(node_label(m, n));
+    }
+    if (!helpers.empty() || !outside.empty())
+      notes->push_back("left out of the skeleton (they move no skin: IK targets, poles, controls, sockets, or joints "
+                       "above the body): " + join_names(helpers) + (helpers.empty() || outside.empty() ? "" : ", ") +
+                       join_names(outside));
+  }
+  return order;
+}
+
+// A joint node's rigid frame at bind time: rotation, uniform scale, origin (in bind space).
+StatusOr<Similarity> bind_frame(const Mat4& bind, const tinygltf::Model& m, int n, const std::string& path) {
+  return decompose_similarity(bind, path, "the bind matrix (inverse of the inverse bind matrix) of " + node_label(m, n));
 }
 
 }  // namespace
@@ -141,22 +258,51 @@ StatusOr<Character> load_character(const std::string& path) {
   auto parents_or = node_parents(m, path);
   if (!parents_or.is_ok()) return parents_or.status();
   const std::vector<int>& parents = *parents_or;
-  auto skin_or = choose_skin(m, path);
-  if (!skin_or.is_ok()) return skin_or.status();
-  const int skin = *skin_or;
-  auto order_or = order_joints(m, skin, parents, path);
-  if (!order_or.is_ok()) return order_or.status();
+  auto skins_or = character_skins(m, path, &ch.notes);
+  if (!skins_or.is_ok()) return skins_or.status();
+  const std::vector<int>& skins = *skins_or;
+  for (const int s : skins)
+    if (m.skins[s].joints.empty()) return file_error(path, skin_label(m, s) + " has no joints");
+  std::map<int, std::map<int, Mat4>> ibm;  // skin -> node -> inverse bind matrix
+  for (const int s : skins) {
+    auto binds = inverse_binds(m, s, path);
+    if (!binds.is_ok()) return binds.status();
+    ibm[s] = std::move(*binds);
+  }
+  auto raw_or = read_raw_skin(*doc, skins, &ch.notes);
+  if (!raw_or.is_ok()) return raw_or.status();
+  const RawSkin& raw = *raw_or;
+  std::vector<bool> weighted(m.nodes.size(), false);
+  for (size_t v = 0; v < raw.positions.size(); ++v)
+    for (int k = 0; k < 4; ++k)
+      if (raw.nodes[v][k] >= 0 && raw.weights[v][k] > kWeightEpsilon) weighted[raw.nodes[v][k]] = true;
 
+  auto nodes_or = skeleton_nodes(m, skins, parents, weighted, path, &ch.notes);
+  if (!nodes_or.is_ok()) return nodes_or.status();
   SkeletonMap map;
-  map.skin = skin;
-  map.joint_nodes = *order_or;
+  map.joint_nodes = *nodes_or;
   const int count = static_cast<int>(map.joint_nodes.size());
   map.node_to_joint.assign(m.nodes.size(), -1);
   for (int j = 0; j < count; ++j) map.node_to_joint[map.joint_nodes[j]] = j;
-  for (const int n : m.skins[skin].joints) map.skin_to_joint.push_back(map.node_to_joint[n]);
 
-  // Non-joint ancestors of the root become the root frame; their uniform scale goes into offsets.
+  // The bind pose, from the inverse bind matrices alone (never from the file's node values, so a
+  // character's capsules do not depend on which pose file of it is read). The first skin listing a
+  // joint gives its bind; a file without inverse bind matrices is bound in the pose it is in.
   const std::vector<Mat4> world = world_matrices(m, parents);
+  std::map<int, Mat4> bind;  // node -> bind matrix, in bind space
+  for (const int s : skins)
+    for (const auto& [n, matrix] : ibm[s])
+      if (!bind.count(n)) bind[n] = matrix.inverse();
+  const bool from_file_pose = bind.empty();
+  if (from_file_pose) {
+    for (const int s : skins)
+      for (const int n : m.skins[s].joints) bind[n] = world[n];
+    ch.notes.push_back("the skin has no inverse bind matrices: it is bound in the pose the file is in");
+  }
+  for (const int n : map.joint_nodes)
+    if (!bind.count(n))
+      return file_error(path, node_label(m, n) + " is a joint of the skeleton without an inverse bind matrix");
+
   const int root_node = map.joint_nodes[0];
   Similarity frame;
   std::vector<std::string> folded;
@@ -172,77 +318,153 @@ StatusOr<Character> load_character(const std::string& path) {
     ch.notes.push_back("folded " + join_names(folded) + " above the root joint into the root frame");
   }
 
-  auto bind_or = bind_matrices(m, skin, path);
-  if (!bind_or.is_ok()) return bind_or.status();
-  const std::vector<Mat4>& bind = *bind_or;  // indexed like skin.joints
-  std::vector<int> joint_to_skin(count);
-  for (size_t k = 0; k < map.skin_to_joint.size(); ++k) joint_to_skin[map.skin_to_joint[k]] = static_cast<int>(k);
+  // The rest pose (q = 0) puts the root where the file has it; `placement` carries bind space there.
+  const Mat4 placement = world[root_node] * bind[root_node].inverse();
+  auto placement_sim = decompose_similarity(placement, path, "the placement of the bind pose (" +
+                                                                 node_label(m, root_node) + "'s world transform "
+                                                                 "against its bind matrix)");
+  if (!placement_sim.is_ok()) return placement_sim.status();
 
   std::vector<rig::Joint> joints(count);
-  std::vector<double> scale_below(count);  // accumulated scale of each joint's frame
-  std::vector<bool> has_radius(count, false);
-  bool scaled = std::abs(frame.scale - 1.0) > 1e-9;
+  std::vector<JointExtras> extras(count);
+  std::vector<Similarity> bind_sim(count);
+  std::vector<double> node_scale_below(count, 1.0);  // accumulated node scales: the file's own metres
+  ch.node_scale.assign(count, 1.0);
+  bool scaled = std::abs(placement_sim->scale - 1.0) > 1e-9;
   for (int j = 0; j < count; ++j) {
     const int n = map.joint_nodes[j];
     auto trs = node_trs(m, n, path);
     if (!trs.is_ok()) return trs.status();
     if (!is_uniform_scale(trs->scale))
       return file_error(path, node_label(m, n) + " (a joint) has a non-uniform scale: Untangle needs uniform scales on joints");
+    auto b = bind_frame(bind[n], m, n, path);
+    if (!b.is_ok()) return b.status();
+    bind_sim[j] = *b;
     rig::Joint& joint = joints[j];
     joint.name = m.nodes[n].name.empty() ? "node" + std::to_string(n) : m.nodes[n].name;
     joint.parent = j == 0 ? -1 : map.node_to_joint[parents[n]];
-    const double above = j == 0 ? frame.scale : scale_below[joint.parent];
-    joint.offset = above * trs->translation;
-    scale_below[j] = above * trs->scale.mean();
-    scaled = scaled || std::abs(trs->scale.mean() - 1.0) > 1e-9;
-    if (j == 0 || bind.empty()) {
-      joint.rest = j == 0 ? trs->rotation : Quat::Identity();
+    ch.node_scale[j] = placement_sim->scale * b->scale;
+    const double above = j == 0 ? frame.scale : node_scale_below[joint.parent];
+    node_scale_below[j] = above * trs->scale.mean();
+    if (j == 0) {
+      joint.offset = frame.scale * trs->translation;
+      joint.rest = trs->rotation;
     } else {
-      const Mat4 relative = bind[joint_to_skin[joint.parent]].inverse() * bind[joint_to_skin[j]];
-      joint.rest = Quat(nearest_rotation(relative.topLeftCorner<3, 3>())).normalized();
+      const Similarity& p = bind_sim[joint.parent];
+      joint.offset = placement_sim->scale * (p.rotation.transpose() * (b->translation - p.translation));
+      joint.rest = Quat(nearest_rotation(p.rotation.transpose() * b->rotation)).normalized();
+      // Inverse bind matrices are floats; where the node's own translation is the same bone to
+      // float precision, keep its exact value (a pose file that moves the bone does not agree).
+      const Vec3 node_offset = above * trs->translation;
+      const double float_slack = kFloatBindSlack * placement_sim->scale * (b->translation.norm() + p.translation.norm());
+      if ((node_offset - joint.offset).norm() <= float_slack + 1e-12) joint.offset = node_offset;
     }
+    scaled = scaled || std::abs(ch.node_scale[j] - 1.0) > 1e-9;
     map.node_rotation.push_back(trs->rotation);
-    bool radius = false;
-    if (Status s = read_joint_extras(m, n, joint, radius, path); !s.is_ok()) return s;
-    has_radius[j] = radius;
+    auto e = read_joint_extras(m, n, joint, path);
+    if (!e.is_ok()) return e.status();
+    extras[j] = *e;
+    if (e->has_tip) joint.tip = ch.node_scale[j] * e->tip_in_node;
   }
-  if (scaled) ch.notes.push_back("multiplied node scales into the joint offsets so that the skeleton is in metres");
-  if (bind.empty()) ch.notes.push_back("the skin has no inverse bind matrices: rest rotations are identity");
+  if (scaled) ch.notes.push_back("multiplied node and bind scales into the bone lengths so that the skeleton is in metres");
 
   Eigen::Isometry3d root_frame = Eigen::Isometry3d::Identity();
   root_frame.linear() = frame.rotation;
   root_frame.translation() = frame.translation;
+  // Joints that move no skin and have none below them (end bones) never move: turning them
+  // changes nothing the solver sees.
+  const bool any_weight = std::find(weighted.begin(), weighted.end(), true) != weighted.end();
+  for (int j = count - 1; j >= 0 && any_weight; --j) {
+    bool moves_skin = weighted[map.joint_nodes[j]];
+    for (int c = j + 1; c < count && !moves_skin; ++c)
+      if (joints[c].parent == j && !joints[c].fixed) moves_skin = true;
+    joints[j].fixed = !moves_skin;
+  }
   ch.skeleton = rig::Skeleton(joints, root_frame);
   ch.pose = VecX::Zero(ch.skeleton.coordinate_count());
-  for (int j = 0; j < count; ++j)
+  for (int j = 1; j < count; ++j)
     ch.pose.segment<3>(3 * j) = rig::coordinates_from_local_rotation(ch.skeleton.joint(j), map.node_rotation[j]);
 
-  auto skin_mesh = read_skin_mesh(*doc, map, world, &ch.notes);
-  if (!skin_mesh.is_ok()) return skin_mesh.status();
-  ch.skin = std::move(*skin_mesh);
+  // The skin in the rest pose, by the glTF rule (vertex = sum of weight * joint world * inverse
+  // bind * position), with every joint at its bind: the mesh node's own transform plays no part.
+  std::map<std::pair<int, int>, Mat4> to_rest;  // (skin, node) -> position to rest-pose world
+  auto vertex_map = [&](int skin, int node) -> const Mat4& {
+    auto it = to_rest.find({skin, node});
+    if (it != to_rest.end()) return it->second;
+    const auto own = ibm[skin].find(node);
+    const Mat4 inverse_bind = own == ibm[skin].end() ? Mat4(Mat4::Identity()) : own->second;
+    const auto b = bind.find(node);
+    const Mat4 joint_bind = b == bind.end() ? world[node] : b->second;
+    return to_rest[{skin, node}] = placement * joint_bind * inverse_bind;
+  };
+  // An influence on a joint outside the skeleton moves with its nearest ancestor inside it.
+  auto skeleton_joint = [&](int node) {
+    for (int a = node; a >= 0; a = parents[a])
+      if (map.node_to_joint[a] >= 0) return map.node_to_joint[a];
+    return -1;
+  };
+  rig::SkinMesh& skin = ch.skin;
+  skin.triangles = raw.triangles;
+  for (size_t v = 0; v < raw.positions.size(); ++v) {
+    Vec3 placed = Vec3::Zero();
+    std::array<int, 4> js{0, 0, 0, 0};
+    Vec4 ws = Vec4::Zero();
+    int used = 0;
+    for (int k = 0; k < 4; ++k) {
+      const int node = raw.nodes[v][k];
+      if (node < 0 || raw.weights[v][k] <= 0.0) continue;
+      placed += raw.weights[v][k] * (vertex_map(raw.skin[v], node) * raw.positions[v].homogeneous()).head<3>();
+      const int j = skeleton_joint(node);
+      if (j < 0) continue;
+      js[used] = j;
+      ws[used++] = raw.weights[v][k];
+    }
+    if (ws.sum() > 0.0) {
+      ws /= ws.sum();
+    } else {
+      placed = (placement * raw.positions[v].homogeneous()).head<3>();
+    }
+    skin.positions.push_back(placed);
+    skin.joints.push_back(js);
+    skin.weights.push_back(ws);
+  }
 
-  // Radii the file does not give come from the skin (the root has no segment, so needs none).
+  // Capsules the file does not give come from the skin. A file that gives capsule radii states its
+  // capsules: tips are then only those it gives.
   ch.radius_fitted.assign(count, false);
+  ch.tip_fitted.assign(count, false);
+  bool any_radius = false, any_tip = false;
   std::vector<int> missing;
-  for (int j = 1; j < count; ++j)
-    if (!has_radius[j]) missing.push_back(j);
-  if (!missing.empty()) {
+  for (int j = 1; j < count; ++j) {
+    any_radius = any_radius || extras[j].has_radius;
+    if (!extras[j].has_radius) missing.push_back(j);
+  }
+  for (int j = 0; j < count; ++j) any_tip = any_tip || extras[j].has_tip;
+  const bool fit_tips = !any_radius && !any_tip;
+  if (!missing.empty() || fit_tips) {
     std::vector<std::string> fit_notes;
-    // Area-weighted (OpenMesh one-ring areas), so a densely tessellated face or hand does not
-    // outvote the rest of its limb; a skin without triangles falls back to counting vertices.
-    const std::vector<double> fitted = mesh::fit_capsule_radii_area_weighted(ch.skeleton, ch.skin, &fit_notes);
-    std::vector<std::string> names, unsupported;
+    const double min_length = rig::kMinSegmentFraction * rig::rest_height(ch.skeleton);
+    const mesh::CapsuleFit fit = mesh::fit_capsules_area_weighted(ch.skeleton, ch.skin, min_length, &fit_notes);
+    std::vector<std::string> names, unsupported, tips;
     for (const int j : missing) {
-      if (fitted[j] >= 0.0) {
-        joints[j].radius = fitted[j];
+      if (fit.radius[j] >= 0.0) {
+        joints[j].radius = fit.radius[j];
         ch.radius_fitted[j] = true;
         names.push_back(joints[j].name);
-      } else {
+      } else if (!joints[j].fixed || weighted[map.joint_nodes[joints[j].parent]]) {
         unsupported.push_back(joints[j].name);
       }
     }
+    for (int j = 0; j < count && fit_tips; ++j) {
+      if (fit.tip_radius[j] < 0.0) continue;
+      joints[j].tip = fit.tip[j];
+      joints[j].tip_radius = fit.tip_radius[j];
+      ch.tip_fitted[j] = true;
+      tips.push_back(joints[j].name);
+    }
     ch.skeleton = rig::Skeleton(joints, root_frame);
     if (!names.empty()) ch.notes.push_back("fitted capsule radii from the skin for " + join_names(names));
+    if (!tips.empty()) ch.notes.push_back("fitted tip capsules (to the end of their skin) for " + join_names(tips));
     if (!unsupported.empty()) ch.notes.push_back("no radius given or fitted for " + join_names(unsupported));
     // The fitter speaks of every segment; keep what it says about the ones it was asked for.
     for (const std::string& note : fit_notes)

@@ -71,19 +71,29 @@ Status set_joint_rotations(tinygltf::Model& m, const Character& ch, const VecX& 
   return Status::ok();
 }
 
-// Fitted radii are written into the node extras, so the file says what the solver used and the
+// Fitted capsules are written into the node extras, so the file says what the solver used and the
 // next load reads them instead of fitting again. Other extras stay.
-void write_fitted_radii(tinygltf::Model& m, const Character& ch) {
+void write_fitted_capsules(tinygltf::Model& m, const Character& ch) {
+  auto fitted = [](const std::vector<bool>& flags, int j) { return j < static_cast<int>(flags.size()) && flags[j]; };
   for (int j = 0; j < ch.skeleton.joint_count(); ++j) {
-    if (j >= static_cast<int>(ch.radius_fitted.size()) || !ch.radius_fitted[j]) continue;
+    if (!fitted(ch.radius_fitted, j) && !fitted(ch.tip_fitted, j)) continue;
     tinygltf::Value& extras = m.nodes[ch.joint_nodes[j]].extras;
     tinygltf::Value::Object object;
     if (extras.IsObject()) {
       for (const std::string& key : extras.Keys()) object[key] = extras.Get(key);
     } else if (extras.Type() != tinygltf::NULL_TYPE) {
-      continue;  // extras that are not an object have no place for a radius
+      continue;  // extras that are not an object have no place for a capsule
     }
-    object["radius"] = tinygltf::Value(ch.skeleton.joint(j).radius);
+    const rig::Joint& joint = ch.skeleton.joint(j);
+    if (fitted(ch.radius_fitted, j)) object["radius"] = tinygltf::Value(joint.radius);
+    if (fitted(ch.tip_fitted, j)) {
+      // The tip is in the node's own units (README.md), its radius in metres.
+      const double scale = j < static_cast<int>(ch.node_scale.size()) ? ch.node_scale[j] : 1.0;
+      tinygltf::Value::Array tip;
+      for (int a = 0; a < 3; ++a) tip.push_back(tinygltf::Value(joint.tip[a] / scale));
+      object["tip"] = tinygltf::Value(std::move(tip));
+      object["tip_radius"] = tinygltf::Value(joint.tip_radius);
+    }
     extras = tinygltf::Value(std::move(object));
   }
 }
@@ -97,7 +107,7 @@ bool keep_image_as_is(const std::string*, const std::string*, const tinygltf::Im
 StatusOr<tinygltf::Model> posed_copy(const Character& ch, const VecX& q) {
   tinygltf::Model m = ch.document->model;
   if (Status s = set_joint_rotations(m, ch, q); !s.is_ok()) return s;
-  write_fitted_radii(m, ch);
+  write_fitted_capsules(m, ch);
   drop_animations(m);
   if (Status s = pack_buffers(m, ch.path); !s.is_ok()) return s;
   return m;

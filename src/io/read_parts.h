@@ -1,6 +1,7 @@
 #pragma once
 // PRIVATE to the io module. The pieces of load_character, one file each: the skeleton
 // (character_read.cc), the skin mesh (skin_read.cc) and the animations (animation_read.cc).
+#include <array>
 #include <string>
 #include <vector>
 
@@ -11,18 +12,26 @@
 
 namespace untangle::io {
 
+// The skinned triangles of every mesh node that uses one of the character's skins, as stored:
+// positions in the mesh's own space (the glTF rule places a skinned vertex by its joints alone,
+// never by the mesh node's transform), influences on glTF node indices.
+struct RawSkin {
+  std::vector<Vec3> positions;               // #vertices, POSITION as stored
+  std::vector<int> skin;                     // #vertices, the glTF skin the vertex belongs to
+  std::vector<std::array<int, 4>> nodes;     // #vertices, joint nodes of the four strongest influences (-1: none)
+  std::vector<Vec4> weights;                 // #vertices, normalised to sum 1 (all 0: unweighted)
+  std::vector<std::array<int, 3>> triangles; // #triangles
+};
+
+// Reads every triangle primitive of every mesh node whose skin is in `skins`.
+StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& skins, std::vector<std::string>* notes);
+
 // How the skeleton maps onto the document, for the readers that come after it.
 struct SkeletonMap {
-  int skin = -1;                  // the skin the skeleton comes from
   std::vector<int> joint_nodes;   // skeleton joint -> node
-  std::vector<int> skin_to_joint; // index in skin.joints -> skeleton joint
   std::vector<int> node_to_joint; // node -> skeleton joint, -1 for other nodes
   std::vector<Quat> node_rotation;  // skeleton joint -> its node's local rotation (the file's pose)
 };
-
-// Every primitive of every mesh node that uses the skin, in bind pose world space.
-StatusOr<rig::SkinMesh> read_skin_mesh(const Document& doc, const SkeletonMap& map, const std::vector<Mat4>& world,
-                                       std::vector<std::string>* notes);
 
 // The document's animations as keyed local rotations of the skeleton's joints.
 StatusOr<std::vector<NamedAnimation>> read_animations(const Document& doc, const SkeletonMap& map,

@@ -1,5 +1,5 @@
-// The skin mesh: every triangle primitive of every mesh node that uses the skeleton's skin, in the
-// bind pose, in world space, with influences on skeleton joint indices.
+// The skin as stored: every triangle primitive of every mesh node that uses one of the character's
+// skins, with influences on node indices (character_read.cc places it).
 #include <algorithm>
 #include <array>
 #include <utility>
@@ -33,20 +33,19 @@ using Influence = std::pair<double, int>;  // weight, skin joint index
 
 }  // namespace
 
-StatusOr<rig::SkinMesh> read_skin_mesh(const Document& doc, const SkeletonMap& map, const std::vector<Mat4>& world,
-                                       std::vector<std::string>* notes) {
+StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& skins, std::vector<std::string>* notes) {
   const tinygltf::Model& m = doc.model;
   const std::string& path = doc.path;
-  rig::SkinMesh out;
+  RawSkin out;
   int zero_weight_vertices = 0;
   bool merged_extra_influences = false;
   for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n) {
     const tinygltf::Node& node = m.nodes[n];
-    if (node.skin != map.skin || node.mesh < 0) continue;
+    if (node.mesh < 0 || std::find(skins.begin(), skins.end(), node.skin) == skins.end()) continue;
     if (node.mesh >= static_cast<int>(m.meshes.size()))
       return file_error(path, node_label(m, n) + " uses mesh " + std::to_string(node.mesh) + ", which does not exist");
     const tinygltf::Mesh& mesh = m.meshes[node.mesh];
-    const Mat4& placement = world[n];
+    const std::vector<int>& skin_joints = m.skins[node.skin].joints;
     for (int p = 0; p < static_cast<int>(mesh.primitives.size()); ++p) {
       const tinygltf::Primitive& prim = mesh.primitives[p];
       const std::string label = "mesh " + std::to_string(node.mesh) + (mesh.name.empty() ? "" : " '" + mesh.name + "'") +
@@ -107,34 +106,34 @@ StatusOr<rig::SkinMesh> read_skin_mesh(const Document& doc, const SkeletonMap& m
       }
 
       const int base = static_cast<int>(out.positions.size());
-      const int skin_joints = static_cast<int>(map.skin_to_joint.size());
+      const int joint_count = static_cast<int>(skin_joints.size());
       std::vector<Influence> influences;
       for (size_t v = 0; v < count; ++v) {
-        const Vec3 local(positions->values[3 * v], positions->values[3 * v + 1], positions->values[3 * v + 2]);
-        out.positions.push_back((placement * local.homogeneous()).head<3>());
+        out.positions.emplace_back(positions->values[3 * v], positions->values[3 * v + 1], positions->values[3 * v + 2]);
+        out.skin.push_back(node.skin);
         influences.clear();
         for (size_t set = 0; set < joint_sets.size(); ++set) {
           for (int k = 0; k < 4; ++k) {
             const double w = weight_sets[set].values[4 * v + k];
             const int s = static_cast<int>(joint_sets[set].values[4 * v + k]);
-            if (s >= skin_joints) {
+            if (s >= joint_count) {
               // Exporters pad unused influences with arbitrary indices; only a weighted one is wrong.
               if (w > 0.0)
                 return file_error(path, label + ": vertex " + std::to_string(v) + " is weighted to skin joint " +
-                                            std::to_string(s) + ", the skin has " + std::to_string(skin_joints));
+                                            std::to_string(s) + ", the skin has " + std::to_string(joint_count));
               continue;
             }
-            influences.emplace_back(w, s);
+            if (w > 0.0) influences.emplace_back(w, s);
           }
         }
         // More than four influences: keep the four strongest (SkinMesh holds four).
         std::stable_sort(influences.begin(), influences.end(),
                          [](const Influence& a, const Influence& b) { return a.first > b.first; });
-        std::array<int, 4> joints{0, 0, 0, 0};
+        std::array<int, 4> nodes{-1, -1, -1, -1};
         Vec4 weights = Vec4::Zero();
         for (int k = 0; k < 4 && k < static_cast<int>(influences.size()); ++k) {
-          joints[k] = map.skin_to_joint[influences[k].second];
-          weights[k] = std::max(0.0, influences[k].first);
+          nodes[k] = skin_joints[influences[k].second];
+          weights[k] = influences[k].first;
         }
         const double sum = weights.sum();
         if (sum > 0.0) {
@@ -142,7 +141,7 @@ StatusOr<rig::SkinMesh> read_skin_mesh(const Document& doc, const SkeletonMap& m
         } else {
           ++zero_weight_vertices;
         }
-        out.joints.push_back(joints);
+        out.nodes.push_back(nodes);
         out.weights.push_back(weights);
       }
       for (const auto& t : triangles) out.triangles.push_back({base + t[0], base + t[1], base + t[2]});
@@ -152,7 +151,7 @@ StatusOr<rig::SkinMesh> read_skin_mesh(const Document& doc, const SkeletonMap& m
     notes->push_back("vertices with more than 4 influences keep their 4 strongest");
   if (notes && zero_weight_vertices > 0)
     notes->push_back(std::to_string(zero_weight_vertices) + " skin vertices have no weight (kept with zero weights)");
-  if (notes && out.empty()) notes->push_back("no skinned triangle mesh uses the skin: radii cannot be fitted");
+  if (notes && out.positions.empty()) notes->push_back("no skinned triangle mesh uses the skin: radii cannot be fitted");
   return out;
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <utility>
 
 #include "rig/forward_kinematics.h"
@@ -11,14 +10,15 @@ namespace untangle::mesh {
 
 namespace {
 
-// Below this weight no joint dominates a vertex: blended vertices at the joints belong to no
-// single segment and would pull radii towards the joint's bulge.
-constexpr double kDominantWeight = 0.5;
 // Segments shorter than this have no axis to measure from.
 constexpr double kMinSegmentLength = 1e-6;
 
+// Below this weight no joint dominates a vertex: blended vertices at the joints belong to no
+// single capsule and would pull radii towards the joint's bulge.
+constexpr double kDominantWeight = 0.5;
+
 // The joint that owns vertex v, or -1 when none has weight >= kDominantWeight.
-int dominant_joint(const rig::SkinMesh& skin, size_t v, int joint_count) {
+int owner_joint(const rig::SkinMesh& skin, size_t v, int joint_count) {
   if (v >= skin.joints.size() || v >= skin.weights.size()) return -1;
   for (int k = 0; k < 4; ++k) {
     const double w = skin.weights[v][k];
@@ -54,12 +54,6 @@ double quantile(std::vector<double>& values, double fraction) {
   return values[lo] * (1.0 - f) + values[hi] * f;
 }
 
-std::string format_metres(double r) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4f m", r);
-  return buf;
-}
-
 // Quantile of `values` where each value counts with its weight: the value at which the cumulative
 // weight (each sample centred on its own weight) reaches `fraction` of the total, interpolated.
 double weighted_quantile(std::vector<std::pair<double, double>>& samples, double fraction) {
@@ -82,7 +76,148 @@ double weighted_quantile(std::vector<std::pair<double, double>>& samples, double
   return samples.back().first;
 }
 
+
+// The radius a set of (distance, weight) samples gives: the weighted quantile, or the plain one
+// when no sample has weight.
+double radius_of(std::vector<std::pair<double, double>>& samples) {
+  double total = 0.0;
+  for (const auto& sample : samples) total += sample.second;
+  if (total > 0.0) return weighted_quantile(samples, kRadiusQuantile);
+  std::vector<double> plain;
+  for (const auto& sample : samples) plain.push_back(sample.first);
+  return quantile(plain, kRadiusQuantile);
+}
+
+// One joint's share of the fit. `pool` holds its own vertices plus those merged up from children
+// that carry no capsule. Returns false when the joint carries no capsule either, so that the
+// caller merges the pool into the parent's.
+struct Fitter {
+  const rig::Skeleton& skeleton;
+  const rig::SkinMesh& skin;
+  const std::vector<double>& weight;  // per vertex, or empty
+  const rig::JointFrames& rest;
+  double min_length;
+  CapsuleFit& fit;
+  std::vector<std::string>* notes;
+
+  double weight_of(int v) const { return weight.empty() ? 1.0 : std::max(0.0, weight[v]); }
+
+  bool fit_segments(int j, const std::vector<int>& pool) {
+    std::vector<int> candidates;
+    for (const int c : skeleton.children(j))
+      if (skeleton.joint(c).offset.norm() >= std::max(min_length, kMinSegmentLength)) candidates.push_back(c);
+    // Give each vertex to its nearest segment; drop segments that too few vertices lie beside
+    // (helpers placed away from the skin) and share their vertices out again.
+    std::vector<std::vector<std::pair<double, double>>> samples;
+    for (;;) {
+      samples.assign(candidates.size(), {});
+      for (const int v : pool) {
+        int best = -1;
+        Projection nearest;
+        for (size_t k = 0; k < candidates.size(); ++k) {
+          const Projection pr = project(skin.positions[v], rest.position[j], rest.position[candidates[k]]);
+          if (best < 0 || pr.segment_distance < nearest.segment_distance) best = static_cast<int>(k), nearest = pr;
+        }
+        // Vertices past either end (the cap of a hand, the crotch) measure the joint, not the bone.
+        if (best >= 0 && nearest.t >= 0.0 && nearest.t <= 1.0) samples[best].push_back({nearest.axis_distance, weight_of(v)});
+      }
+      std::vector<int> kept;
+      for (size_t k = 0; k < candidates.size(); ++k)
+        if (static_cast<int>(samples[k].size()) >= kMinSupportingVertices) kept.push_back(candidates[k]);
+      if (kept.size() == candidates.size()) break;
+      candidates = kept;
+    }
+    for (size_t k = 0; k < candidates.size(); ++k)
+      fit.radius[candidates[k]] = std::max(kMinFittedRadius, radius_of(samples[k]));
+    return !candidates.empty();
+  }
+
+  // A capsule from the joint's origin toward the centre of its skin, as far as the skin reaches.
+  bool fit_tip(int j, const std::vector<int>& pool) {
+    if (static_cast<int>(pool.size()) < kMinSupportingVertices) return false;
+    const Vec3 origin = rest.position[j];
+    Vec3 centre = Vec3::Zero();
+    double total = 0.0;
+    for (const int v : pool) {
+      const double w = std::max(weight_of(v), 1e-12);
+      centre += w * skin.positions[v];
+      total += w;
+    }
+    centre /= total;
+    Vec3 direction = centre - origin;
+    const int parent = skeleton.joint(j).parent;
+    if (direction.norm() < kMinSegmentLength && parent >= 0) direction = origin - rest.position[parent];
+    if (direction.norm() < kMinSegmentLength) return false;
+    direction.normalize();
+    std::vector<std::pair<double, double>> along, around;
+    for (const int v : pool) {
+      const Vec3 d = skin.positions[v] - origin;
+      const double t = d.dot(direction);
+      if (t < 0.0) continue;
+      along.push_back({t, weight_of(v)});
+      around.push_back({(d - t * direction).norm(), weight_of(v)});
+    }
+    if (static_cast<int>(along.size()) < kMinSupportingVertices) return false;
+    double total_along = 0.0;
+    for (const auto& a : along) total_along += a.second;
+    const double reach = total_along > 0.0 ? weighted_quantile(along, kTipExtentQuantile) : [&] {
+      std::vector<double> plain;
+      for (const auto& a : along) plain.push_back(a.first);
+      return quantile(plain, kTipExtentQuantile);
+    }();
+    const double radius = std::max(kMinFittedRadius, radius_of(around));
+    // The cap's round end supplies the last radius of the reach.
+    const double length = reach - radius;
+    if (length < std::max(min_length, kMinSegmentLength)) return false;
+    fit.tip[j] = rest.rotation[j].transpose() * (length * direction);
+    fit.tip_radius[j] = radius;
+    return true;
+  }
+};
+
 }  // namespace
+
+CapsuleFit fit_capsules(const rig::Skeleton& skeleton, const rig::SkinMesh& skin, const std::vector<double>& vertex_weight,
+                        double min_length, std::vector<std::string>* notes) {
+  const int n = skeleton.joint_count();
+  CapsuleFit fit;
+  fit.radius.assign(n, -1.0);
+  fit.tip.assign(n, Vec3::Zero());
+  fit.tip_radius.assign(n, -1.0);
+  if (n == 0) return fit;
+  // Bind pose = rest pose: the skin's vertices surround the bones at q = 0.
+  rig::JointFrames rest;
+  rig::forward_kinematics(skeleton, rig::rest_pose(skeleton), rest);
+  // A weight vector whose entries are all 0 says nothing: count every vertex once instead.
+  bool any_weight = false;
+  for (const double w : vertex_weight) any_weight = any_weight || w > 0.0;
+  static const std::vector<double> kNone;
+  const std::vector<double>& weight = any_weight ? vertex_weight : kNone;
+
+  std::vector<std::vector<int>> pool(n);
+  for (size_t v = 0; v < skin.positions.size(); ++v) {
+    const int owner = owner_joint(skin, v, n);
+    if (owner >= 0 && skin.positions[v].allFinite()) pool[owner].push_back(static_cast<int>(v));
+  }
+  Fitter fitter{skeleton, skin, weight, rest, min_length, fit, notes};
+  // Children before parents, so that a joint's pool already holds what its children merged up.
+  for (int j = n - 1; j >= 0; --j) {
+    if (pool[j].empty()) continue;
+    if (fitter.fit_segments(j, pool[j])) continue;
+    if (fitter.fit_tip(j, pool[j])) continue;
+    const int parent = skeleton.joint(j).parent;
+    if (parent >= 0) pool[parent].insert(pool[parent].end(), pool[j].begin(), pool[j].end());
+  }
+  if (notes) {
+    for (int c = 1; c < n; ++c) {
+      const double length = skeleton.joint(c).offset.norm();
+      if (fit.radius[c] < 0.0 && length >= std::max(min_length, kMinSegmentLength))
+        notes->push_back("segment to '" + skeleton.joint(c).name + "': fewer than " +
+                         std::to_string(kMinSupportingVertices) + " skin vertices beside it, no radius fitted");
+    }
+  }
+  return fit;
+}
 
 std::vector<double> fit_capsule_radii(const rig::Skeleton& skeleton, const rig::SkinMesh& skin,
                                       std::vector<std::string>* notes) {
@@ -92,59 +227,7 @@ std::vector<double> fit_capsule_radii(const rig::Skeleton& skeleton, const rig::
 std::vector<double> fit_capsule_radii_weighted(const rig::Skeleton& skeleton, const rig::SkinMesh& skin,
                                                const std::vector<double>& vertex_weight,
                                                std::vector<std::string>* notes) {
-  const bool weighted = !vertex_weight.empty();
-  const int n = skeleton.joint_count();
-  std::vector<double> radii(n, -1.0);
-  if (n == 0) return radii;
-  // Bind pose = rest pose: the skin's vertices surround the bones at q = 0.
-  const std::vector<Vec3> position = rig::joint_positions(skeleton, rig::rest_pose(skeleton));
-
-  // Distances from each child segment's axis of the vertices assigned to it.
-  std::vector<std::vector<double>> distances(n);
-  std::vector<std::vector<std::pair<double, double>>> samples(n);  // (distance, vertex weight)
-  for (size_t v = 0; v < skin.positions.size(); ++v) {
-    const int owner = dominant_joint(skin, v, n);
-    if (owner < 0) continue;
-    const Vec3& p = skin.positions[v];
-    if (!p.allFinite()) continue;
-    int best_child = -1;
-    Projection best;
-    for (const int c : skeleton.children(owner)) {
-      if ((position[c] - position[owner]).norm() < kMinSegmentLength) continue;
-      const Projection pr = project(p, position[owner], position[c]);
-      if (best_child < 0 || pr.segment_distance < best.segment_distance) {
-        best_child = c;
-        best = pr;
-      }
-    }
-    // Vertices past either end (the cap of a hand, the crotch) measure the joint, not the bone.
-    if (best_child < 0 || best.t < 0.0 || best.t > 1.0) continue;
-    distances[best_child].push_back(best.axis_distance);
-    const double w = weighted && v < vertex_weight.size() ? std::max(0.0, vertex_weight[v]) : 1.0;
-    samples[best_child].push_back({best.axis_distance, w});
-  }
-
-  for (int c = 1; c < n; ++c) {
-    const std::string& name = skeleton.joint(c).name;
-    const double length = skeleton.joint(c).offset.norm();
-    if (distances[c].empty()) {
-      if (notes && length >= kMinSegmentLength)
-        notes->push_back("segment to '" + name + "': no skin vertex supports it, no radius fitted");
-      continue;
-    }
-    double total_weight = 0.0;
-    for (const auto& sample : samples[c]) total_weight += sample.second;
-    // Without weights (or where none of the segment's vertices lies on a triangle) every vertex counts once.
-    const double raw = weighted && total_weight > 0.0 ? weighted_quantile(samples[c], kRadiusQuantile)
-                                                      : quantile(distances[c], kRadiusQuantile);
-    const double hi = std::max(kMinFittedRadius, kMaxRadiusPerLength * length);
-    const double r = std::clamp(raw, kMinFittedRadius, hi);
-    if (notes && r != raw)
-      notes->push_back("segment to '" + name + "': fitted radius " + format_metres(raw) + " clamped to " +
-                       format_metres(r));
-    radii[c] = r;
-  }
-  return radii;
+  return fit_capsules(skeleton, skin, vertex_weight, 0.0, notes).radius;
 }
 
 }  // namespace untangle::mesh

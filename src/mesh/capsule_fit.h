@@ -1,13 +1,16 @@
 #pragma once
-// Capsule radii from a skinned surface, for characters whose file gives no `extras.radius`.
+// Capsules from a skinned surface, for characters whose file gives no `extras.radius`.
 //
 // The segment of joint c runs from parent(c)'s origin to c's origin in the rest pose (q = 0) and is
-// carried by parent(c)'s frame, so the skin that surrounds it is the skin that parent(c) moves: the
-// vertices whose dominant weight (>= 0.5) is on parent(c). When parent(c) has several children
-// (hips, chest) each such vertex goes to the nearest of those child segments.
+// carried by parent(c)'s frame, so the skin around it is the skin parent(c) moves: the vertices
+// whose strongest weight is on parent(c), each given to the nearest of parent(c)'s segments.
+// A joint that carries no segment long enough to keep (a head without an end bone, a hand whose
+// fingers are all tiny, a foot) gets a tip capsule that reaches the end of its skin instead; the
+// skin of joints that carry neither is merged into their parent's capsules.
 #include <string>
 #include <vector>
 
+#include "core/types.h"
 #include "rig/skeleton.h"
 #include "rig/skin.h"
 
@@ -15,23 +18,40 @@ namespace untangle::mesh {
 
 // Smallest radius fitted (metres): thinner capsules only come from a few stray vertices.
 constexpr double kMinFittedRadius = 0.005;
-// Largest radius as a fraction of the segment length: a fatter capsule would swallow its neighbours.
-constexpr double kMaxRadiusPerLength = 0.5;
 // Which distance from the axis counts as the radius: a high quantile follows the surface but
-// ignores the few vertices of a neighbouring limb that carry the same dominant joint.
+// ignores the few vertices of a neighbouring limb that carry the same dominant joint. There is no
+// upper bound tied to the segment's length: a torso is far wider than its spine segments are long.
 constexpr double kRadiusQuantile = 0.75;
+// How far along its direction a tip capsule's surface reaches: this quantile of the skin's extent,
+// so that a few far vertices (a ponytail, a hat brim) do not stretch it.
+constexpr double kTipExtentQuantile = 0.97;
+// A segment needs at least this many of its joint's vertices beside it to be fitted: fewer means
+// the child is a helper placed away from the mesh (an IK pole or target), not a bone in it.
+constexpr int kMinSupportingVertices = 4;
 
-// Per joint c (the child end of the segment parent(c) -> c): the fitted radius, or -1 where no
-// vertex supports the segment (the root, zero-length segments, bones without dominant skin).
-// Only vertices whose projection onto the axis falls within the segment count. Radii are clamped
-// to [kMinFittedRadius, kMaxRadiusPerLength * segment length]. `notes` (optional) receives one line
-// per clamped or unsupported segment.
-std::vector<double> fit_capsule_radii(const rig::Skeleton& skeleton, const rig::SkinMesh& skin,
+struct CapsuleFit {
+  std::vector<double> radius;      // #joints: radius of the segment parent(c) -> c; -1 where none was fitted
+  std::vector<Vec3> tip;           // #joints: tip capsule's far end in the joint's frame (metres)
+  std::vector<double> tip_radius;  // #joints: -1 where the joint gets no tip capsule
+};
+
+// The fit. Segments (and tips) shorter than min_length (metres) are not fitted: their skin goes to
+// the neighbouring capsules. vertex_weight[v] is how much vertex v counts (empty: every vertex once;
+// a segment whose vertices all weigh 0 falls back to counting each once). Only vertices whose
+// projection falls within a segment measure its radius. Radii are at least kMinFittedRadius.
+// `notes` (optional) receives one line per unsupported segment.
+CapsuleFit fit_capsules(const rig::Skeleton& skeleton, const rig::SkinMesh& skin, const std::vector<double>& vertex_weight,
+                        double min_length, std::vector<std::string>* notes);
+
+// fit_capsules with every vertex weighted by its one-ring area (vertex_ring_areas), so that densely
+// tessellated regions (faces, hands) do not outvote sparse ones. The fit the glTF reader uses.
+CapsuleFit fit_capsules_area_weighted(const rig::Skeleton& skeleton, const rig::SkinMesh& skin, double min_length,
                                       std::vector<std::string>* notes);
 
-// The same fit with each vertex counting with `vertex_weight[v]` in the quantile (empty: every
-// vertex counts once). Vertices of weight 0 make no difference, except that a segment whose
-// vertices all weigh 0 falls back to counting each of them once.
+// Radii only (CapsuleFit::radius) with every vertex counted once, or weighted, without tips and
+// with no minimum length: what the segment fit alone gives.
+std::vector<double> fit_capsule_radii(const rig::Skeleton& skeleton, const rig::SkinMesh& skin,
+                                      std::vector<std::string>* notes);
 std::vector<double> fit_capsule_radii_weighted(const rig::Skeleton& skeleton, const rig::SkinMesh& skin,
                                                const std::vector<double>& vertex_weight,
                                                std::vector<std::string>* notes);
@@ -41,9 +61,7 @@ std::vector<double> fit_capsule_radii_weighted(const rig::Skeleton& skeleton, co
 // Empty when the skin has no usable triangle.
 std::vector<double> vertex_ring_areas(const rig::SkinMesh& skin);
 
-// fit_capsule_radii with every vertex weighted by its one-ring area, so that densely tessellated
-// regions do not outvote sparse ones; a skin without triangles is fitted as fit_capsule_radii does.
-// This is the fit the glTF reader uses for radii a file does not give.
+// fit_capsule_radii weighted by one-ring areas; a skin without triangles is fitted unweighted.
 std::vector<double> fit_capsule_radii_area_weighted(const rig::Skeleton& skeleton, const rig::SkinMesh& skin,
                                                     std::vector<std::string>* notes);
 

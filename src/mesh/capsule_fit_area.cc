@@ -51,4 +51,9 @@ std::vector<double> fit_capsule_radii_area_weighted(const rig::Skeleton& skeleto
   return fit_capsule_radii_weighted(skeleton, skin, vertex_ring_areas(skin), notes);
 }
 
+CapsuleFit fit_capsules_area_weighted(const rig::Skeleton& skeleton, const rig::SkinMesh& skin, double min_length,
+                                      std::vector<std::string>* notes) {
+  return fit_capsules(skeleton, skin, vertex_ring_areas(skin), min_length, notes);
+}
+
 }  // namespace untangle::mesh

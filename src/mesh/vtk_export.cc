@@ -74,7 +74,7 @@ void add_field(vtkFieldData* data, const char* name, double value) {
 TriangleSurface capsule_surface(const rig::Body& body, const rig::JointFrames& frames, int sides, int rings) {
   TriangleSurface out;
   for (const rig::Segment& s : body.segments)
-    append_capsule(frames.position[s.joint], frames.position[s.child], s.radius, sides, rings, out);
+    append_capsule(rig::segment_start(frames, s), rig::segment_end(frames, s), s.radius, sides, rings, out);
   return out;
 }
 

@@ -75,9 +75,9 @@ OrbitCamera frame_body(const rig::Body& body, const rig::JointFrames& frames, do
   camera.pitch = pitch;
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const rig::Segment& s : body.segments) {
-    for (int j : {s.joint, s.child}) {
-      lo = lo.cwiseMin(frames.position[j] - Vec3::Constant(s.radius));
-      hi = hi.cwiseMax(frames.position[j] + Vec3::Constant(s.radius));
+    for (const Vec3& p : {rig::segment_start(frames, s), rig::segment_end(frames, s)}) {
+      lo = lo.cwiseMin(p - Vec3::Constant(s.radius));
+      hi = hi.cwiseMax(p + Vec3::Constant(s.radius));
     }
   }
   if (body.segments.empty()) return camera;
@@ -93,7 +93,7 @@ OrbitCamera frame_body(const rig::Body& body, const rig::JointFrames& frames, do
 double lowest_point(const rig::Body& body, const rig::JointFrames& frames) {
   double lowest = std::numeric_limits<double>::infinity();
   for (const rig::Segment& s : body.segments) {
-    lowest = std::min({lowest, frames.position[s.joint].y() - s.radius, frames.position[s.child].y() - s.radius});
+    lowest = std::min({lowest, rig::segment_start(frames, s).y() - s.radius, rig::segment_end(frames, s).y() - s.radius});
   }
   return std::isfinite(lowest) ? lowest : 0.0;
 }
@@ -226,8 +226,8 @@ void SceneRenderer::draw_capsules(const rig::Body& body, const rig::JointFrames&
   const GLint p0 = at("u_p0"), p1 = at("u_p1"), radius = at("u_radius");
   gl_.bind_vertex_array(capsule_vao_);
   for (const rig::Segment& s : body.segments) {
-    set_vec3(gl_, p0, frames.position[s.joint]);
-    set_vec3(gl_, p1, frames.position[s.child]);
+    set_vec3(gl_, p0, rig::segment_start(frames, s));
+    set_vec3(gl_, p1, rig::segment_end(frames, s));
     gl_.uniform1f(radius, float(s.radius));
     gl_.draw_elements(GL_TRIANGLES, capsule_index_count_, GL_UNSIGNED_INT, nullptr);
   }

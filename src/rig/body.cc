@@ -8,16 +8,6 @@ namespace untangle::rig {
 
 namespace {
 
-double rest_height(const Skeleton& skeleton) {
-  const std::vector<Vec3> p = joint_positions(skeleton, rest_pose(skeleton));
-  Vec3 lo = p[0], hi = p[0];
-  for (const Vec3& x : p) {
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
-  }
-  return (hi - lo).maxCoeff();
-}
-
 std::string segment_name(const Skeleton& skeleton, int joint, int child) {
   if (skeleton.children(joint).size() == 1) return skeleton.joint(joint).name;
   return skeleton.joint(joint).name + "->" + skeleton.joint(child).name;
@@ -39,26 +29,45 @@ int lowest_common_ancestor(const Skeleton& skeleton, int a, int b) {
   return 0;
 }
 
+// A tip (child -1) shares only its carrying joint.
 bool share_joint(const Segment& s, const Segment& t) {
-  return s.joint == t.joint || s.joint == t.child || s.child == t.joint || s.child == t.child;
+  return s.joint == t.joint || s.joint == t.child || (s.child >= 0 && (s.child == t.joint || s.child == t.child));
 }
 
 }  // namespace
+
+double rest_height(const Skeleton& skeleton) {
+  const std::vector<Vec3> p = joint_positions(skeleton, rest_pose(skeleton));
+  Vec3 lo = p[0], hi = p[0];
+  for (const Vec3& x : p) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  return (hi - lo).maxCoeff();
+}
 
 Body build_body(const Skeleton& skeleton) {
   Body body;
   const double min_length = kMinSegmentFraction * rest_height(skeleton);
   for (int c = 1; c < skeleton.joint_count(); ++c) {
     const Joint& child = skeleton.joint(c);
+    const std::string name = segment_name(skeleton, child.parent, c);
     if (child.offset.norm() < min_length) {
-      body.skipped.push_back({segment_name(skeleton, child.parent, c), "shorter than 2% of the body height"});
+      body.skipped.push_back({name, "shorter than 2% of the body height"});
+    } else if (child.radius < 0.0) {
+      body.skipped.push_back({name, "no radius given or fitted"});
+    } else {
+      body.segments.push_back({child.parent, c, child.radius, name, Vec3::Zero(), child.offset});
+    }
+  }
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    const Joint& joint = skeleton.joint(j);
+    if (joint.tip_radius < 0.0) continue;
+    if (joint.tip.norm() < min_length) {
+      body.skipped.push_back({joint.name + " tip", "shorter than 2% of the body height"});
       continue;
     }
-    if (child.radius < 0.0) {
-      body.skipped.push_back({segment_name(skeleton, child.parent, c), "no radius given or fitted"});
-      continue;
-    }
-    body.segments.push_back({child.parent, c, child.radius, segment_name(skeleton, child.parent, c)});
+    body.segments.push_back({j, -1, joint.tip_radius, joint.name + " tip", Vec3::Zero(), joint.tip});
   }
   JointFrames rest;
   forward_kinematics(skeleton, rest_pose(skeleton), rest);
@@ -75,7 +84,7 @@ Body build_body(const Skeleton& skeleton) {
         continue;
       }
       const SegmentPair pair{a, b};
-      if (pair_clearance(body, rest, pair) <= 0.0) {
+      if (pair_clearance(body, rest, pair) <= kRestNearMiss) {
         ++body.rest_overlap_pairs;
         continue;
       }
@@ -88,8 +97,8 @@ Body build_body(const Skeleton& skeleton) {
 double pair_clearance(const Body& body, const JointFrames& frames, const SegmentPair& pair) {
   const Segment& s = body.segments[pair.a];
   const Segment& t = body.segments[pair.b];
-  const ClosestPoints cp = closest_points(frames.position[s.joint], frames.position[s.child],
-                                          frames.position[t.joint], frames.position[t.child]);
+  const ClosestPoints cp =
+      closest_points(segment_start(frames, s), segment_end(frames, s), segment_start(frames, t), segment_end(frames, t));
   return cp.distance - s.radius - t.radius;
 }
 

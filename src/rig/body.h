@@ -1,10 +1,11 @@
 #pragma once
 // The body the solver sees: one capsule per bone segment (from a joint's origin to a child's
-// origin, carried rigidly by that joint's frame) and the segment pairs that repel each other.
+// origin, carried rigidly by that joint's frame), one more beyond each leaf that has a tip (head,
+// hand, foot: Joint::tip), and the segment pairs that repel each other.
 //
-// Pairs: every pair of segments except those sharing a joint and those whose capsules already
-// overlap in the rest pose (the convention of ../shared/bench/README.md), and pairs inside one hand
-// or foot (finger against finger: see kExtremityFraction).
+// Pairs: every pair of segments except those sharing a joint, those whose capsules overlap or
+// nearly touch in the rest pose (kRestNearMiss, the convention of ../shared/bench/README.md), and
+// pairs inside one hand or foot (finger against finger: see kExtremityFraction).
 #include <array>
 #include <string>
 #include <vector>
@@ -16,11 +17,23 @@
 namespace untangle::rig {
 
 struct Segment {
-  int joint = -1;  // the joint whose frame carries the capsule (the axis starts at its origin)
-  int child = -1;  // the child joint where the axis ends
+  int joint = -1;  // the joint whose frame carries the capsule
+  int child = -1;  // the child joint where the axis ends; -1 for a leaf's tip capsule
   double radius = 0.0;
   std::string name;
+  // The axis's ends in the carrying joint's frame (metres): its origin, and the child's offset or
+  // the tip.
+  Vec3 start = Vec3::Zero();
+  Vec3 end = Vec3::Zero();
 };
+
+// World ends of a segment's axis.
+inline Vec3 segment_start(const JointFrames& frames, const Segment& s) {
+  return frames.position[s.joint] + frames.rotation[s.joint] * s.start;
+}
+inline Vec3 segment_end(const JointFrames& frames, const Segment& s) {
+  return frames.position[s.joint] + frames.rotation[s.joint] * s.end;
+}
 
 struct SegmentPair {
   int a = -1, b = -1;  // indices into Body::segments
@@ -36,7 +49,7 @@ struct Body {
   std::vector<Segment> segments;
   std::vector<SegmentPair> pairs;
   std::vector<SkippedBone> skipped;
-  int rest_overlap_pairs = 0;  // pairs left out because they overlap at rest
+  int rest_overlap_pairs = 0;  // pairs left out because they overlap or nearly touch at rest
   int extremity_pairs = 0;     // pairs left out because both lie inside one hand or foot
 };
 
@@ -44,12 +57,20 @@ struct Body {
 // tips): their capsules would be thinner than the joints around them and dominate the energy.
 constexpr double kMinSegmentFraction = 0.02;
 
+// Pairs closer than this at rest (metres, clearance) are one body, not two limbs: the
+// next-but-one spine segments of many real rigs sit millimetres apart by construction and would
+// make the rest pose's energy explode without ever being able to separate.
+constexpr double kRestNearMiss = 0.002;
+
 // Pairs whose two segments both lie inside a subtree reaching less than this fraction of the rest
 // height (a hand with its fingers, a foot with its toes) are left out.
 constexpr double kExtremityFraction = 0.15;
 
+// Largest extent of the rest pose's joints along any world axis (metres): the body's height.
+double rest_height(const Skeleton& skeleton);
+
 // Builds segments from the joints' radii (Joint::radius of each child joint, which must be >= 0
-// for every segment kept) and the pair list.
+// for every segment kept; Joint::tip_radius for tips) and the pair list.
 Body build_body(const Skeleton& skeleton);
 
 // Clearance of one pair: distance between the capsule axes minus both radii (metres).

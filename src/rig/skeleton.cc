@@ -15,7 +15,7 @@ Skeleton::Skeleton(std::vector<Joint> joints, const Eigen::Isometry3d& root_fram
     assert(p < j && "joints must be in topological order");
     if (p >= 0) children_[p].push_back(j);
     for (int a = 0; a < 3 && j > 0; ++a) {
-      const bool moves = !joints_[j].limits[a].locked();
+      const bool moves = !joints_[j].fixed && !joints_[j].limits[a].locked();
       free_[3 * j + a] = moves;
       free_count_ += moves ? 1 : 0;
     }

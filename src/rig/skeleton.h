@@ -29,6 +29,13 @@ struct Joint {
   std::array<AngleRange, 3> limits;  // of the x, y, z coordinates; infinite when free
   bool has_limits = false;        // false: a free ball joint
   double radius = -1.0;           // capsule radius of the segment parent -> this joint; < 0: not given
+  // A capsule beyond a leaf (head, hand, foot): from this joint's origin to `tip`, in this joint's
+  // frame (metres), of radius tip_radius; tip_radius < 0: none.
+  Vec3 tip = Vec3::Zero();
+  double tip_radius = -1.0;
+  // Fixed joints are never moved by the solver: helpers that carry no skin (IK targets, poles,
+  // controls, sockets) and the joints above the body that only turn it as a whole.
+  bool fixed = false;
 };
 
 class Skeleton {

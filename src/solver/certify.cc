@@ -36,7 +36,8 @@ ClearanceBound::ClearanceBound(const rig::Skeleton& skeleton, const rig::Body& b
     for (const rig::Segment* seg : {&s, &t}) {
       for (int j = seg->joint; j != lca && j >= 0; j = skeleton.joint(j).parent) {
         joints_.push_back(j);
-        levers_.push_back(chain_length(skeleton, j, seg->child));
+        // A point of the capsule's axis lies at most this far from joint j's origin.
+        levers_.push_back(chain_length(skeleton, j, seg->joint) + std::max(seg->start.norm(), seg->end.norm()));
       }
     }
     offsets_.push_back(static_cast<int>(joints_.size()));

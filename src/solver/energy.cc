@@ -50,8 +50,8 @@ EnergySample RepulsiveEnergy::accumulate(const VecX& q, bool with_gradient,
   axis_.resize(segments);
   length2_.resize(segments);
   for (size_t i = 0; i < segments; ++i) {
-    start_[i] = frames_.position[body_.segments[i].joint];
-    axis_[i] = frames_.position[body_.segments[i].child] - start_[i];
+    start_[i] = rig::segment_start(frames_, body_.segments[i]);
+    axis_[i] = rig::segment_end(frames_, body_.segments[i]) - start_[i];
     length2_[i] = axis_[i].squaredNorm();
   }
   EnergySample sample;

@@ -62,12 +62,12 @@ int pick_joint(const Ray& ray, const rig::Body& body, const rig::JointFrames& fr
   }
   if (picked >= 0) return picked;
   for (const rig::Segment& s : body.segments) {
-    const Vec3 &a = frames.position[s.joint], &b = frames.position[s.child];
+    const Vec3 a = rig::segment_start(frames, s), b = rig::segment_end(frames, s);
     const double t = ray_capsule(ray, a, b, s.radius);
     if (t < 0.0 || t >= best) continue;
     best = t;
     const Vec3 hit = ray.origin + t * ray.direction;
-    picked = (hit - a).squaredNorm() <= (hit - b).squaredNorm() ? s.joint : s.child;
+    picked = s.child < 0 || (hit - a).squaredNorm() <= (hit - b).squaredNorm() ? s.joint : s.child;
   }
   return picked;
 }

@@ -83,7 +83,14 @@ TEST_P(ShapedCharacter, LoadsAsTheSameSkeletonWithFittedCapsules) {
   ASSERT_TRUE(reference.is_ok());
   const rig::Skeleton& s = loaded->skeleton;
   const rig::Skeleton& r = reference->skeleton;
-  ASSERT_EQ(s.joint_count(), r.joint_count() + 6);
+  // The finger bones move no skin (they have none of their own here): helpers, left out of the
+  // skeleton, and said so.
+  ASSERT_EQ(s.joint_count(), r.joint_count());
+  bool fingers_noted = false;
+  for (const std::string& note : loaded->notes)
+    fingers_noted = fingers_noted || (note.find("left out of the skeleton") != std::string::npos &&
+                                      note.find("LeftFinger2_1") != std::string::npos);
+  EXPECT_TRUE(fingers_noted);
 
   // Same joints in metres, in the same world places.
   const std::vector<Vec3> ps = rig::joint_positions(s, rig::rest_pose(s)), pr = rig::joint_positions(r, rig::rest_pose(r));
@@ -101,23 +108,20 @@ TEST_P(ShapedCharacter, LoadsAsTheSameSkeletonWithFittedCapsules) {
   const rig::Body body = rig::build_body(s);
   int fitted = 0;
   for (const rig::Segment& seg : body.segments) {
+    if (seg.child < 0) {
+      EXPECT_TRUE(loaded->tip_fitted[seg.joint]) << seg.name;
+      continue;
+    }
     EXPECT_TRUE(loaded->radius_fitted[seg.child]);
     const int j = r.find(strip(s.joint(seg.child).name));
     ASSERT_GE(j, 0);
-    // The fitter caps radii at half the segment's length (short, fat torso links) and the neck is
-    // buried in the chest and head: those are not compared.
-    const bool capped = r.joint(j).radius > mesh::kMaxRadiusPerLength * r.joint(j).offset.norm();
-    if (!capped && strip(s.joint(seg.child).name) != "Neck") {
+    // The neck is buried in the chest and head: it is not compared.
+    if (strip(s.joint(seg.child).name) != "Neck") {
       EXPECT_NEAR(seg.radius, r.joint(j).radius, 0.5 * r.joint(j).radius) << shaped.name << " " << seg.name;
       ++fitted;
     }
   }
   EXPECT_GE(fitted, 14);
-  // The finger bones are skipped, each with its reason.
-  int fingers = 0;
-  for (const rig::SkippedBone& b : body.skipped)
-    if (b.name.find("Finger") != std::string::npos) ++fingers;
-  EXPECT_EQ(fingers, 6);
 
   // A pose carried over by world rotations puts every joint where the default character has it.
   auto pose = io::load_character(std::string(UNTANGLE_SOURCE_DIR) + "/assets/poses/legs_crossed.glb");

@@ -126,6 +126,11 @@ TEST(LoadCharacter, FoldsScaledAncestorsIntoTheRootFrame) {
   nodes.push_back({{"name", "Armature"}, {"children", {0}}, {"rotation", {h, 0.0, 0.0, h}}, {"scale", {0.01, 0.01, 0.01}},
                    {"translation", {0.5, 0.0, 0.0}}});
   parts.json["scenes"][0]["nodes"] = {static_cast<int>(nodes.size()) - 1, 22};
+  // The joints' units are now centimetres: so are the inverse bind matrices' (glTF's rule puts a
+  // vertex at joint world * inverse bind * position, and the mesh has not changed).
+  Mat4 to_cm = Mat4::Identity();
+  to_cm.topLeftCorner<3, 3>() *= 100.0;
+  parts.premultiply_inverse_binds(0, to_cm);
   parts.write_glb(dir + "/mixamo.glb");
   const Character rig = load_ok(bench("rig.glb"));
   const Character folded = load_ok(dir + "/mixamo.glb");
@@ -176,19 +181,19 @@ TEST(LoadCharacter, MissingRadiiAreFittedFromTheSkin) {
     EXPECT_TRUE(c.radius_fitted[j]) << name;
     EXPECT_NEAR(s.joint(j).radius, radius, 0.15 * radius) << name;
   }
-  // Spine -> Chest is 0.2 m long: its 0.12 m capsule is fatter than the fit allows (half the length).
+  // Spine -> Chest is 0.2 m long and its capsule 0.12 m thick: a torso is wider than its spine
+  // segments are long, and the fit follows it (no clamp to half the length).
   const int chest = s.find("Chest");
   EXPECT_TRUE(c.radius_fitted[chest]);
-  EXPECT_DOUBLE_EQ(s.joint(chest).radius, 0.1);
+  EXPECT_NEAR(s.joint(chest).radius, 0.12, 0.15 * 0.12);
   EXPECT_FALSE(c.radius_fitted[s.find("Spine")]);
   EXPECT_DOUBLE_EQ(s.joint(s.find("Spine")).radius, 0.11);
-  bool noted = false, clamped = false;
-  for (const std::string& n : c.notes) {
+  bool noted = false;
+  for (const std::string& n : c.notes)
     noted = noted || (n.find("fitted") != std::string::npos && n.find("LeftForeArm") != std::string::npos);
-    clamped = clamped || (n.find("clamped") != std::string::npos && n.find("Chest") != std::string::npos);
-  }
   EXPECT_TRUE(noted);
-  EXPECT_TRUE(clamped);
+  // A file that gives capsule radii states its capsules: no tips are added to them.
+  for (int j = 0; j < s.joint_count(); ++j) EXPECT_LT(s.joint(j).tip_radius, 0.0) << s.joint(j).name;
 }
 
 // Blender and Mixamo split a body over several meshes and primitives sharing one skin: all of them

@@ -144,6 +144,34 @@ int GltfParts::add_float_accessor(const std::vector<float>& values, const std::s
   return static_cast<int>(json["accessors"].size()) - 1;
 }
 
+std::vector<float> GltfParts::accessor_floats(int accessor) const {
+  const auto& a = json["accessors"][accessor];
+  const auto& view = json["bufferViews"][a["bufferView"].get<int>()];
+  const std::string type = a["type"];
+  const int components = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 16;
+  const size_t offset = view.value("byteOffset", size_t{0}) + a.value("byteOffset", size_t{0});
+  std::vector<float> out(a["count"].get<size_t>() * components);
+  std::memcpy(out.data(), bin.data() + offset, out.size() * sizeof(float));
+  return out;
+}
+
+void GltfParts::set_accessor_floats(int accessor, const std::vector<float>& values) {
+  const auto& a = json["accessors"][accessor];
+  const auto& view = json["bufferViews"][a["bufferView"].get<int>()];
+  const size_t offset = view.value("byteOffset", size_t{0}) + a.value("byteOffset", size_t{0});
+  std::memcpy(bin.data() + offset, values.data(), values.size() * sizeof(float));
+}
+
+void GltfParts::premultiply_inverse_binds(int skin, const Mat4& left) {
+  const int accessor = json["skins"][skin]["inverseBindMatrices"];
+  std::vector<float> m = accessor_floats(accessor);
+  for (size_t k = 0; k + 16 <= m.size(); k += 16) {
+    Eigen::Map<Eigen::Matrix4f> ibm(m.data() + k);
+    ibm = (left * ibm.cast<double>()).cast<float>();
+  }
+  set_accessor_floats(accessor, m);
+}
+
 int GltfParts::node(const std::string& name) const {
   const auto& nodes = json["nodes"];
   for (size_t i = 0; i < nodes.size(); ++i)

@@ -23,6 +23,12 @@ struct GltfParts {
 
   // Appends floats as a new buffer view + accessor ("SCALAR", "VEC4", ...); returns the accessor index.
   int add_float_accessor(const std::vector<float>& values, const std::string& type, bool with_bounds = false);
+  // The floats of a tightly packed float accessor in buffer 0, and the same written back in place.
+  std::vector<float> accessor_floats(int accessor) const;
+  void set_accessor_floats(int accessor, const std::vector<float>& values);
+  // Multiplies every inverse bind matrix of `skin` by `left` on the left (IBM <- left * IBM): what
+  // an exporter writes when it scales or turns the skeleton's units under an unchanged mesh.
+  void premultiply_inverse_binds(int skin, const Mat4& left);
   // Node index by name (-1 when absent).
   int node(const std::string& name) const;
 };

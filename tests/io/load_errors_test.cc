@@ -200,7 +200,7 @@ TEST_F(LoadErrors, NoSkin) {
 }
 
 TEST_F(LoadErrors, TwoRootJoints) {
-  expect_variant_error([](GltfParts& p) { p.json["nodes"][0]["children"] = {1, 18}; }, {"2 root joints", "LeftUpLeg"});
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][0]["children"] = {1, 18}; }, {"do not hang under one joint", "'Hips'", "'LeftUpLeg'"});
 }
 
 TEST_F(LoadErrors, ChildWithTwoParents) {

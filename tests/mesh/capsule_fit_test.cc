@@ -100,16 +100,16 @@ TEST(CapsuleFit, IgnoresVerticesPastTheSegmentEndsAndBlendedOnes) {
   EXPECT_NEAR(r[1], 0.1, 0.01);
 }
 
-TEST(CapsuleFit, ClampsToTheAllowedRange) {
+TEST(CapsuleFit, FollowsAFatSkinAndFloorsAThinOne) {
+  // A torso is far wider than its spine segments are long: the radius follows the skin, however
+  // fat against the segment's length; only a thread-thin one is raised to the floor.
   const rig::Skeleton s = chain();
   rig::SkinMesh skin;
-  add_cylinder(skin, Vec3(0, 0, 0), Vec3(0, 1, 0), 2.0, 0);     // fatter than half its 1 m length
+  add_cylinder(skin, Vec3(0, 0, 0), Vec3(0, 1, 0), 0.8, 0);      // wider than the 1 m bone is long
   add_cylinder(skin, Vec3(0, 1, 0), Vec3(0, 1.5, 0), 0.001, 1);  // thinner than 5 mm
-  std::vector<std::string> notes;
-  const std::vector<double> r = fit_capsule_radii(s, skin, &notes);
-  EXPECT_DOUBLE_EQ(r[1], kMaxRadiusPerLength * 1.0);
+  const std::vector<double> r = fit_capsule_radii(s, skin, nullptr);
+  EXPECT_NEAR(r[1], 0.8, 0.01);
   EXPECT_DOUBLE_EQ(r[2], kMinFittedRadius);
-  EXPECT_EQ(notes.size(), 2u);
 }
 
 TEST(CapsuleFit, UnsupportedSegmentsGetMinusOneAndANote) {
