@@ -77,9 +77,16 @@ untangle_test_module(render_skin_tests
   LIBS untangle_render untangle_io)
 
 # --- characters and assets (issue 4): the generated character, the pose library, the generating CLI ---
+# Characters shaped like real exporters' (tests/support/real_rigs.h), for the asset and CLI tests.
+add_library(untangle_real_rigs STATIC support/real_rigs.cc)
+target_include_directories(untangle_real_rigs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(untangle_real_rigs PUBLIC untangle_mesh_gen untangle_io GTest::gtest)
+
 untangle_test_module(asset_tests
   SOURCES assets/character_asset_test.cc assets/pose_library_test.cc assets/shaped_character_test.cc
-  LIBS untangle_mesh_gen untangle_io untangle_solver)
+          assets/real_rig_test.cc io/glb_edit.cc
+  LIBS untangle_mesh_gen untangle_io untangle_solver untangle_real_rigs nlohmann_json::nlohmann_json)
+target_include_directories(asset_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(asset_tests PRIVATE
   NODE_PROGRAM="${NODE_PROGRAM}"
   UNTANGLE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tests/tools")

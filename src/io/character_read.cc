@@ -442,17 +442,15 @@ StatusOr<Character> load_character(const std::string& path) {
   for (int j = 0; j < count; ++j) any_tip = any_tip || extras[j].has_tip;
   const bool fit_tips = !any_radius && !any_tip;
   if (!missing.empty() || fit_tips) {
-    std::vector<std::string> fit_notes;
     const double min_length = rig::kMinSegmentFraction * rig::rest_height(ch.skeleton);
-    const mesh::CapsuleFit fit = mesh::fit_capsules_area_weighted(ch.skeleton, ch.skin, min_length, &fit_notes);
-    std::vector<std::string> names, unsupported, tips;
+    const mesh::CapsuleFit fit = mesh::fit_capsules_area_weighted(ch.skeleton, ch.skin, min_length, nullptr);
+    std::vector<std::string> unsupported, tips;
     for (const int j : missing) {
       if (fit.radius[j] >= 0.0) {
         joints[j].radius = fit.radius[j];
         ch.radius_fitted[j] = true;
-        names.push_back(joints[j].name);
-      } else if (!joints[j].fixed || weighted[map.joint_nodes[joints[j].parent]]) {
-        unsupported.push_back(joints[j].name);
+      } else if (!joints[j].fixed) {
+        unsupported.push_back(rig::segment_name(ch.skeleton, joints[j].parent, j));
       }
     }
     for (int j = 0; j < count && fit_tips; ++j) {
@@ -463,16 +461,15 @@ StatusOr<Character> load_character(const std::string& path) {
       tips.push_back(joints[j].name);
     }
     ch.skeleton = rig::Skeleton(joints, root_frame);
-    if (!names.empty()) ch.notes.push_back("fitted capsule radii from the skin for " + join_names(names));
-    if (!tips.empty()) ch.notes.push_back("fitted tip capsules (to the end of their skin) for " + join_names(tips));
-    if (!unsupported.empty()) ch.notes.push_back("no radius given or fitted for " + join_names(unsupported));
-    // The fitter speaks of every segment; keep what it says about the ones it was asked for.
-    for (const std::string& note : fit_notes)
-      for (const int j : missing)
-        if (note.find("'" + joints[j].name + "'") != std::string::npos) {
-          ch.notes.push_back(note);
-          break;
-        }
+    std::vector<std::string> segments;
+    for (const int j : missing)
+      if (ch.radius_fitted[j]) segments.push_back(rig::segment_name(ch.skeleton, joints[j].parent, j));
+    if (!segments.empty()) ch.notes.push_back("fitted capsule radii from the skin for " + join_names(segments));
+    for (std::string& t : tips) t += " tip";
+    if (!tips.empty()) ch.notes.push_back("fitted tip capsules (to the end of their skin): " + join_names(tips));
+    if (!unsupported.empty())
+      ch.notes.push_back(std::to_string(unsupported.size()) + " segments have too little skin of their own to fit a "
+                         "capsule (their skin counts for the neighbouring capsules): " + join_names(unsupported));
   }
 
   auto animations = read_animations(*doc, map, &ch.notes);

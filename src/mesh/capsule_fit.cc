@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "rig/body.h"
 #include "rig/forward_kinematics.h"
 
 namespace untangle::mesh {
@@ -104,8 +105,10 @@ struct Fitter {
 
   bool fit_segments(int j, const std::vector<int>& pool) {
     std::vector<int> candidates;
+    // A fixed child moves no skin (an end bone, a socket): the joint's skin ends in a tip instead.
     for (const int c : skeleton.children(j))
-      if (skeleton.joint(c).offset.norm() >= std::max(min_length, kMinSegmentLength)) candidates.push_back(c);
+      if (!skeleton.joint(c).fixed && skeleton.joint(c).offset.norm() >= std::max(min_length, kMinSegmentLength))
+        candidates.push_back(c);
     // Give each vertex to its nearest segment; drop segments that too few vertices lie beside
     // (helpers placed away from the skin) and share their vertices out again.
     std::vector<std::vector<std::pair<double, double>>> samples;
@@ -208,14 +211,11 @@ CapsuleFit fit_capsules(const rig::Skeleton& skeleton, const rig::SkinMesh& skin
     const int parent = skeleton.joint(j).parent;
     if (parent >= 0) pool[parent].insert(pool[parent].end(), pool[j].begin(), pool[j].end());
   }
-  if (notes) {
-    for (int c = 1; c < n; ++c) {
-      const double length = skeleton.joint(c).offset.norm();
-      if (fit.radius[c] < 0.0 && length >= std::max(min_length, kMinSegmentLength))
-        notes->push_back("segment to '" + skeleton.joint(c).name + "': fewer than " +
+  if (notes)
+    for (int c = 1; c < n; ++c)
+      if (fit.radius[c] < 0.0 && !skeleton.joint(c).fixed && skeleton.joint(c).offset.norm() >= std::max(min_length, kMinSegmentLength))
+        notes->push_back("segment " + rig::segment_name(skeleton, skeleton.joint(c).parent, c) + ": fewer than " +
                          std::to_string(kMinSupportingVertices) + " skin vertices beside it, no radius fitted");
-    }
-  }
   return fit;
 }
 

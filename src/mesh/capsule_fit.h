@@ -4,9 +4,10 @@
 // The segment of joint c runs from parent(c)'s origin to c's origin in the rest pose (q = 0) and is
 // carried by parent(c)'s frame, so the skin around it is the skin parent(c) moves: the vertices
 // whose strongest weight is on parent(c), each given to the nearest of parent(c)'s segments.
-// A joint that carries no segment long enough to keep (a head without an end bone, a hand whose
-// fingers are all tiny, a foot) gets a tip capsule that reaches the end of its skin instead; the
-// skin of joints that carry neither is merged into their parent's capsules.
+// Segments into fixed joints (end bones, sockets: they move no skin) are not fitted. A joint that
+// carries no segment long enough to keep (a head, a hand whose fingers are all tiny, a foot) gets a
+// tip capsule that reaches the end of its skin instead; the skin of joints that carry neither is
+// merged into their parent's capsules.
 #include <string>
 #include <vector>
 

@@ -8,10 +8,6 @@ namespace untangle::rig {
 
 namespace {
 
-std::string segment_name(const Skeleton& skeleton, int joint, int child) {
-  if (skeleton.children(joint).size() == 1) return skeleton.joint(joint).name;
-  return skeleton.joint(joint).name + "->" + skeleton.joint(child).name;
-}
 
 // Largest distance at rest from each joint to any joint of its subtree (children come after parents).
 std::vector<double> subtree_reach(const Skeleton& skeleton, const std::vector<Vec3>& rest) {
@@ -46,6 +42,10 @@ double rest_height(const Skeleton& skeleton) {
   return (hi - lo).maxCoeff();
 }
 
+std::string segment_name(const Skeleton& skeleton, int joint, int child) {
+  return skeleton.joint(joint).name + (child < 0 ? " tip" : "->" + skeleton.joint(child).name);
+}
+
 Body build_body(const Skeleton& skeleton) {
   Body body;
   const double min_length = kMinSegmentFraction * rest_height(skeleton);
@@ -54,6 +54,8 @@ Body build_body(const Skeleton& skeleton) {
     const std::string name = segment_name(skeleton, child.parent, c);
     if (child.offset.norm() < min_length) {
       body.skipped.push_back({name, "shorter than 2% of the body height"});
+    } else if (child.radius < 0.0 && child.fixed) {
+      body.skipped.push_back({name, "ends in a joint that moves no skin (an end bone or a helper)"});
     } else if (child.radius < 0.0) {
       body.skipped.push_back({name, "no radius given or fitted"});
     } else {
@@ -64,10 +66,10 @@ Body build_body(const Skeleton& skeleton) {
     const Joint& joint = skeleton.joint(j);
     if (joint.tip_radius < 0.0) continue;
     if (joint.tip.norm() < min_length) {
-      body.skipped.push_back({joint.name + " tip", "shorter than 2% of the body height"});
+      body.skipped.push_back({segment_name(skeleton, j, -1), "shorter than 2% of the body height"});
       continue;
     }
-    body.segments.push_back({j, -1, joint.tip_radius, joint.name + " tip", Vec3::Zero(), joint.tip});
+    body.segments.push_back({j, -1, joint.tip_radius, segment_name(skeleton, j, -1), Vec3::Zero(), joint.tip});
   }
   JointFrames rest;
   forward_kinematics(skeleton, rest_pose(skeleton), rest);

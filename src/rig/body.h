@@ -66,6 +66,10 @@ constexpr double kRestNearMiss = 0.002;
 // height (a hand with its fingers, a foot with its toes) are left out.
 constexpr double kExtremityFraction = 0.15;
 
+// The one name of a capsule, in info, notes and messages: "Parent->Child" for a bone segment,
+// "Joint tip" for a leaf's tip capsule (child -1).
+std::string segment_name(const Skeleton& skeleton, int joint, int child);
+
 // Largest extent of the rest pose's joints along any world axis (metres): the body's height.
 double rest_height(const Skeleton& skeleton);
 

@@ -1,0 +1,48 @@
+#pragma once
+// Characters shaped like the ones users bring, made with the project's own generator and writer
+// (no third-party files): Mixamo's spine of growing links, shoulders and skinned fingers, a cartoon
+// head, rigs without end bones; and the file layouts of real exporters (Blender's Mixamo export,
+// COLLADA2GLTF, Ready Player Me, rigs with IK and control bones, unnamed joints).
+#include <string>
+#include <vector>
+
+#include "io/character_write.h"
+#include "mesh/character_model.h"
+
+namespace untangle::testing {
+
+struct RealRigShape {
+  bool fingers = false;       // five three-link fingers per hand, skinned, instead of one hand bone
+  bool mixamo_spine = true;   // Spine, Spine1, Spine2 of growing lengths and two shoulders
+  bool cartoon_head = false;  // a head twice as wide as a human's on the same bone
+  bool end_bones = true;      // HeadTop_End-like leaves (some exporters drop them)
+};
+
+// A humanoid (T-pose, y up, metres, facing +z, left = +x) with Mixamo's joint names, its VTK
+// surface and OpenMesh skin weights. Rest rotations identity; no limits.
+mesh::CharacterModel real_rig_model(const RealRigShape& shape);
+
+struct ExporterStyle {
+  std::string name;
+  io::WriteStyle style;
+};
+
+// Blender's Mixamo export: "mixamorig:" names, bone-aligned frames, an armature scaled 0.01 and
+// turned 90° about x, the skinned mesh node under it with a transform of its own; no extras.
+io::WriteStyle blender_mixamo_style();
+// COLLADA2GLTF: identity frames, the bind shape's scale carried by the inverse bind matrices.
+io::WriteStyle collada2gltf_style();
+// Ready Player Me: the body split over four skinned meshes, one skin each.
+io::WriteStyle ready_player_me_style();
+// A rig with a control root, IK targets and poles under the armature and a socket on a hand.
+io::WriteStyle ik_rig_style();
+// three.js-style: joints without names.
+io::WriteStyle unnamed_joints_style();
+
+std::vector<ExporterStyle> exporter_styles();
+
+// Writes `model` in `style` to dir/name.glb and returns the path (aborts the test on failure).
+std::string write_rig(const mesh::CharacterModel& model, const io::WriteStyle& style, const std::string& dir,
+                      const std::string& name);
+
+}  // namespace untangle::testing
