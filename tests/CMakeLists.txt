@@ -22,6 +22,12 @@ add_library(untangle_test_support STATIC support/test_rig.cc)
 target_include_directories(untangle_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(untangle_test_support PUBLIC untangle_solver)
 
+# Characters shaped like real exporters' (tests/support/real_rigs.h), for the asset and CLI tests.
+add_library(untangle_real_rigs STATIC support/real_rigs.cc)
+target_include_directories(untangle_real_rigs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(untangle_real_rigs PUBLIC untangle_mesh_gen untangle_io GTest::gtest)
+
+
 untangle_test_module(rig_tests
   SOURCES rig/body_test.cc rig/euler_test.cc rig/forward_kinematics_test.cc rig/segment_distance_test.cc
   LIBS untangle_rig untangle_test_support)
@@ -50,8 +56,8 @@ target_compile_definitions(io_tests PRIVATE
 # End to end through the built untangle-cli on the real benchmark (../shared/bench).
 untangle_test_module(cli_tests
   SOURCES cli/cli_runner.cc cli/export_vtk_test.cc cli/inspect_commands_test.cc cli/solve_commands_test.cc
-          io/glb_edit.cc
-  LIBS untangle_io untangle_solver untangle_mesh_gen nlohmann_json::nlohmann_json)
+          cli/real_rig_cli_test.cc io/glb_edit.cc
+  LIBS untangle_io untangle_solver untangle_mesh_gen untangle_real_rigs nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE UNTANGLE_CLI="$<TARGET_FILE:untangle-cli>")
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(cli_tests untangle-cli)
@@ -77,11 +83,6 @@ untangle_test_module(render_skin_tests
   LIBS untangle_render untangle_io)
 
 # --- characters and assets (issue 4): the generated character, the pose library, the generating CLI ---
-# Characters shaped like real exporters' (tests/support/real_rigs.h), for the asset and CLI tests.
-add_library(untangle_real_rigs STATIC support/real_rigs.cc)
-target_include_directories(untangle_real_rigs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(untangle_real_rigs PUBLIC untangle_mesh_gen untangle_io GTest::gtest)
-
 untangle_test_module(asset_tests
   SOURCES assets/character_asset_test.cc assets/pose_library_test.cc assets/shaped_character_test.cc
           assets/real_rig_test.cc io/glb_edit.cc

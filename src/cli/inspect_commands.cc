@@ -5,6 +5,7 @@
 #include "cli/motion_output.h"
 #include "cli/report.h"
 #include "solver/certify.h"
+#include "rig/skin_coverage.h"
 #include "solver/energy.h"
 
 namespace untangle::cli {
@@ -75,16 +76,22 @@ int run_info(const Options& options) {
   human << path << "\n  joints: " << skeleton.joint_count() << " (root " << skeleton.joint(0).name << ", "
         << skeleton.free_count() << " free coordinates)\n  capsules: " << body.segments.size() << "\n";
   int fitted = 0;
+  const auto flag = [](const std::vector<bool>& flags, int j) { return j >= 0 && j < static_cast<int>(flags.size()) && flags[j]; };
   for (const rig::Segment& seg : body.segments) {
-    const bool was_fitted = character->radius_fitted.size() > static_cast<size_t>(seg.child) &&
-                            character->radius_fitted[seg.child];
+    const bool was_fitted = seg.child >= 0 ? flag(character->radius_fitted, seg.child) : flag(character->tip_fitted, seg.joint);
     fitted += was_fitted ? 1 : 0;
     human << "    " << seg.name << "  radius " << seg.radius * 1000.0 << " mm" << (was_fitted ? " (fitted)" : "")
           << "\n";
   }
   for (const rig::SkippedBone& skipped : body.skipped) human << "    skipped " << skipped.name << ": " << skipped.reason << "\n";
-  human << "  pairs: " << body.pairs.size() << " (" << body.rest_overlap_pairs << " left out as overlapping at rest, "
-        << body.extremity_pairs << " as inside one hand or foot)\n"
+  const rig::SkinCoverage cover = rig::skin_coverage(skeleton, body, character->skin);
+  if (cover.vertices > 0)
+    human << "  skin coverage: " << 100.0 * cover.outside_fraction << "% of " << cover.vertices
+          << " skin vertices more than " << rig::kCoverageSlack * 1000.0 << " mm outside every capsule; median distance "
+          << cover.median_distance * 1000.0 << " mm from the capsule surfaces\n";
+  human << "  pairs: " << body.pairs.size() << " (" << body.rest_overlap_pairs << " left out as overlapping or within "
+        << rig::kRestNearMiss * 1000.0 << " mm at rest: one body, not two limbs; " << body.extremity_pairs
+        << " as inside one hand or foot; pairs sharing a joint never count)\n"
         << "  energy: " << e.energy << "\n  min clearance: " << e.min_clearance * 1000.0 << " mm between "
         << pair_name(body, e.closest_pair) << "\n  animations: " << character->animations.size();
   for (const std::string& note : character->notes) human << "\n  note: " << note;
@@ -97,6 +104,11 @@ int run_info(const Options& options) {
   s.set("fitted_capsules", fitted);
   s.set("skipped_bones", static_cast<int>(body.skipped.size()));
   s.set("pairs", static_cast<int>(body.pairs.size()));
+  s.set("rest_pairs_left_out", body.rest_overlap_pairs);
+  if (cover.vertices > 0) {
+    s.set("skin_outside_fraction", cover.outside_fraction);
+    s.set("skin_median_distance", cover.median_distance);
+  }
   s.set("extremity_pairs_left_out", body.extremity_pairs);
   s.set("energy", e.energy);
   s.set("min_clearance", e.min_clearance);

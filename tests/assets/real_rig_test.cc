@@ -49,8 +49,6 @@ TEST_P(RealRig, CapsulesCoverTheSkin) {
               c.exporter.name.c_str(), c.shape_name.c_str(), ch.skeleton.joint_count(), body.segments.size(),
               body.pairs.size(), 100 * cover.outside_fraction, 1000 * cover.median_distance, e.energy,
               1000 * e.min_clearance);
-  for (const auto& s : body.segments) std::printf("   %s r=%.1f mm\n", s.name.c_str(), 1000 * s.radius);
-  for (const auto& n : ch.notes) std::printf("   note: %s\n", n.c_str());
   EXPECT_GE(body.segments.size(), 15u);
   EXPECT_LE(cover.outside_fraction, 0.05);
   EXPECT_GT(e.min_clearance, 0.0);
@@ -61,6 +59,44 @@ INSTANTIATE_TEST_SUITE_P(Exporters, RealRig, ::testing::Range(0, static_cast<int
                            const Case c = cases()[info.param];
                            return c.exporter.name + "_" + c.shape_name;
                          });
+
+}  // namespace
+}  // namespace untangle
+
+namespace untangle {
+namespace {
+
+// The same character read from a pose file whose root has turned and moved (as every frame of an
+// animation has it): its capsules are a property of the character, not of the pose.
+TEST(RealRigCapsules, DoNotDependOnWhereTheRootIs) {
+  const test::TempDir dir("root_moved");
+  testing::RealRigShape shape;
+  shape.fingers = true;
+  const std::string file = testing::write_rig(testing::real_rig_model(shape), testing::blender_mixamo_style(), dir.path, "rig");
+  test::GltfParts parts = test::GltfParts::read_glb(file);
+  auto& hips = parts.json["nodes"][parts.node("mixamorig:Hips")];
+  const Quat turn(Eigen::AngleAxisd(20.0 * kDegToRad, Vec3(0.3, 1.0, 0.2).normalized()));
+  Quat rotation = Quat::Identity();
+  if (hips.contains("rotation"))
+    rotation = Quat(hips["rotation"][3].get<double>(), hips["rotation"][0].get<double>(), hips["rotation"][1].get<double>(),
+                    hips["rotation"][2].get<double>());
+  const Quat moved = (turn * rotation).normalized();
+  hips["rotation"] = {moved.x(), moved.y(), moved.z(), moved.w()};
+  for (int a = 0; a < 3; ++a) hips["translation"][a] = hips["translation"][a].get<double>() + 25.0 * (a + 1);
+  parts.write_glb(dir.path + "/moved.glb");
+
+  const io::Character a = test::load_ok(file), b = test::load_ok(dir.path + "/moved.glb");
+  EXPECT_GT((a.pose - b.pose).cwiseAbs().maxCoeff() + (a.skeleton.joint(0).rest.coeffs() - b.skeleton.joint(0).rest.coeffs()).norm(), 0.1);
+  const rig::Body ba = rig::build_body(a.skeleton), bb = rig::build_body(b.skeleton);
+  ASSERT_EQ(ba.segments.size(), bb.segments.size());
+  ASSERT_GE(ba.segments.size(), 15u);
+  for (size_t s = 0; s < ba.segments.size(); ++s) {
+    EXPECT_EQ(ba.segments[s].name, bb.segments[s].name);
+    EXPECT_NEAR(ba.segments[s].radius, bb.segments[s].radius, 1e-6) << ba.segments[s].name;
+    EXPECT_LT((ba.segments[s].end - bb.segments[s].end).norm(), 1e-6) << ba.segments[s].name;
+  }
+  EXPECT_EQ(ba.pairs.size(), bb.pairs.size());
+}
 
 }  // namespace
 }  // namespace untangle

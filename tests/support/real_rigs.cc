@@ -6,6 +6,7 @@
 
 #include "mesh/default_character.h"
 #include "mesh/skin_weights.h"
+#include "rig/forward_kinematics.h"
 
 namespace untangle::testing {
 
@@ -180,6 +181,40 @@ std::vector<ExporterStyle> exporter_styles() {
           {"ready_player_me", ready_player_me_style()},
           {"ik_rig", ik_rig_style()},
           {"unnamed", unnamed_joints_style()}};
+}
+
+VecX turn_bones(const rig::Skeleton& skeleton, const VecX& q, const std::vector<std::pair<std::string, Quat>>& turns) {
+  VecX out = q;
+  rig::JointFrames rest, now;
+  rig::forward_kinematics(skeleton, rig::rest_pose(skeleton), rest);
+  for (const auto& [name, turn] : turns) {
+    int j = -1;
+    for (int k = 0; k < skeleton.joint_count() && j < 0; ++k) {
+      const std::string& n = skeleton.joint(k).name;
+      if (n == name || (n.size() > name.size() && n[n.size() - name.size() - 1] == ':' &&
+                        n.compare(n.size() - name.size(), name.size(), name) == 0))
+        j = k;
+    }
+    EXPECT_GE(j, 0) << name;
+    if (j < 0) continue;
+    // Parents come first in `turns` order only if listed so; recompute the frames each time.
+    rig::forward_kinematics(skeleton, out, now);
+    const rig::Joint& joint = skeleton.joint(j);
+    const Mat3 parent = joint.parent < 0 ? skeleton.root_frame().linear() : now.rotation[joint.parent];
+    const Mat3 world = turn.toRotationMatrix() * rest.rotation[j];
+    const Quat local(parent.transpose() * world);
+    out.segment<3>(3 * j) = rig::coordinates_from_local_rotation(joint, local);
+  }
+  return out;
+}
+
+std::string loaded_name(const mesh::CharacterModel& model, const io::WriteStyle& style, const std::string& joint) {
+  if (!style.unnamed_joints) return style.prefix + joint;
+  const int first = (style.armature ? 1 : 0) + (style.control_root.empty() ? 0 : 1);
+  for (size_t j = 0; j < model.joints.size(); ++j)
+    if (model.joints[j].name == joint) return "node" + std::to_string(first + static_cast<int>(j));
+  ADD_FAILURE() << "no joint " << joint;
+  return joint;
 }
 
 std::string write_rig(const mesh::CharacterModel& model, const io::WriteStyle& style, const std::string& dir,

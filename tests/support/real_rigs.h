@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/character_write.h"
+#include "rig/skeleton.h"
 #include "mesh/character_model.h"
 
 namespace untangle::testing {
@@ -40,6 +41,14 @@ io::WriteStyle ik_rig_style();
 io::WriteStyle unnamed_joints_style();
 
 std::vector<ExporterStyle> exporter_styles();
+
+// A pose of `skeleton` in which each named joint's bone is turned in world space by its rotation
+// from where the rest pose has it (joints matched by name with any prefix; the others keep their
+// local rotations from `q`). What an animator means by "swing the arm forward 40 degrees".
+VecX turn_bones(const rig::Skeleton& skeleton, const VecX& q, const std::vector<std::pair<std::string, Quat>>& turns);
+
+// The name the loader gives a model joint in a file of `style` ("node<N>" when joints are unnamed).
+std::string loaded_name(const mesh::CharacterModel& model, const io::WriteStyle& style, const std::string& joint);
 
 // Writes `model` in `style` to dir/name.glb and returns the path (aborts the test on failure).
 std::string write_rig(const mesh::CharacterModel& model, const io::WriteStyle& style, const std::string& dir,
