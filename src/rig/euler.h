@@ -1,7 +1,8 @@
 #pragma once
-// Joint coordinates: each joint's local rotation is rest · Rz(z) · Ry(y) · Rx(x), the convention of
-// the benchmark files' `extras.limits_deg`. Keeping the angles as coordinates makes joint limits
-// linear (box) constraints, as the paper's eq. 3 wants.
+// Joint coordinates: each joint's local rotation is rest · axes · Rz(z) · Ry(y) · Rx(x) · axes⁻¹
+// (Joint::axes, identity unless set, is the convention of the benchmark files' `extras.limits_deg`).
+// Keeping the angles as coordinates makes joint limits linear (box) constraints, as the paper's
+// eq. 3 wants.
 #include <array>
 
 #include "core/types.h"

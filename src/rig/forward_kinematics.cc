@@ -32,19 +32,30 @@ void forward_kinematics(const Skeleton& skeleton, const VecX& q, JointFrames& ou
     out.position[j] = joint.parent < 0 ? Vec3(frame_origin + frame_rotation * joint.offset)
                                        : Vec3(out.position[joint.parent] + parent_rotation * joint.offset);
     // Turn the frame about its z, then y, then x axis: each turn mixes two columns, which is
-    // cheaper than building and multiplying three rotation matrices.
+    // cheaper than building and multiplying three rotation matrices. With turned axes the turns
+    // happen in parent · rest · axes, and axes⁻¹ takes the result back to the joint's own frame.
     Mat3 m = parent_rotation * joint.rest.toRotationMatrix();
+    const bool turned = skeleton.has_turned_axes(j);
+    Mat3 axes;
+    if (turned) {
+      axes = joint.axes.toRotationMatrix();
+      m = m * axes;
+    }
     out.axes[j].col(2) = m.col(2);
     turn_columns(m, 0, 1, z);
     out.axes[j].col(1) = m.col(1);
     turn_columns(m, 2, 0, y);
     out.axes[j].col(0) = m.col(0);
     turn_columns(m, 1, 2, x);
+    if (turned) m = m * axes.transpose();
     out.rotation[j] = m;
   }
 }
 
-Quat local_rotation(const Joint& joint, const Vec3& e) { return (joint.rest * euler_to_quat(e)).normalized(); }
+Quat local_rotation(const Joint& joint, const Vec3& e) {
+  if (has_identity_axes(joint)) return (joint.rest * euler_to_quat(e)).normalized();
+  return (joint.rest * joint.axes * euler_to_quat(e) * joint.axes.conjugate()).normalized();
+}
 
 namespace {
 // How far outside the limits a coordinate triple lies (0 when inside).
@@ -60,7 +71,8 @@ double limit_violation(const Joint& joint, const Vec3& e) {
 }  // namespace
 
 Vec3 coordinates_from_local_rotation(const Joint& joint, const Quat& local) {
-  const Quat relative = joint.rest.conjugate() * local.normalized();
+  Quat relative = joint.rest.conjugate() * local.normalized();
+  if (!has_identity_axes(joint)) relative = joint.axes.conjugate() * relative * joint.axes;
   const auto pair = matrix_to_euler_pair(relative.toRotationMatrix());
   // Prefer the solution inside the limits; among equals, the one with |y| <= 90°.
   return limit_violation(joint, pair[1]) + 1e-12 < limit_violation(joint, pair[0]) ? pair[1] : pair[0];

@@ -11,13 +11,13 @@ namespace untangle::rig {
 struct JointFrames {
   std::vector<Vec3> position;  // #joints world origins
   std::vector<Mat3> rotation;  // #joints world rotations (after the joint's own rotation)
-  std::vector<Mat3> axes;      // #joints; column a = world axis of coordinate a (x, y, z)
+  std::vector<Mat3> axes;      // #joints; column a = world axis of coordinate a (x, y, z), Joint::axes included
 };
 
 // q  #coordinates joint coordinates (skeleton.h). Reuses out's storage.
 void forward_kinematics(const Skeleton& skeleton, const VecX& q, JointFrames& out);
 
-// Local rotation of joint j at coordinates e = (x, y, z): rest · Rz · Ry · Rx.
+// Local rotation of joint j at coordinates e = (x, y, z): rest · axes · Rz · Ry · Rx · axes⁻¹.
 Quat local_rotation(const Joint& joint, const Vec3& e);
 
 // Coordinates of joint j for a local rotation, picking of the two Euler solutions the one inside

@@ -9,11 +9,13 @@ Skeleton::Skeleton(std::vector<Joint> joints, const Eigen::Isometry3d& root_fram
   const int n = joint_count();
   children_.assign(n, {});
   free_.assign(3 * n, false);
+  turned_axes_.assign(n, false);
   for (int j = 0; j < n; ++j) {
     const int p = joints_[j].parent;
     assert((j == 0) == (p < 0) && "the root must come first and be the only joint without parent");
     assert(p < j && "joints must be in topological order");
     if (p >= 0) children_[p].push_back(j);
+    turned_axes_[j] = !has_identity_axes(joints_[j]);
     for (int a = 0; a < 3 && j > 0; ++a) {
       const bool moves = !joints_[j].limits[a].locked();
       free_[3 * j + a] = moves;

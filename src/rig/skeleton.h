@@ -1,12 +1,14 @@
 #pragma once
 // The skeleton: joints in topological order (a parent always comes before its children), their
-// rest frames, and which of the three Euler coordinates of each joint may move.
+// rest frames, the frames their coordinates turn in, and which of the three Euler coordinates of
+// each joint may move.
 //
 // A pose is the vector q of all joint coordinates, 3 per joint in the order (x, y, z) of
 // euler.h: q.segment<3>(3 * j) belongs to joint j. Locked axes stay in q (with the value the
 // pose gave them); the solver simply never moves them. The root never moves: self-collision does
 // not depend on where the whole body stands.
 #include <array>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -26,6 +28,10 @@ struct Joint {
   int parent = -1;                // index of the parent joint, -1 for the root
   Vec3 offset = Vec3::Zero();     // origin in the parent's frame, metres
   Quat rest = Quat::Identity();   // local rotation at q = 0
+  // Frame the coordinates turn in, relative to rest: local = rest · axes · E(q) · axes⁻¹. Exporters'
+  // rest frames (bone-aligned, any roll) give their x, y, z no anatomical meaning; `axes` lets the
+  // three coordinates be flexion, abduction and twist whatever the rest frame is.
+  Quat axes = Quat::Identity();
   std::array<AngleRange, 3> limits;  // of the x, y, z coordinates; infinite when free
   bool has_limits = false;        // false: a free ball joint
   double radius = -1.0;           // capsule radius of the segment parent -> this joint; < 0: not given
@@ -45,6 +51,8 @@ class Skeleton {
   const std::vector<int>& children(int j) const { return children_[j]; }
   const Eigen::Isometry3d& root_frame() const { return root_frame_; }
   int find(const std::string& name) const;  // -1 when absent
+  // Whether joint j's axes differ from its rest frame (forward kinematics skips a multiply when not).
+  bool has_turned_axes(int j) const { return turned_axes_[j]; }
 
   // Whether coordinate k of q may move (root and locked axes may not).
   bool is_free(int k) const { return free_[k]; }
@@ -60,9 +68,17 @@ class Skeleton {
   std::vector<Joint> joints_;
   std::vector<std::vector<int>> children_;
   std::vector<bool> free_;
+  std::vector<bool> turned_axes_;
   int free_count_ = 0;
   Eigen::Isometry3d root_frame_ = Eigen::Isometry3d::Identity();
 };
+
+// Whether the joint's coordinates turn in its rest frame: exactly the identity, so that such joints
+// keep the arithmetic (and the bits) of the plain rest · E(q) convention.
+inline bool has_identity_axes(const Joint& joint) {
+  const Quat& a = joint.axes;
+  return a.x() == 0.0 && a.y() == 0.0 && a.z() == 0.0 && std::abs(a.w()) == 1.0;
+}
 
 // The pose in which every coordinate is zero (the rest pose).
 inline VecX rest_pose(const Skeleton& s) { return VecX::Zero(s.coordinate_count()); }
