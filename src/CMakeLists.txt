@@ -9,6 +9,9 @@ add_library(untangle_rig STATIC
   rig/body.cc
   rig/euler.cc
   rig/forward_kinematics.cc
+  rig/human_limits.cc
+  rig/humanoid_names.cc
+  rig/humanoid_recognise.cc
   rig/motion.cc
   rig/segment_distance.cc
   rig/skinning.cc

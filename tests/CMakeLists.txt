@@ -18,12 +18,13 @@ function(untangle_test_module name)
   endif()
 endfunction()
 
-add_library(untangle_test_support STATIC support/test_rig.cc)
+add_library(untangle_test_support STATIC support/test_rig.cc support/humanoid_rig.cc)
 target_include_directories(untangle_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(untangle_test_support PUBLIC untangle_solver)
 
 untangle_test_module(rig_tests
-  SOURCES rig/body_test.cc rig/euler_test.cc rig/forward_kinematics_test.cc rig/segment_distance_test.cc
+  SOURCES rig/body_test.cc rig/euler_test.cc rig/forward_kinematics_test.cc rig/human_limits_test.cc
+          rig/humanoid_names_test.cc rig/segment_distance_test.cc
   LIBS untangle_rig untangle_test_support)
 
 untangle_test_module(solver_tests

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "rig/human_limits.h"
 #include "support/test_rig.h"
 
 namespace untangle::solver {
@@ -52,6 +53,30 @@ TEST_F(EnergyTest, AnalyticGradientMatchesCentralDifferencesOnRandomPoses) {
   std::mt19937 rng(7);
   const RepulsiveEnergy energy(skeleton_, body_);
   for (int i = 0; i < 8; ++i) expect_gradient_matches_finite_differences(energy, skeleton_, testing::random_clear_pose(skeleton_, body_, rng, 0.01));
+}
+
+TEST_F(EnergyTest, AnalyticGradientMatchesWithAnatomicalAxes) {
+  // Human limits turn every joint's coordinates into an anatomical frame (Joint::axes): the
+  // gradient must follow the turned axes.
+  std::vector<rig::Joint> joints = skeleton_.joints();
+  for (rig::Joint& j : joints) {
+    j.has_limits = false;
+    j.limits = {};
+  }
+  const rig::Skeleton bare(joints, skeleton_.root_frame());
+  rig::apply_human_limits(bare, rig::recognise_humanoid(bare), joints);
+  // The tips (HeadEnd, ...) stay free, which the pose sampler cannot draw from; they move nothing.
+  for (rig::Joint& j : joints)
+    if (!j.has_limits) j.limits = {rig::AngleRange{0, 0}, rig::AngleRange{0, 0}, rig::AngleRange{0, 0}};
+  const rig::Skeleton human(joints, skeleton_.root_frame());
+  int turned = 0;
+  for (int j = 0; j < human.joint_count(); ++j) turned += human.has_turned_axes(j) ? 1 : 0;
+  ASSERT_GT(turned, 10);
+  const rig::Body body = rig::build_body(human);
+  const RepulsiveEnergy energy(human, body);
+  std::mt19937 rng(8);
+  for (int i = 0; i < 4; ++i)
+    expect_gradient_matches_finite_differences(energy, human, testing::random_clear_pose(human, body, rng, 0.01));
 }
 
 TEST_F(EnergyTest, AnalyticGradientMatchesNearParallelLimbs) {
