@@ -32,13 +32,17 @@ StatusOr<LoadedPose> load_pose(const std::string& path) {
   return loaded;
 }
 
+Status require_clear_start(const LoadedPose& loaded) {
+  const std::string& path = loaded.character.path;
+  if (loaded.body.pairs.empty())
+    return invalid_input(path + ": the skeleton gives no pair of capsules that could collide");
+  return require_clear(loaded, loaded.character.pose, path);
+}
+
 StatusOr<LoadedPose> load_clear_pose(const std::string& path) {
   StatusOr<LoadedPose> read = load_pose(path);
   if (!read.is_ok()) return read.status();
-  LoadedPose& loaded = read.value();
-  if (loaded.body.pairs.empty())
-    return invalid_input(path + ": the skeleton gives no pair of capsules that could collide");
-  const Status clear = require_clear(loaded, loaded.character.pose, path);
+  const Status clear = require_clear_start(*read);
   if (!clear.is_ok()) return clear;
   return read;
 }

@@ -21,8 +21,11 @@ struct LoadedPose {
 // Loads `path` and builds its body; fails naming the file when it cannot be read.
 StatusOr<LoadedPose> load_pose(const std::string& path);
 
-// As load_pose; also fails when the body has no pair or the pose already has two capsules touching
-// or overlapping.
+// Fails, naming the file, when the body has no pair or the loaded pose already has two capsules
+// touching or overlapping.
+Status require_clear_start(const LoadedPose& loaded);
+
+// load_pose, then require_clear_start.
 StatusOr<LoadedPose> load_clear_pose(const std::string& path);
 
 // Checks that `q` of `path` is clear, naming the two closest segments if not.

@@ -84,12 +84,16 @@ int run_unfold(const Options& options) {
 int run_interpolate(const Options& options) {
   if (Status s = require_output(options, 2); !s.is_ok()) return report_error(s, options.json);
   const auto start = std::chrono::steady_clock::now();
-  StatusOr<LoadedPose> a = load_clear_pose(options.inputs[0]);
+  StatusOr<LoadedPose> a = load_pose(options.inputs[0]);
   if (!a.is_ok()) return report_error(a.status(), options.json);
   StatusOr<io::Character> b = io::load_character(options.inputs[1]);
   if (!b.is_ok()) return report_error(b.status(), options.json);
+  // Both poses are judged on A's capsules. Only once B is known to be A's character (so that A's
+  // body is B's too) may a contact of B's pose on that body be blamed on B; a different character
+  // is the error, whatever its pose.
   StatusOr<VecX> qb = io::match_pose(a->character, *b);
   if (!qb.is_ok()) return report_error(qb.status(), options.json);
+  if (Status clear = require_clear_start(*a); !clear.is_ok()) return report_error(clear, options.json);
   if (Status clear = require_clear(*a, *qb, options.inputs[1]); !clear.is_ok()) return report_error(clear, options.json);
 
   solver::InterpolateOptions interpolate_options;

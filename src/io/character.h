@@ -37,8 +37,24 @@ struct Character {
 // Reads a .glb or .gltf (embedded or external buffers). Errors name the file and the problem.
 StatusOr<Character> load_character(const std::string& path);
 
-// The pose of `source` expressed on `target`'s skeleton (joints matched by name). Fails, naming
-// both files, when the two skeletons differ (joint names or parents).
+// Two files hold one character when each bone's length (Joint::offset norm) and capsule radius
+// (Joint::radius) agree within the larger of these. Exporters round (single precision, a few
+// decimals in a text .gltf, a centimetre rig's 0.01 scale multiplied in), so exact equality would
+// refuse files of one character; a different character is off by far more. Within the tolerance
+// the solver judges both poses on the reference's capsules.
+constexpr double kSameCharacterAbsoluteTolerance = 0.001;  // metres
+constexpr double kSameCharacterRelativeTolerance = 0.01;   // of the larger of the two values
+
+// Ok when `other` is the same character as `reference`: the same joints (matched by name, or by
+// their order in the skin when either file leaves a joint unnamed or repeats a name), the same
+// parents, and every bone's length and capsule radius equal within the tolerances above (a bone
+// without a capsule in one file has none in the other). Otherwise the first difference, as
+// "B.glb is not the same character as A.glb: bone 'LeftForeArm' is 0.262 m long in A.glb and
+// 0.301 m in B.glb" (`other` is the file named as differing).
+Status check_same_character(const Character& reference, const Character& other);
+
+// The pose of `source` expressed on `target`'s skeleton, joints paired as check_same_character
+// pairs them. Fails with check_same_character's message when `source` is not the same character.
 StatusOr<VecX> match_pose(const Character& target, const Character& source);
 
 // Writes the character in pose q, without animations. Atomic: nothing is written on failure and an

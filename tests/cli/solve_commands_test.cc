@@ -10,7 +10,9 @@
 #include "io/character.h"
 #include "io/glb_edit.h"
 #include "rig/euler.h"
+#include "rig/body.h"
 #include "rig/forward_kinematics.h"
+#include "solver/energy.h"
 
 namespace untangle::test {
 namespace {
@@ -116,6 +118,56 @@ TEST(SolveCommands, ExistingOutputIsReplacedWhole) {
   write_bytes(dir + "/motion.glb", {'o', 'l', 'd'});
   ASSERT_EQ(run_cli("unfold " + bench("unfold/pose_001.glb") + " -o " + dir + "/motion.glb").exit_code, 0);
   EXPECT_TRUE(io::load_character(dir + "/motion.glb").is_ok());
+}
+
+// B with one bone 4 cm longer is another character, even with every joint name the same: refused
+// (exit 2) before anything is solved, naming B as the file that differs and both lengths.
+TEST(SolveCommands, InterpolatingAnotherCharacterIsRefusedNamingTheFileThatDiffers) {
+  const std::string dir = make_temp_dir("other-character");
+  GltfParts longer = GltfParts::read_glb(bench("pairs/pose_001.glb"));
+  // LeftHand's translation is the bone from LeftForeArm to LeftHand (0.26 m): 'LeftForeArm'.
+  for (auto& x : longer.json["nodes"][longer.node("LeftHand")]["translation"]) x = x.get<double>() * 0.30 / 0.26;
+  longer.write_glb(dir + "/long_forearm.glb");
+  const std::string a = bench("pairs/pose_000.glb"), b = dir + "/long_forearm.glb";
+  const CliRun run = run_cli("interpolate " + a + " " + b + " -o " + dir + "/m.glb --json");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_FALSE(run.summary["ok"].get<bool>());
+  EXPECT_EQ(run.summary["error"].get<std::string>(),
+            b + " is not the same character as " + a + ": bone 'LeftForeArm' is 0.260 m long in " + a + " and 0.300 m in " + b);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/m.glb"));
+}
+
+// A whose capsules are 3 mm thicker on two segments: B's pose (clear on B's own body) would
+// intersect on A's body, and the old order of checks blamed B for it ("pose_000.glb: the pose
+// already intersects"). The difference of characters is what is wrong, and is what is said.
+TEST(SolveCommands, ContactOnlyOnAnotherCharactersBodyIsNotBlamedOnB) {
+  const std::string dir = make_temp_dir("thicker");
+  GltfParts thick = GltfParts::read_glb(bench("pairs/pose_001.glb"));
+  // Segments LeftUpLeg and RightArm (radii on their child joints), 3.5 mm apart in pose_000.
+  for (const char* child : {"LeftLeg", "RightForeArm"}) {
+    auto& radius = thick.json["nodes"][thick.node(child)]["extras"]["radius"];
+    radius = radius.get<double>() + 0.003;
+  }
+  thick.write_glb(dir + "/thick.glb");
+  const std::string a = dir + "/thick.glb", b = bench("pairs/pose_000.glb");
+  {  // The premise: B's own pose is clear on B, intersects on A, and A's pose is clear on A.
+    StatusOr<io::Character> ca = io::load_character(a), cb = io::load_character(b);
+    ASSERT_TRUE(ca.is_ok() && cb.is_ok());
+    ASSERT_EQ(ca->skeleton.joint_count(), cb->skeleton.joint_count());
+    for (int j = 0; j < cb->skeleton.joint_count(); ++j) ASSERT_EQ(ca->skeleton.joint(j).name, cb->skeleton.joint(j).name);
+    const rig::Body body_a = rig::build_body(ca->skeleton), body_b = rig::build_body(cb->skeleton);
+    const solver::RepulsiveEnergy on_a(ca->skeleton, body_a), on_b(cb->skeleton, body_b);  // they keep references
+    ASSERT_GT(on_b.evaluate(cb->pose).min_clearance, 0.0);
+    ASSERT_LT(on_a.evaluate(cb->pose).min_clearance, 0.0);
+    ASSERT_GT(on_a.evaluate(ca->pose).min_clearance, 0.0);
+  }
+  const CliRun run = run_cli("interpolate " + a + " " + b + " -o " + dir + "/m.glb --json");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  const std::string error = run.summary["error"].get<std::string>();
+  EXPECT_EQ(error.find("already intersects"), std::string::npos) << error;
+  EXPECT_EQ(error.rfind(b + " is not the same character as " + a + ": bone ", 0), 0u) << error;
+  EXPECT_NE(error.find("0.073 m in " + a), std::string::npos) << error;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/m.glb"));
 }
 
 TEST(SolveCommands, SolverFallingShortExitsThreeAndWritesNothing) {
