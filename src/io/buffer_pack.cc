@@ -11,48 +11,6 @@ namespace untangle::io {
 
 namespace {
 
-// Calls f(index&) on every accessor reference outside animations.
-template <typename F>
-void for_each_mesh_skin_accessor(tinygltf::Model& m, F f) {
-  for (tinygltf::Mesh& mesh : m.meshes)
-    for (tinygltf::Primitive& p : mesh.primitives) {
-      for (auto& kv : p.attributes) f(kv.second);
-      if (p.indices >= 0) f(p.indices);
-      for (auto& target : p.targets)
-        for (auto& kv : target) f(kv.second);
-    }
-  for (tinygltf::Skin& s : m.skins)
-    if (s.inverseBindMatrices >= 0) f(s.inverseBindMatrices);
-}
-
-// Calls f(index&) on every buffer view reference (accessors, sparse parts, images).
-template <typename F>
-void for_each_view_reference(tinygltf::Model& m, F f) {
-  for (tinygltf::Accessor& a : m.accessors) {
-    if (a.bufferView >= 0) f(a.bufferView);
-    if (a.sparse.isSparse) {
-      f(a.sparse.indices.bufferView);
-      f(a.sparse.values.bufferView);
-    }
-  }
-  for (tinygltf::Image& img : m.images)
-    if (img.bufferView >= 0) f(img.bufferView);
-}
-
-// New index of each old one (-1 when removed), erasing the removed elements of `items`.
-template <typename T>
-std::vector<int> erase_marked(std::vector<T>& items, const std::vector<bool>& remove) {
-  std::vector<int> remap(items.size(), -1);
-  std::vector<T> kept;
-  for (size_t i = 0; i < items.size(); ++i)
-    if (!remove[i]) {
-      remap[i] = static_cast<int>(kept.size());
-      kept.push_back(std::move(items[i]));
-    }
-  items = std::move(kept);
-  return remap;
-}
-
 void pad_to_4(std::vector<unsigned char>& data) {
   while (data.size() % 4 != 0) data.push_back(0);
 }
@@ -66,48 +24,6 @@ std::string sniff_image_mime(const std::vector<unsigned char>& b) {
 bool in_range(int index, size_t size) { return index >= 0 && static_cast<size_t>(index) < size; }
 
 }  // namespace
-
-void drop_animations(tinygltf::Model& m) {
-  const size_t accessor_count = m.accessors.size();
-  std::vector<bool> by_animation(accessor_count, false), elsewhere(accessor_count, false);
-  for (const tinygltf::Animation& a : m.animations)
-    for (const tinygltf::AnimationSampler& s : a.samplers)
-      for (const int id : {s.input, s.output})
-        if (in_range(id, accessor_count)) by_animation[id] = true;
-  m.animations.clear();
-  if (!m.extensionsUsed.empty() || !m.extensionsRequired.empty()) return;
-  for_each_mesh_skin_accessor(m, [&](int& id) {
-    if (in_range(id, accessor_count)) elsewhere[id] = true;
-  });
-  std::vector<bool> remove(accessor_count);
-  for (size_t i = 0; i < accessor_count; ++i) remove[i] = by_animation[i] && !elsewhere[i];
-
-  // Views of the removed accessors go too, unless something that stays uses them.
-  const size_t view_count = m.bufferViews.size();
-  std::vector<bool> view_of_removed(view_count, false), view_kept(view_count, false);
-  for (size_t i = 0; i < accessor_count; ++i) {
-    const tinygltf::Accessor& a = m.accessors[i];
-    std::vector<bool>& mark = remove[i] ? view_of_removed : view_kept;
-    if (in_range(a.bufferView, view_count)) mark[a.bufferView] = true;
-    if (a.sparse.isSparse) {
-      if (in_range(a.sparse.indices.bufferView, view_count)) mark[a.sparse.indices.bufferView] = true;
-      if (in_range(a.sparse.values.bufferView, view_count)) mark[a.sparse.values.bufferView] = true;
-    }
-  }
-  for (const tinygltf::Image& img : m.images)
-    if (in_range(img.bufferView, view_count)) view_kept[img.bufferView] = true;
-
-  const std::vector<int> accessor_map = erase_marked(m.accessors, remove);
-  for_each_mesh_skin_accessor(m, [&](int& id) {
-    if (in_range(id, accessor_count)) id = accessor_map[id];
-  });
-  std::vector<bool> remove_view(view_count);
-  for (size_t v = 0; v < view_count; ++v) remove_view[v] = view_of_removed[v] && !view_kept[v];
-  const std::vector<int> view_map = erase_marked(m.bufferViews, remove_view);
-  for_each_view_reference(m, [&](int& id) {
-    if (in_range(id, view_count)) id = view_map[id];
-  });
-}
 
 Status pack_buffers(tinygltf::Model& m, const std::string& path) {
   std::vector<unsigned char> data;

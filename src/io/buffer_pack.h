@@ -1,7 +1,8 @@
 #pragma once
-// PRIVATE to the io module. Buffer surgery on a copy of the document before it is written: drop
-// the old animations with the data only they used, gather every buffer view into one buffer,
-// append new data, and make the accessors the validator checks carry what it wants.
+// PRIVATE to the io module. Buffer surgery on a copy of the document before it is written: gather
+// every buffer view into one buffer (indices unchanged, so every accessor, the file's animations'
+// included, keeps its data), append new data, and make the accessors the validator checks carry
+// what it wants.
 #include <string>
 #include <vector>
 
@@ -10,10 +11,6 @@
 #include "core/status.h"
 
 namespace untangle::io {
-
-// Removes all animations, and the accessors and buffer views only they used. Files that declare
-// extensions keep those (possibly unused) objects: an extension may refer to them by index.
-void drop_animations(tinygltf::Model& model);
 
 // Gathers every buffer view into one buffer without uri (each view 4-byte aligned, offsets fixed),
 // so that a .glb holds a single BIN chunk and a .gltf a single embedded buffer. Images that came

@@ -1,7 +1,7 @@
 #pragma once
 // glTF in and out. A character file becomes a format-neutral Character (skeleton, pose, skin,
 // animations); writing puts a pose or a motion back into a copy of the file it came from, so
-// mesh, skin, materials and node extras survive.
+// mesh, skin, materials, node extras and the file's own animations survive.
 #include <memory>
 #include <string>
 #include <vector>
@@ -57,13 +57,16 @@ Status check_same_character(const Character& reference, const Character& other);
 // pairs them. Fails with check_same_character's message when `source` is not the same character.
 StatusOr<VecX> match_pose(const Character& target, const Character& source);
 
-// Writes the character in pose q, without animations. Atomic: nothing is written on failure and an
-// existing file is replaced by rename.
+// Writes the character in pose q (the joint nodes' rotations). The file's own animations are kept
+// as they were, keys and names unchanged. Atomic: nothing is written on failure and an existing
+// file is replaced by rename.
 Status save_pose(const Character& character, const VecX& q, const std::string& path);
 
-// Writes the character (posed at the motion's first frame) plus one LINEAR animation called
-// `animation_name` with a rotation channel per joint (and a translation channel for the root if
-// it moves), one key per frame at motion.fps. Atomic like save_pose.
+// Writes the character (posed at the motion's first frame) with the file's own animations kept as
+// save_pose keeps them, plus one new LINEAR animation with a rotation channel per joint (and a
+// translation channel for the root if it moves), one key per frame at motion.fps. The new
+// animation is called `animation_name`, or "NAME.1", "NAME.2", ... (the first one free) when the
+// file already has an animation of that name. Atomic like save_pose.
 Status save_motion(const Character& character, const rig::Motion& motion,
                    const std::string& animation_name, const std::string& path);
 

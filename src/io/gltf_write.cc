@@ -1,6 +1,6 @@
 // save_pose and save_motion: a copy of the loaded document with new joint rotations (and an
 // animation), its buffers packed, written atomically. Everything Untangle does not touch (mesh,
-// materials, node extras) is carried over from the copy.
+// materials, node extras, the file's own animations) is carried over from the copy.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -93,14 +93,27 @@ bool keep_image_as_is(const std::string*, const std::string*, const tinygltf::Im
   return false;
 }
 
-// The copy of the document with the pose applied and the old animations gone, buffers packed.
+// The copy of the document with the pose applied, buffers packed. The file's own animations stay
+// as they were: they are the user's work, and packing moves views without renumbering them, so
+// their accessors still point at the same keys.
 StatusOr<tinygltf::Model> posed_copy(const Character& ch, const VecX& q) {
   tinygltf::Model m = ch.document->model;
   if (Status s = set_joint_rotations(m, ch, q); !s.is_ok()) return s;
   write_fitted_radii(m, ch);
-  drop_animations(m);
   if (Status s = pack_buffers(m, ch.path); !s.is_ok()) return s;
   return m;
+}
+
+// `wanted`, or the first of "wanted.1", "wanted.2", ... that no animation of `m` is called yet,
+// so that players and tools that pick animations by name can tell the new one from the file's.
+std::string unused_animation_name(const tinygltf::Model& m, const std::string& wanted) {
+  auto taken = [&](const std::string& name) {
+    return std::any_of(m.animations.begin(), m.animations.end(),
+                       [&](const tinygltf::Animation& a) { return a.name == name; });
+  };
+  if (!taken(wanted)) return wanted;
+  for (size_t k = 1;; ++k)
+    if (const std::string name = wanted + "." + std::to_string(k); !taken(name)) return name;
 }
 
 Status serialize_and_write(tinygltf::Model& m, Format format, const std::string& out, const std::string& source) {
@@ -163,7 +176,7 @@ Status save_motion(const Character& character, const rig::Motion& motion, const 
       append_float_accessor(m, append_view(m, times.data(), frames * sizeof(float)), TINYGLTF_TYPE_SCALAR, frames,
                             {times.front()}, {times.back()});
   tinygltf::Animation anim;
-  anim.name = animation_name;
+  anim.name = unused_animation_name(m, animation_name);
   auto add_channel = [&](int node, const char* target, int output) {
     tinygltf::AnimationSampler sampler;
     sampler.input = time_accessor;

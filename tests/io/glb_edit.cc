@@ -144,6 +144,21 @@ int GltfParts::add_float_accessor(const std::vector<float>& values, const std::s
   return static_cast<int>(json["accessors"].size()) - 1;
 }
 
+int GltfParts::add_rotation_animation(const std::string& name, const std::vector<float>& times,
+                                      const std::vector<std::pair<int, std::vector<float>>>& channels,
+                                      const std::string& interpolation) {
+  const int input = add_float_accessor(times, "SCALAR", /*with_bounds=*/true);
+  nlohmann::json anim = {{"name", name}, {"samplers", nlohmann::json::array()}, {"channels", nlohmann::json::array()}};
+  for (const auto& [node, rotations] : channels) {
+    const int output = add_float_accessor(rotations, "VEC4");
+    anim["samplers"].push_back({{"input", input}, {"output", output}, {"interpolation", interpolation}});
+    anim["channels"].push_back({{"sampler", anim["samplers"].size() - 1}, {"target", {{"node", node}, {"path", "rotation"}}}});
+  }
+  if (!json.contains("animations")) json["animations"] = nlohmann::json::array();
+  json["animations"].push_back(anim);
+  return static_cast<int>(json["animations"].size()) - 1;
+}
+
 int GltfParts::node(const std::string& name) const {
   const auto& nodes = json["nodes"];
   for (size_t i = 0; i < nodes.size(); ++i)

@@ -4,6 +4,7 @@
 // variants of the real rig (and broken files) without shipping any.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -23,6 +24,12 @@ struct GltfParts {
 
   // Appends floats as a new buffer view + accessor ("SCALAR", "VEC4", ...); returns the accessor index.
   int add_float_accessor(const std::vector<float>& values, const std::string& type, bool with_bounds = false);
+  // Appends an animation `name` with one rotation channel per entry of `channels` (node index,
+  // then x, y, z, w per key) on the key times `times` (given min/max, as glTF wants), all with
+  // `interpolation`; returns the animation's index.
+  int add_rotation_animation(const std::string& name, const std::vector<float>& times,
+                             const std::vector<std::pair<int, std::vector<float>>>& channels,
+                             const std::string& interpolation = "LINEAR");
   // Node index by name (-1 when absent).
   int node(const std::string& name) const;
 };

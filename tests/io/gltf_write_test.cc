@@ -176,18 +176,82 @@ TEST_F(GltfWrite, SaveMotionKeysReproduceTheFrames) {
   }
 }
 
-TEST_F(GltfWrite, ResavingDropsOldAnimationsAndTheirData) {
-  ASSERT_TRUE(save_motion(rig_, motion(30), "first", dir_ + "/a.glb").is_ok());
+// The rotations as glTF stores them (x, y, z, w per key).
+std::vector<float> gltf_keys(std::initializer_list<Quat> rotations) {
+  std::vector<float> v;
+  for (const Quat& q : rotations)
+    for (const double c : {q.x(), q.y(), q.z(), q.w()}) v.push_back(static_cast<float>(c));
+  return v;
+}
+
+// The bytes a float accessor reads (tightly packed views, as GltfParts and the writer make them).
+std::vector<uint8_t> accessor_bytes(const GltfParts& p, int accessor) {
+  const auto& a = p.json["accessors"][accessor];
+  const auto& view = p.json["bufferViews"][a["bufferView"].get<int>()];
+  const std::string type = a["type"];
+  const size_t components = type == "SCALAR" ? 1 : type == "VEC4" ? 4 : 0;
+  const size_t at = view.value("byteOffset", size_t{0}) + a.value("byteOffset", size_t{0});
+  return {p.bin.begin() + at, p.bin.begin() + at + a["count"].get<size_t>() * components * sizeof(float)};
+}
+
+// A file with an animation of its own (made by another tool; here by hand, STEP keys on two
+// joints) that is even called "unfold": writing a motion or a pose keeps it, keys, samplers and
+// bytes as they were, beside the new animation, which takes the first free name.
+TEST_F(GltfWrite, SavingKeepsTheFilesOwnAnimations) {
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  const Quat id = Quat::Identity(), r1(Eigen::AngleAxisd(0.4, Vec3::UnitZ())), r2(Eigen::AngleAxisd(-0.7, Vec3::UnitX()));
+  const int arm_node = parts.node("LeftArm"), knee_node = parts.node("RightLeg");
+  parts.add_rotation_animation("unfold", {0.0f, 0.5f, 1.25f},
+                               {{arm_node, gltf_keys({id, r1, r2})}, {knee_node, gltf_keys({r2, id, r1})}}, "STEP");
+  parts.write_glb(dir_ + "/own.glb");
+  const Character own = load_ok(dir_ + "/own.glb");
+  ASSERT_EQ(own.animations.size(), 1u);
+
+  ASSERT_TRUE(save_motion(own, motion(5), "unfold", dir_ + "/a.glb").is_ok());
   const Character a = load_ok(dir_ + "/a.glb");
-  ASSERT_TRUE(save_motion(a, motion(5), "second", dir_ + "/b.glb").is_ok());
+  ASSERT_EQ(a.animations.size(), 2u);
+  EXPECT_EQ(a.animations[0].name, "unfold");
+  EXPECT_EQ(a.animations[1].name, "unfold.1");
+  EXPECT_EQ(a.animations[1].keys.times.size(), 5u) << "the new animation is the motion";
+  // The original's keys: the same times, interpolation and rotations of the joints it animates
+  // (the others hold their node rotation, which is now the motion's first frame, as glTF says).
+  const rig::KeyedMotion& before = own.animations[0].keys;
+  const rig::KeyedMotion& after = a.animations[0].keys;
+  EXPECT_EQ(after.times, before.times);
+  EXPECT_EQ(after.interpolation, rig::KeyInterpolation::kStep);
+  ASSERT_EQ(after.rotation.size(), before.rotation.size());
+  for (const char* name : {"LeftArm", "RightLeg"}) {
+    const int j = a.skeleton.find(name);
+    for (size_t k = 0; k < before.times.size(); ++k)
+      EXPECT_EQ(after.rotation[k][j].coeffs(), before.rotation[k][j].coeffs()) << name << " key " << k;
+  }
+  // In the file: the kept samplers read the very bytes they read before.
+  const GltfParts out = GltfParts::read_glb(dir_ + "/a.glb");
+  ASSERT_EQ(out.json["animations"].size(), 2u);
+  const auto& kept = out.json["animations"][0];
+  const auto& made = parts.json["animations"][0];
+  ASSERT_EQ(kept["samplers"].size(), made["samplers"].size());
+  for (size_t i = 0; i < made["samplers"].size(); ++i) {
+    EXPECT_EQ(kept["samplers"][i]["interpolation"], "STEP");
+    for (const char* end : {"input", "output"})
+      EXPECT_EQ(accessor_bytes(out, kept["samplers"][i][end].get<int>()), accessor_bytes(parts, made["samplers"][i][end].get<int>()))
+          << "sampler " << i << " " << end;
+  }
+  EXPECT_EQ(kept["channels"], made["channels"]);
+
+  // Written again under the same name: the next free suffix; a pose keeps all three.
+  ASSERT_TRUE(save_motion(a, motion(3), "unfold", dir_ + "/b.glb").is_ok());
   const Character b = load_ok(dir_ + "/b.glb");
-  ASSERT_EQ(b.animations.size(), 1u);
-  EXPECT_EQ(b.animations[0].name, "second");
+  ASSERT_EQ(b.animations.size(), 3u);
+  EXPECT_EQ(b.animations[2].name, "unfold.2");
   ASSERT_TRUE(save_pose(b, pose_, dir_ + "/c.glb").is_ok());
-  EXPECT_TRUE(load_ok(dir_ + "/c.glb").animations.empty());
-  // The animation data went with the animations: c is as small as a plain pose file.
-  ASSERT_TRUE(save_pose(rig_, pose_, dir_ + "/plain.glb").is_ok());
-  EXPECT_EQ(std::filesystem::file_size(dir_ + "/c.glb"), std::filesystem::file_size(dir_ + "/plain.glb"));
+  const Character c = load_ok(dir_ + "/c.glb");
+  ASSERT_EQ(c.animations.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(c.animations[i].name, b.animations[i].name);
+    EXPECT_EQ(c.animations[i].keys.times, b.animations[i].keys.times);
+  }
+  EXPECT_LT((c.pose - pose_).cwiseAbs().maxCoeff(), 1e-9) << "the nodes hold the saved pose";
 }
 
 TEST_F(GltfWrite, ImagesAreCarriedOverUndecoded) {

@@ -75,6 +75,28 @@ TEST_F(Validator, PoseAndMotionFilesHaveNoErrors) {
   }
 }
 
+// The file's own animation is kept beside the new one (gltf_write_test.cc): the result is still
+// valid glTF, for a motion and for a pose.
+TEST_F(Validator, FilesKeepingTheirOwnAnimationHaveNoErrors) {
+  test::GltfParts parts = test::GltfParts::read_glb(test::bench("rig.glb"));
+  parts.add_rotation_animation("wave", {0.0f, 1.0f}, {{parts.node("LeftArm"), {0, 0, 0, 1, 0, 0, 0.38268343f, 0.92387953f}}});
+  parts.write_glb(dir_ + "/own.glb");
+  auto own = load_character(dir_ + "/own.glb");
+  ASSERT_TRUE(own.is_ok()) << own.status().message();
+  ASSERT_EQ(own->animations.size(), 1u);
+  rig::Motion motion;
+  motion.fps = 30.0;
+  for (int k = 0; k <= 10; ++k) motion.frames.push_back(own->pose * (k / 10.0));
+  for (const char* ext : {".glb", ".gltf"}) {
+    const std::string pose = dir_ + "/pose" + ext, anim = dir_ + "/motion" + ext;
+    ASSERT_TRUE(save_pose(*own, own->pose, pose).is_ok());
+    ASSERT_TRUE(save_motion(*own, motion, "wave", anim).is_ok());
+    ASSERT_EQ(load_character(anim)->animations.size(), 2u);
+    expect_valid(pose);
+    expect_valid(anim);
+  }
+}
+
 TEST_F(Validator, CatchesABrokenFile) {
   // The check itself must be able to fail: an animation-time accessor without min/max is an error.
   test::GltfParts parts = test::GltfParts::read_glb(test::bench("rig.glb"));
