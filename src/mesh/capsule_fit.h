@@ -38,13 +38,17 @@ std::vector<double> fit_capsule_radii_weighted(const rig::Skeleton& skeleton, co
 
 // Each vertex's one-ring area (a third of the area of every triangle around it), computed on an
 // OpenMesh TriMesh built from the skin's positions and triangles; 0 for vertices on no triangle.
-// Empty when the skin has no usable triangle.
-std::vector<double> vertex_ring_areas(const rig::SkinMesh& skin);
+// Empty when the skin has no usable triangle. Triangles the TriMesh refuses because they would
+// make it non-manifold (a third face on an edge, a complex vertex) add no area; `refused_faces`
+// (optional) receives how many there were, and OpenMesh prints nothing about them. Degenerate
+// triangles and triangles with an index out of range are skipped before OpenMesh and not counted.
+std::vector<double> vertex_ring_areas(const rig::SkinMesh& skin, int* refused_faces = nullptr);
 
 // fit_capsule_radii with every vertex weighted by its one-ring area, so that densely tessellated
 // regions do not outvote sparse ones; a skin without triangles is fitted as fit_capsule_radii does.
-// This is the fit the glTF reader uses for radii a file does not give.
+// This is the fit the glTF reader uses for radii a file does not give. `refused_faces` as for
+// vertex_ring_areas: how many triangles of a non-manifold skin did not weigh in.
 std::vector<double> fit_capsule_radii_area_weighted(const rig::Skeleton& skeleton, const rig::SkinMesh& skin,
-                                                    std::vector<std::string>* notes);
+                                                    std::vector<std::string>* notes, int* refused_faces = nullptr);
 
 }  // namespace untangle::mesh

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <OpenMesh/Core/System/omstream.hh>
+
 #include "rig/forward_kinematics.h"
 
 namespace untangle::mesh {
@@ -180,6 +182,42 @@ TEST(CapsuleFit, RingAreasOfATubeSumToItsSurface) {
   EXPECT_NEAR(total, prism, 1e-9);
   EXPECT_EQ(area.back(), 0.0);
   EXPECT_TRUE(vertex_ring_areas(rig::SkinMesh{}).empty());
+}
+
+TEST(CapsuleFit, NonManifoldSkinIsCountedNotPrinted) {
+  // Three triangles on the edge 0-1: the TriMesh takes two (one on each side of the edge) and
+  // refuses the third, which OpenMesh would report on stderr as a "complex edge".
+  rig::SkinMesh skin;
+  skin.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0), Vec3(0.5, -1, 0), Vec3(0.5, 0, 1)};
+  for (size_t v = 0; v < skin.positions.size(); ++v) {
+    skin.joints.push_back({0, 0, 0, 0});
+    skin.weights.push_back(Vec4(1, 0, 0, 0));
+  }
+  skin.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+  int refused = -1;
+  testing::internal::CaptureStderr();
+  const std::vector<double> area = vertex_ring_areas(skin, &refused);
+  const std::string printed = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(printed, "");
+  EXPECT_EQ(refused, 1);
+  ASSERT_EQ(area.size(), 5u);
+  EXPECT_NEAR(area[0] + area[1] + area[2] + area[3] + area[4], 1.0, 1e-12) << "two unit-area triangles, the third left out";
+  EXPECT_EQ(area[4], 0.0);
+
+  // The fit passes the count on; a manifold skin refuses none.
+  refused = -1;
+  testing::internal::CaptureStderr();
+  fit_capsule_radii_area_weighted(chain(), skin, nullptr, &refused);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(refused, 1);
+  skin.triangles.pop_back();
+  vertex_ring_areas(skin, &refused);
+  EXPECT_EQ(refused, 0);
+
+  // OpenMesh's error stream speaks again afterwards: only the refusals were silenced.
+  testing::internal::CaptureStderr();
+  omerr() << "still heard" << std::endl;
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("still heard"), std::string::npos);
 }
 
 TEST(CapsuleFit, AreaWeightingIsNotFooledByDenseTessellation) {
