@@ -1,7 +1,7 @@
 #pragma once
 // glTF in and out. A character file becomes a format-neutral Character (skeleton, pose, skin,
 // animations); writing puts a pose or a motion back into a copy of the file it came from, so
-// mesh, skin, materials and node extras survive.
+// mesh, skin, materials, node extras and the file's own animations survive.
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,23 +33,43 @@ struct Character {
   std::vector<bool> radius_fitted;     // per joint: radius fitted from the skin (not from extras)
   std::vector<bool> tip_fitted;        // per joint: tip capsule fitted from the skin
   std::vector<double> node_scale;      // per joint: metres per unit of the joint node's own frame at rest
+  std::vector<std::string> limit_report;  // per joint, when human limits were applied: which and why
   std::shared_ptr<const Document> document;
 };
 
 // Reads a .glb or .gltf (embedded or external buffers). Errors name the file and the problem.
 StatusOr<Character> load_character(const std::string& path);
 
-// The pose of `source` expressed on `target`'s skeleton (joints matched by name). Fails, naming
-// both files, when the two skeletons differ (joint names or parents).
+// Two files hold one character when each bone's length (Joint::offset norm) and capsule radius
+// (Joint::radius) agree within the larger of these. Exporters round (single precision, a few
+// decimals in a text .gltf, a centimetre rig's 0.01 scale multiplied in), so exact equality would
+// refuse files of one character; a different character is off by far more. Within the tolerance
+// the solver judges both poses on the reference's capsules.
+constexpr double kSameCharacterAbsoluteTolerance = 0.001;  // metres
+constexpr double kSameCharacterRelativeTolerance = 0.01;   // of the larger of the two values
+
+// Ok when `other` is the same character as `reference`: the same joints (matched by name, or by
+// their order in the skin when either file leaves a joint unnamed or repeats a name), the same
+// parents, and every bone's length and capsule radius equal within the tolerances above (a bone
+// without a capsule in one file has none in the other). Otherwise the first difference, as
+// "B.glb is not the same character as A.glb: bone 'LeftForeArm' is 0.262 m long in A.glb and
+// 0.301 m in B.glb" (`other` is the file named as differing).
+Status check_same_character(const Character& reference, const Character& other);
+
+// The pose of `source` expressed on `target`'s skeleton, joints paired as check_same_character
+// pairs them. Fails with check_same_character's message when `source` is not the same character.
 StatusOr<VecX> match_pose(const Character& target, const Character& source);
 
-// Writes the character in pose q, without animations. Atomic: nothing is written on failure and an
-// existing file is replaced by rename.
+// Writes the character in pose q (the joint nodes' rotations). The file's own animations are kept
+// as they were, keys and names unchanged. Atomic: nothing is written on failure and an existing
+// file is replaced by rename.
 Status save_pose(const Character& character, const VecX& q, const std::string& path);
 
-// Writes the character (posed at the motion's first frame) plus one LINEAR animation called
-// `animation_name` with a rotation channel per joint (and a translation channel for the root if
-// it moves), one key per frame at motion.fps. Atomic like save_pose.
+// Writes the character (posed at the motion's first frame) with the file's own animations kept as
+// save_pose keeps them, plus one new LINEAR animation with a rotation channel per joint (and a
+// translation channel for the root if it moves), one key per frame at motion.fps. The new
+// animation is called `animation_name`, or "NAME.1", "NAME.2", ... (the first one free) when the
+// file already has an animation of that name. Atomic like save_pose.
 Status save_motion(const Character& character, const rig::Motion& motion,
                    const std::string& animation_name, const std::string& path);
 

@@ -12,6 +12,7 @@
 #include "mesh/capsule_fit.h"
 #include "rig/body.h"
 #include "rig/forward_kinematics.h"
+#include "rig/human_limits.h"
 
 namespace untangle::io {
 
@@ -381,9 +382,6 @@ StatusOr<Character> load_character(const std::string& path) {
     joints[j].fixed = !moves_skin;
   }
   ch.skeleton = rig::Skeleton(joints, root_frame);
-  ch.pose = VecX::Zero(ch.skeleton.coordinate_count());
-  for (int j = 1; j < count; ++j)
-    ch.pose.segment<3>(3 * j) = rig::coordinates_from_local_rotation(ch.skeleton.joint(j), map.node_rotation[j]);
 
   // The skin in the rest pose, by the glTF rule (vertex = sum of weight * joint world * inverse
   // bind * position), with every joint at its bind: the mesh node's own transform plays no part.
@@ -443,7 +441,11 @@ StatusOr<Character> load_character(const std::string& path) {
   const bool fit_tips = !any_radius && !any_tip;
   if (!missing.empty() || fit_tips) {
     const double min_length = rig::kMinSegmentFraction * rig::rest_height(ch.skeleton);
-    const mesh::CapsuleFit fit = mesh::fit_capsules_area_weighted(ch.skeleton, ch.skin, min_length, nullptr);
+    int refused = 0;
+    const mesh::CapsuleFit fit = mesh::fit_capsules_area_weighted(ch.skeleton, ch.skin, min_length, nullptr, &refused);
+    if (refused > 0)
+      ch.notes.push_back("the skin is not manifold: " + std::to_string(refused) +
+                         " triangles (a third face on an edge, or a pinched vertex) were left out of the fit's area weights");
     std::vector<std::string> unsupported, tips;
     for (const int j : missing) {
       if (fit.radius[j] >= 0.0) {
@@ -471,6 +473,24 @@ StatusOr<Character> load_character(const std::string& path) {
       ch.notes.push_back(std::to_string(unsupported.size()) + " segments have too little skin of their own to fit a "
                          "capsule (their skin counts for the neighbouring capsules): " + join_names(unsupported));
   }
+
+  // Joints the file gives no limits get human ones when the skeleton is a humanoid.
+  const rig::HumanoidLabels labels = rig::recognise_humanoid(ch.skeleton);
+  bool any_without_limits = false;
+  for (int j = 1; j < count; ++j) any_without_limits = any_without_limits || (!joints[j].has_limits && !joints[j].fixed);
+  if (any_without_limits) {
+    if (labels.scheme.empty()) {
+      ch.notes.push_back("no joint limits in the file and not a humanoid (" + labels.why_not + "): joints are free ball joints");
+    } else {
+      ch.limit_report = rig::apply_human_limits(ch.skeleton, labels, joints);
+      ch.skeleton = rig::Skeleton(joints, root_frame);
+      ch.notes.push_back("joints without limits in the file got human limits (a humanoid by " + labels.scheme +
+                         (labels.scheme == "topology" ? "" : " names") + ")");
+    }
+  }
+  ch.pose = VecX::Zero(ch.skeleton.coordinate_count());
+  for (int j = 1; j < count; ++j)
+    ch.pose.segment<3>(3 * j) = rig::coordinates_from_local_rotation(ch.skeleton.joint(j), map.node_rotation[j]);
 
   auto animations = read_animations(*doc, map, &ch.notes);
   if (!animations.is_ok()) return animations.status();

@@ -46,8 +46,10 @@ CapsuleFit fit_capsules(const rig::Skeleton& skeleton, const rig::SkinMesh& skin
 
 // fit_capsules with every vertex weighted by its one-ring area (vertex_ring_areas), so that densely
 // tessellated regions (faces, hands) do not outvote sparse ones. The fit the glTF reader uses.
+// `refused_faces` (optional): how many triangles of a non-manifold skin did not weigh in (see
+// vertex_ring_areas).
 CapsuleFit fit_capsules_area_weighted(const rig::Skeleton& skeleton, const rig::SkinMesh& skin, double min_length,
-                                      std::vector<std::string>* notes);
+                                      std::vector<std::string>* notes, int* refused_faces = nullptr);
 
 // Radii only (CapsuleFit::radius) with every vertex counted once, or weighted, without tips and
 // with no minimum length: what the segment fit alone gives.
@@ -59,11 +61,15 @@ std::vector<double> fit_capsule_radii_weighted(const rig::Skeleton& skeleton, co
 
 // Each vertex's one-ring area (a third of the area of every triangle around it), computed on an
 // OpenMesh TriMesh built from the skin's positions and triangles; 0 for vertices on no triangle.
-// Empty when the skin has no usable triangle.
-std::vector<double> vertex_ring_areas(const rig::SkinMesh& skin);
+// Empty when the skin has no usable triangle. Triangles the TriMesh refuses because they would
+// make it non-manifold (a third face on an edge, a complex vertex) add no area; `refused_faces`
+// (optional) receives how many there were, and OpenMesh prints nothing about them. Degenerate
+// triangles and triangles with an index out of range are skipped before OpenMesh and not counted.
+std::vector<double> vertex_ring_areas(const rig::SkinMesh& skin, int* refused_faces = nullptr);
 
 // fit_capsule_radii weighted by one-ring areas; a skin without triangles is fitted unweighted.
+// `refused_faces` as for vertex_ring_areas.
 std::vector<double> fit_capsule_radii_area_weighted(const rig::Skeleton& skeleton, const rig::SkinMesh& skin,
-                                                    std::vector<std::string>* notes);
+                                                    std::vector<std::string>* notes, int* refused_faces = nullptr);
 
 }  // namespace untangle::mesh

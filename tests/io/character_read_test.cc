@@ -318,16 +318,26 @@ TEST(LoadCharacter, ReadsStridedVertexData) {
   for (size_t v = 0; v < count; v += 97) EXPECT_EQ(c.skin.positions[v], plain.skin.positions[v]) << v;
 }
 
-TEST(LoadCharacter, WithoutLimitsJointsAreFree) {
+TEST(LoadCharacter, AHumanoidJointWithoutLimitsGetsHumanOnes) {
+  // The file's limits win where it gives them; the one joint without gets a shoulder's range in an
+  // anatomical frame, and the report says which and why.
   const test::TempDir tmp("free");
   const std::string& dir = tmp.path;
   GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
   parts.json["nodes"][parts.node("LeftArm")]["extras"].erase("limits_deg");
   parts.write_glb(dir + "/free.glb");
-  const Character c = load_ok(dir + "/free.glb");
+  const Character c = load_ok(dir + "/free.glb"), bench_rig = load_ok(bench("rig.glb"));
   const rig::Joint& arm = c.skeleton.joint(c.skeleton.find("LeftArm"));
-  EXPECT_FALSE(arm.has_limits);
-  EXPECT_TRUE(std::isinf(arm.limits[0].lo) && std::isinf(arm.limits[2].hi));
+  EXPECT_TRUE(arm.has_limits);
+  EXPECT_FALSE(arm.axes.isApprox(Quat::Identity()));
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(arm.limits[k].lo) && std::isfinite(arm.limits[k].hi));
+  const rig::Joint& other = c.skeleton.joint(c.skeleton.find("RightArm"));
+  const rig::Joint& given = bench_rig.skeleton.joint(bench_rig.skeleton.find("RightArm"));
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(other.limits[k].lo, given.limits[k].lo);
+  EXPECT_TRUE(other.axes.isApprox(Quat::Identity()));
+  bool reported = false;
+  for (const std::string& line : c.limit_report) reported = reported || line.rfind("LeftArm:", 0) == 0;
+  EXPECT_TRUE(reported);
 }
 
 TEST(LoadCharacter, AnimationChannelsAreResampledOnOneGrid) {

@@ -172,6 +172,59 @@ void GltfParts::premultiply_inverse_binds(int skin, const Mat4& left) {
   set_accessor_floats(accessor, m);
 }
 
+int GltfParts::add_rotation_animation(const std::string& name, const std::vector<float>& times,
+                                      const std::vector<std::pair<int, std::vector<float>>>& channels,
+                                      const std::string& interpolation) {
+  const int input = add_float_accessor(times, "SCALAR", /*with_bounds=*/true);
+  nlohmann::json anim = {{"name", name}, {"samplers", nlohmann::json::array()}, {"channels", nlohmann::json::array()}};
+  for (const auto& [node, rotations] : channels) {
+    const int output = add_float_accessor(rotations, "VEC4");
+    anim["samplers"].push_back({{"input", input}, {"output", output}, {"interpolation", interpolation}});
+    anim["channels"].push_back({{"sampler", anim["samplers"].size() - 1}, {"target", {{"node", node}, {"path", "rotation"}}}});
+  }
+  if (!json.contains("animations")) json["animations"] = nlohmann::json::array();
+  json["animations"].push_back(anim);
+  return static_cast<int>(json["animations"].size()) - 1;
+}
+
+void GltfParts::scale_bone(const std::string& name, double factor) {
+  const int n = node(name);
+  auto& t = json["nodes"][n]["translation"];
+  const Vec3 before(t[0].get<double>(), t[1].get<double>(), t[2].get<double>());
+  for (int a = 0; a < 3; ++a) t[a] = before[a] * factor;
+  int parent = -1;
+  for (size_t i = 0; i < json["nodes"].size() && parent < 0; ++i)
+    for (const auto& c : json["nodes"][i].value("children", nlohmann::json::array()))
+      if (c.get<int>() == n) parent = static_cast<int>(i);
+  const auto& skin = json["skins"][0];
+  const std::vector<int> joints = skin["joints"].get<std::vector<int>>();
+  std::vector<float> ibm = accessor_floats(skin["inverseBindMatrices"]);
+  auto bind_of = [&](int node_index) -> Mat4 {
+    for (size_t k = 0; k < joints.size(); ++k)
+      if (joints[k] == node_index) return Eigen::Map<Eigen::Matrix4f>(ibm.data() + 16 * k).cast<double>().inverse();
+    return Mat4::Identity();
+  };
+  // The bone's change in bind space: the parent's bind frame turns the node-local change.
+  const Vec3 delta = bind_of(parent).topLeftCorner<3, 3>() * ((factor - 1.0) * before);
+  std::vector<bool> below(json["nodes"].size(), false);
+  below[n] = true;
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (size_t i = 0; i < json["nodes"].size(); ++i)
+      if (below[i])
+        for (const auto& c : json["nodes"][i].value("children", nlohmann::json::array()))
+          if (!below[c.get<int>()]) below[c.get<int>()] = grew = true;
+  }
+  Mat4 shift = Mat4::Identity();
+  shift.topRightCorner<3, 1>() = -delta;
+  for (size_t k = 0; k < joints.size(); ++k) {
+    if (!below[joints[k]]) continue;
+    Eigen::Map<Eigen::Matrix4f> m(ibm.data() + 16 * k);
+    m = (m.cast<double>() * shift).cast<float>();
+  }
+  set_accessor_floats(skin["inverseBindMatrices"], ibm);
+}
+
 int GltfParts::node(const std::string& name) const {
   const auto& nodes = json["nodes"];
   for (size_t i = 0; i < nodes.size(); ++i)

@@ -4,6 +4,7 @@
 // variants of the real rig (and broken files) without shipping any.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -29,6 +30,16 @@ struct GltfParts {
   // Multiplies every inverse bind matrix of `skin` by `left` on the left (IBM <- left * IBM): what
   // an exporter writes when it scales or turns the skeleton's units under an unchanged mesh.
   void premultiply_inverse_binds(int skin, const Mat4& left);
+  // Appends an animation `name` with one rotation channel per entry of `channels` (node index,
+  // then x, y, z, w per key) on the key times `times` (given min/max, as glTF wants), all with
+  // `interpolation`; returns the animation's index.
+  int add_rotation_animation(const std::string& name, const std::vector<float>& times,
+                             const std::vector<std::pair<int, std::vector<float>>>& channels,
+                             const std::string& interpolation = "LINEAR");
+  // Makes the bone into `node` `factor` times as long, in the file's pose and in skin 0's bind pose
+  // (the node's translation, and the inverse bind matrices of the node and everything below it):
+  // another character, as a file that edits only the node would not be (its bind stays).
+  void scale_bone(const std::string& node, double factor);
   // Node index by name (-1 when absent).
   int node(const std::string& name) const;
 };
