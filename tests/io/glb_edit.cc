@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -243,6 +244,7 @@ std::string make_temp_dir(const std::string& tag) {
 
 TempDir::~TempDir() {
   std::error_code ignored;
+  if (std::getenv("UNTANGLE_KEEP_TEMP")) return;
   std::filesystem::remove_all(path, ignored);
 }
 

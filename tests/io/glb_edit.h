@@ -54,7 +54,7 @@ std::string read_text(const std::string& path);
 // A fresh empty directory under the system temp dir, unique per test.
 std::string make_temp_dir(const std::string& tag);
 
-// make_temp_dir, removed again when the test ends.
+// make_temp_dir, removed again when the test ends (kept when UNTANGLE_KEEP_TEMP is set, to look at).
 struct TempDir {
   explicit TempDir(const std::string& tag) : path(make_temp_dir(tag)) {}
   ~TempDir();

@@ -6,6 +6,7 @@
 
 #include "mesh/default_character.h"
 #include "mesh/skin_weights.h"
+#include "rig/euler.h"
 #include "rig/forward_kinematics.h"
 
 namespace untangle::testing {
@@ -204,6 +205,24 @@ VecX turn_bones(const rig::Skeleton& skeleton, const VecX& q, const std::vector<
     const Mat3 world = turn.toRotationMatrix() * rest.rotation[j];
     const Quat local(parent.transpose() * world);
     out.segment<3>(3 * j) = rig::coordinates_from_local_rotation(joint, local);
+  }
+  return out;
+}
+
+VecX within_limits(const rig::Skeleton& skeleton, const VecX& q) {
+  VecX out = q;
+  for (int j = 1; j < skeleton.joint_count(); ++j) {
+    const rig::Joint& joint = skeleton.joint(j);
+    if (!joint.has_limits) continue;
+    const Quat local = rig::local_rotation(joint, q.segment<3>(3 * j));
+    const Quat relative = (joint.rest * joint.axes).conjugate() * local * joint.axes;
+    double best = 1e9;
+    for (const Vec3& e : rig::matrix_to_euler_pair(relative.toRotationMatrix())) {
+      Vec3 c;
+      for (int a = 0; a < 3; ++a) c[a] = std::clamp(e[a], joint.limits[a].lo, joint.limits[a].hi);
+      const double off = rig::rotation_angle_between(local, rig::local_rotation(joint, c));
+      if (off < best) best = off, out.segment<3>(3 * j) = c;
+    }
   }
   return out;
 }

@@ -47,6 +47,10 @@ std::vector<ExporterStyle> exporter_styles();
 // local rotations from `q`). What an animator means by "swing the arm forward 40 degrees".
 VecX turn_bones(const rig::Skeleton& skeleton, const VecX& q, const std::vector<std::pair<std::string, Quat>>& turns);
 
+// The legal pose nearest to q: each joint with limits gets the coordinates inside its box (locked
+// axes at their value) whose rotation is nearest to q's, trying both Euler solutions.
+VecX within_limits(const rig::Skeleton& skeleton, const VecX& q);
+
 // The name the loader gives a model joint in a file of `style` ("node<N>" when joints are unnamed).
 std::string loaded_name(const mesh::CharacterModel& model, const io::WriteStyle& style, const std::string& joint);
 
