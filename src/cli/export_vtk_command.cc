@@ -20,7 +20,8 @@ namespace {
 std::vector<std::pair<double, VecX>> frames_of(const io::Character& character) {
   std::vector<std::pair<double, VecX>> frames;
   if (character.animations.empty()) return {{0.0, character.pose}};
-  const rig::KeyedMotion& keys = character.animations[0].keys;
+  // The newest animation: a motion Untangle wrote keeps the input's own animations before its own.
+  const rig::KeyedMotion& keys = character.animations.back().keys;
   for (size_t k = 0; k < keys.times.size(); ++k) {
     VecX q(character.skeleton.coordinate_count());
     for (int j = 0; j < character.skeleton.joint_count(); ++j)
@@ -41,7 +42,7 @@ std::string numbered(const char* stem, size_t k) {
 int run_export_vtk(const Options& options) {
   if (options.inputs.size() != 1 || options.output.empty())
     return report_error(invalid_input("export-vtk takes one motion file and -o DIR; see untangle-cli --help"), options.json);
-  StatusOr<LoadedPose> loaded = load_pose(options.inputs[0]);
+  StatusOr<LoadedPose> loaded = load_pose(options.inputs[0], options);
   if (!loaded.is_ok()) return report_error(loaded.status(), options.json);
   const io::Character& character = loaded->character;
   const std::filesystem::path dir(options.output);

@@ -13,7 +13,7 @@ namespace untangle::cli {
 namespace {
 StatusOr<LoadedPose> load_one_input(const Options& options) {
   if (options.inputs.size() != 1) return invalid_input(options.command + " takes one file; see untangle-cli --help");
-  return load_pose(options.inputs[0]);
+  return load_pose(options.inputs[0], options);
 }
 }  // namespace
 
@@ -94,6 +94,15 @@ int run_info(const Options& options) {
         << " as inside one hand or foot; pairs sharing a joint never count)\n"
         << "  energy: " << e.energy << "\n  min clearance: " << e.min_clearance * 1000.0 << " mm between "
         << pair_name(body, e.closest_pair) << "\n  animations: " << character->animations.size();
+  if (!character->limit_report.empty()) {
+    human << "\n  joint limits:";
+    for (const std::string& line : character->limit_report) human << "\n    " << line;
+  } else {
+    int limited = 0;
+    for (const rig::Joint& j : skeleton.joints()) limited += j.has_limits ? 1 : 0;
+    human << "\n  joint limits: " << limited << " of " << skeleton.joint_count()
+          << " joints carry extras.limits_deg from the file; the others are free";
+  }
   for (const std::string& note : character->notes) human << "\n  note: " << note;
 
   Summary s;

@@ -24,8 +24,18 @@ Status require_clear(const LoadedPose& loaded, const VecX& q, const std::string&
   return invalid_input(m.str());
 }
 
-StatusOr<LoadedPose> load_pose(const std::string& path) {
-  StatusOr<io::Character> character = io::load_character(path);
+StatusOr<io::Character> load_character_with_limits(const std::string& path, const Options& options) {
+  std::vector<io::LimitOverride> limits;
+  if (!options.limits_file.empty()) {
+    auto read = io::read_limits_file(options.limits_file);
+    if (!read.is_ok()) return read.status();
+    limits = std::move(*read);
+  }
+  return io::load_character(path, limits);
+}
+
+StatusOr<LoadedPose> load_pose(const std::string& path, const Options& options) {
+  StatusOr<io::Character> character = load_character_with_limits(path, options);
   if (!character.is_ok()) return character.status();
   LoadedPose loaded{std::move(character.value()), {}};
   loaded.body = rig::build_body(loaded.character.skeleton);
@@ -39,8 +49,8 @@ Status require_clear_start(const LoadedPose& loaded) {
   return require_clear(loaded, loaded.character.pose, path);
 }
 
-StatusOr<LoadedPose> load_clear_pose(const std::string& path) {
-  StatusOr<LoadedPose> read = load_pose(path);
+StatusOr<LoadedPose> load_clear_pose(const std::string& path, const Options& options) {
+  StatusOr<LoadedPose> read = load_pose(path, options);
   if (!read.is_ok()) return read.status();
   const Status clear = require_clear_start(*read);
   if (!clear.is_ok()) return clear;

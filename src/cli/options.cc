@@ -29,6 +29,8 @@ const char* usage() {
          "  --no-smooth         write the raw solver path instead of the smoothed one\n"
          "  --pin JOINT         keep JOINT's world position fixed (repeatable)\n"
          "  --max-steps N       solver step limit\n"
+         "  --limits FILE.json  joint limits that win over the file's and the human defaults:\n"
+         "                      {\"JointName\": [[xlo, xhi], [ylo, yhi], [zlo, zhi]], ...} in degrees (rest . Rz . Ry . Rx)\n"
          "exit: 0 done, 1 verify found a penetration, 2 bad input, 3 the solver did not reach its goal\n";
 }
 
@@ -73,6 +75,10 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
       double steps = 0;
       if (!number(steps, 0.0, "a positive step count")) return std::nullopt;
       o.max_steps = static_cast<int>(steps);
+    } else if (word == "--limits") {
+      const auto v = value("a JSON file of joint limits");
+      if (!v) return std::nullopt;
+      o.limits_file = *v;
     } else if (word == "--pin") {
       const auto v = value("a joint name");
       if (!v) return std::nullopt;

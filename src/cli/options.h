@@ -16,6 +16,7 @@ struct Options {
   double speed = 1.5;               // --speed, radians per second of joint-space motion
   int max_steps = 0;                // --max-steps, 0 = the solver's default
   std::vector<std::string> pins;    // --pin JOINT (repeatable): hold that joint where it starts
+  std::string limits_file;          // --limits FILE.json: per-joint limits that win over the file's
 };
 
 // Parses argv; on a bad word returns nullopt and fills `error` with a sentence.

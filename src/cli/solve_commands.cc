@@ -37,7 +37,7 @@ void describe_motion(Summary& s, const WrittenMotion& w) {
 int run_unfold(const Options& options) {
   if (Status s = require_output(options, 1); !s.is_ok()) return report_error(s, options.json);
   const auto start = std::chrono::steady_clock::now();
-  StatusOr<LoadedPose> loaded = load_clear_pose(options.inputs[0]);
+  StatusOr<LoadedPose> loaded = load_clear_pose(options.inputs[0], options);
   if (!loaded.is_ok()) return report_error(loaded.status(), options.json);
   const io::Character& character = loaded->character;
 
@@ -84,9 +84,9 @@ int run_unfold(const Options& options) {
 int run_interpolate(const Options& options) {
   if (Status s = require_output(options, 2); !s.is_ok()) return report_error(s, options.json);
   const auto start = std::chrono::steady_clock::now();
-  StatusOr<LoadedPose> a = load_pose(options.inputs[0]);
+  StatusOr<LoadedPose> a = load_pose(options.inputs[0], options);
   if (!a.is_ok()) return report_error(a.status(), options.json);
-  StatusOr<io::Character> b = io::load_character(options.inputs[1]);
+  StatusOr<io::Character> b = load_character_with_limits(options.inputs[1], options);
   if (!b.is_ok()) return report_error(b.status(), options.json);
   // Both poses are judged on A's capsules. Only once B is known to be A's character (so that A's
   // body is B's too) may a contact of B's pose on that body be blamed on B; a different character

@@ -2,6 +2,7 @@
 // glTF in and out. A character file becomes a format-neutral Character (skeleton, pose, skin,
 // animations); writing puts a pose or a motion back into a copy of the file it came from, so
 // mesh, skin, materials, node extras and the file's own animations survive.
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,8 +38,20 @@ struct Character {
   std::shared_ptr<const Document> document;
 };
 
+// Joint limits given outside the file (untangle-cli --limits), in the convention of
+// extras.limits_deg: radians of rest · Rz · Ry · Rx. They win over the file's and the human ones.
+struct LimitOverride {
+  std::string joint;
+  std::array<rig::AngleRange, 3> limits;
+};
+
+// Reads a limits file: one JSON object whose keys are joint names and whose values are
+// [[xlo, xhi], [ylo, yhi], [zlo, zhi]] in degrees. Errors name the file and the entry.
+StatusOr<std::vector<LimitOverride>> read_limits_file(const std::string& path);
+
 // Reads a .glb or .gltf (embedded or external buffers). Errors name the file and the problem.
-StatusOr<Character> load_character(const std::string& path);
+// `limits` (optional) override the named joints' limits; a name the skeleton lacks is an error.
+StatusOr<Character> load_character(const std::string& path, const std::vector<LimitOverride>& limits = {});
 
 // Two files hold one character when each bone's length (Joint::offset norm) and capsule radius
 // (Joint::radius) agree within the larger of these. Exporters round (single precision, a few

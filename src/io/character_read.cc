@@ -246,7 +246,7 @@ StatusOr<Similarity> bind_frame(const Mat4& bind, const tinygltf::Model& m, int 
 
 }  // namespace
 
-StatusOr<Character> load_character(const std::string& path) {
+StatusOr<Character> load_character(const std::string& path, const std::vector<LimitOverride>& limits) {
   auto doc_or = read_document(path);
   if (!doc_or.is_ok()) return doc_or.status();
   const std::shared_ptr<Document> doc = *doc_or;
@@ -487,6 +487,19 @@ StatusOr<Character> load_character(const std::string& path) {
       ch.notes.push_back("joints without limits in the file got human limits (a humanoid by " + labels.scheme +
                          (labels.scheme == "topology" ? "" : " names") + ")");
     }
+  }
+  if (!limits.empty()) {
+    if (ch.limit_report.empty())
+      for (const rig::Joint& joint : joints) ch.limit_report.push_back(joint.name + ": " + (joint.has_limits ? "the file's extras.limits_deg" : "free"));
+    for (const LimitOverride& o : limits) {
+      const int j = ch.skeleton.find(o.joint);
+      if (j < 0) return invalid_input(path + ": the limits given for joint '" + o.joint + "' name no joint of its skeleton");
+      joints[j].limits = o.limits;
+      joints[j].axes = Quat::Identity();
+      joints[j].has_limits = true;
+      ch.limit_report[j] = o.joint + ": limits given on the command line (--limits)";
+    }
+    ch.skeleton = rig::Skeleton(joints, root_frame);
   }
   ch.pose = VecX::Zero(ch.skeleton.coordinate_count());
   for (int j = 1; j < count; ++j)

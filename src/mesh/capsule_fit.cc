@@ -17,6 +17,9 @@ constexpr double kMinSegmentLength = 1e-6;
 // Below this weight no joint dominates a vertex: blended vertices at the joints belong to no
 // single capsule and would pull radii towards the joint's bulge.
 constexpr double kDominantWeight = 0.5;
+// A segment that no vertex's dominant joint supports is measured on the vertices its joint moves
+// by at least this much (see Fitter::fit_blended).
+constexpr double kBlendedWeight = 0.25;
 
 // The joint that owns vertex v, or -1 when none has weight >= kDominantWeight.
 int owner_joint(const rig::SkinMesh& skin, size_t v, int joint_count) {
@@ -103,12 +106,43 @@ struct Fitter {
 
   double weight_of(int v) const { return weight.empty() ? 1.0 : std::max(0.0, weight[v]); }
 
-  bool fit_segments(int j, const std::vector<int>& pool) {
-    std::vector<int> candidates;
-    // A fixed child moves no skin (an end bone, a socket): the joint's skin ends in a tip instead.
+  // The children whose segments from j may get a capsule. A fixed child moves no skin (an end
+  // bone, a socket): the joint's skin ends in a tip instead.
+  std::vector<int> candidates_of(int j) const {
+    std::vector<int> out;
     for (const int c : skeleton.children(j))
       if (!skeleton.joint(c).fixed && skeleton.joint(c).offset.norm() >= std::max(min_length, kMinSegmentLength))
-        candidates.push_back(c);
+        out.push_back(c);
+    return out;
+  }
+
+  // A segment whose joint dominates too little skin beside it (a short spine link, the neck, where
+  // weights blend across three joints) is measured on the skin that joint moves at all, so that
+  // the trunk has no gap a forearm could pass through unseen.
+  void fit_blended(int j) {
+    const std::vector<int> all = candidates_of(j);
+    std::vector<std::vector<std::pair<double, double>>> samples(all.size());
+    for (size_t v = 0; v < skin.positions.size(); ++v) {
+      bool moved = false;
+      for (int k = 0; k < 4 && v < skin.weights.size(); ++k)
+        moved = moved || (skin.joints[v][k] == j && skin.weights[v][k] >= kBlendedWeight);
+      if (!moved || !skin.positions[v].allFinite()) continue;
+      int best = -1;
+      Projection nearest;
+      for (size_t k = 0; k < all.size(); ++k) {
+        const Projection pr = project(skin.positions[v], rest.position[j], rest.position[all[k]]);
+        if (best < 0 || pr.segment_distance < nearest.segment_distance) best = static_cast<int>(k), nearest = pr;
+      }
+      if (best >= 0 && nearest.t >= 0.0 && nearest.t <= 1.0)
+        samples[best].push_back({nearest.axis_distance, weight_of(static_cast<int>(v))});
+    }
+    for (size_t k = 0; k < all.size(); ++k)
+      if (fit.radius[all[k]] < 0.0 && static_cast<int>(samples[k].size()) >= kMinSupportingVertices)
+        fit.radius[all[k]] = std::max(kMinFittedRadius, radius_of(samples[k]));
+  }
+
+  bool fit_segments(int j, const std::vector<int>& pool) {
+    std::vector<int> candidates = candidates_of(j);
     // Give each vertex to its nearest segment; drop segments that too few vertices lie beside
     // (helpers placed away from the skin) and share their vertices out again.
     std::vector<std::vector<std::pair<double, double>>> samples;
@@ -211,6 +245,8 @@ CapsuleFit fit_capsules(const rig::Skeleton& skeleton, const rig::SkinMesh& skin
     const int parent = skeleton.joint(j).parent;
     if (parent >= 0) pool[parent].insert(pool[parent].end(), pool[j].begin(), pool[j].end());
   }
+  for (int j = 0; j < n; ++j)
+    if (fit.tip_radius[j] < 0.0) fitter.fit_blended(j);
   if (notes)
     for (int c = 1; c < n; ++c)
       if (fit.radius[c] < 0.0 && !skeleton.joint(c).fixed && skeleton.joint(c).offset.norm() >= std::max(min_length, kMinSegmentLength))

@@ -2,10 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "cli/cli_runner.h"
 #include "io/character.h"
 #include "io/glb_edit.h"
+#include "rig/euler.h"
+#include "rig/forward_kinematics.h"
 #include "rig/motion.h"
 
 namespace untangle::test {
@@ -18,6 +21,47 @@ TEST(InfoCommand, DescribesTheBenchRig) {
   EXPECT_EQ(run.summary["capsules"].get<int>(), 21);
   EXPECT_EQ(run.summary["pairs"].get<int>(), 177);
   EXPECT_GT(run.summary["min_clearance"].get<double>(), 0.0);
+}
+
+// --limits wins over the file's limits for the joints it names; info says so; a bad limits file or
+// a joint the skeleton lacks is exit 2 naming the file.
+TEST(LimitsOption, OverridesTheFilesLimitsAndInfoSaysWhich) {
+  const TempDir dir("limits");
+  {
+    std::ofstream f(dir.path + "/lock.json");
+    f << R"({"LeftForeArm": [[0, 0], [0, 0], [0, 0]], "RightForeArm": [[-10, 10], [0, 0], [0, 0]]})";
+  }
+  const std::string pose = bench("unfold/pose_003.glb");
+  const CliRun info = run_cli("info " + pose + " --limits " + dir.path + "/lock.json");
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("LeftForeArm: limits given on the command line"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("LeftArm: the file's extras.limits_deg"), std::string::npos) << info.out;
+
+  // Unfolding with the left elbow locked leaves it exactly where the pose has it.
+  const std::string out = dir.path + "/out.glb";
+  const CliRun unfold = run_cli("unfold " + pose + " -o " + out + " --limits " + dir.path + "/lock.json");
+  ASSERT_EQ(unfold.exit_code, 0) << unfold.out << unfold.err;
+  const io::Character start = load_ok(pose), motion = load_ok(out);
+  const int elbow = motion.skeleton.find("LeftForeArm");
+  const rig::KeyedMotion& keys = motion.animations.back().keys;
+  const Quat held = rig::local_rotation(start.skeleton.joint(elbow), start.pose.segment<3>(3 * elbow));
+  for (const auto& key : keys.rotation) EXPECT_LT(rig::rotation_angle_between(held, key[elbow]), 1e-5);
+
+  {
+    std::ofstream f(dir.path + "/bad.json");
+    f << R"({"LeftForeArm": [[0, 10], [5, -5], [0, 0]]})";
+  }
+  const CliRun bad = run_cli("info " + pose + " --limits " + dir.path + "/bad.json");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find(dir.path + "/bad.json"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("LeftForeArm"), std::string::npos) << bad.err;
+  {
+    std::ofstream f(dir.path + "/unknown.json");
+    f << R"({"Tail": [[0, 10], [0, 0], [0, 0]]})";
+  }
+  const CliRun unknown = run_cli("info " + pose + " --limits " + dir.path + "/unknown.json");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("'Tail'"), std::string::npos) << unknown.err;
 }
 
 // glTF players slerp every joint between keys: from a tangled pose straight to the rest pose

@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   VecX pose = character->pose;
   if (last_key) {
     if (character->animations.empty()) return fail(invalid_input(input + ": --last needs an animation; it has none"));
-    const std::vector<Quat>& key = character->animations[0].keys.rotation.back();
+    const std::vector<Quat>& key = character->animations.back().keys.rotation.back();  // the newest animation
     for (int j = 0; j < character->skeleton.joint_count(); ++j)
       pose.segment<3>(3 * j) = rig::coordinates_from_local_rotation(character->skeleton.joint(j), key[j]);
   }
