@@ -68,13 +68,16 @@ namespace {
 
 // The same character read from a pose file whose root has turned and moved (as every frame of an
 // animation has it): its capsules are a property of the character, not of the pose.
-TEST(RealRigCapsules, DoNotDependOnWhereTheRootIs) {
+class RealRigCapsules : public ::testing::TestWithParam<int> {};
+
+TEST_P(RealRigCapsules, DoNotDependOnWhereTheRootIs) {
+  const testing::ExporterStyle e = testing::exporter_styles()[GetParam()];
   const test::TempDir dir("root_moved");
   testing::RealRigShape shape;
   shape.fingers = true;
-  const std::string file = testing::write_rig(testing::real_rig_model(shape), testing::blender_mixamo_style(), dir.path, "rig");
+  const std::string file = testing::write_rig(testing::real_rig_model(shape), e.style, dir.path, "rig");
   test::GltfParts parts = test::GltfParts::read_glb(file);
-  auto& hips = parts.json["nodes"][parts.node("mixamorig:Hips")];
+  auto& hips = parts.json["nodes"][testing::root_node_index(e.style)];
   const Quat turn(Eigen::AngleAxisd(20.0 * kDegToRad, Vec3(0.3, 1.0, 0.2).normalized()));
   Quat rotation = Quat::Identity();
   if (hips.contains("rotation"))
@@ -97,6 +100,9 @@ TEST(RealRigCapsules, DoNotDependOnWhereTheRootIs) {
   }
   EXPECT_EQ(ba.pairs.size(), bb.pairs.size());
 }
+
+INSTANTIATE_TEST_SUITE_P(Exporters, RealRigCapsules, ::testing::Range(0, static_cast<int>(testing::exporter_styles().size())),
+                         [](const ::testing::TestParamInfo<int>& info) { return testing::exporter_styles()[info.param].name; });
 
 }  // namespace
 }  // namespace untangle

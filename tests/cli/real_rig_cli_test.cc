@@ -122,14 +122,16 @@ void expect_human_motion(const std::string& file, const mesh::CharacterModel& mo
   EXPECT_LE(worst_outside * kRadToDeg, 0.5) << file << ": a joint leaves its human range";
 }
 
-// Legal poses of a Mixamo-shaped rig with fingers, as Blender exports it: unfolding keeps the trunk
+// Legal poses of a Mixamo-shaped rig with fingers, in every exporter's layout: unfolding keeps the trunk
 // human, and interpolation works both ways; every written motion passes verify.
-TEST(RealRigPoses, UnfoldKeepsATrunkHumanAndInterpolationWorksBothWays) {
+class RealRigPoses : public ::testing::TestWithParam<int> {};
+
+TEST_P(RealRigPoses, UnfoldKeepsATrunkHumanAndInterpolationWorksBothWays) {
   const TempDir dir("real_poses");
   testing::RealRigShape shape;
   shape.fingers = true;
   const mesh::CharacterModel model = testing::real_rig_model(shape);
-  const io::WriteStyle style = testing::blender_mixamo_style();
+  const io::WriteStyle style = testing::exporter_styles()[GetParam()].style;
   const io::Character ch = load_ok(testing::write_rig(model, style, dir.path, "rig"));
   const rig::Body body = rig::build_body(ch.skeleton);
   const std::string folded = dir.path + "/folded.glb", hanging = dir.path + "/hanging.glb";
@@ -154,6 +156,9 @@ TEST(RealRigPoses, UnfoldKeepsATrunkHumanAndInterpolationWorksBothWays) {
     expect_human_motion(out, model, style);
   }
 }
+INSTANTIATE_TEST_SUITE_P(Exporters, RealRigPoses, ::testing::Range(0, static_cast<int>(testing::exporter_styles().size())),
+                         [](const ::testing::TestParamInfo<int>& info) { return testing::exporter_styles()[info.param].name; });
+
 // A walk cycle: arms hanging 10 degrees out, swinging against the legs; knees bending on the
 // forward swing. Key k of `keys` at phase k / keys.
 VecX walk_pose(const io::Character& ch, const mesh::CharacterModel& model, const io::WriteStyle& style, double phase) {
@@ -197,7 +202,7 @@ double arm_to_trunk_skin(const io::Character& ch, const VecX& q, const mesh::Cha
 
 // A walk whose skin stays clear (the arm's skin at least 2 cm from the trunk's at every key) is
 // not flagged by verify: the capsules are no fatter than the skin where it matters.
-TEST(RealRigPoses, VerifyPassesAWalkCycleWhoseSkinStaysClear) {
+TEST(RealRigWalk, VerifyPassesAWalkCycleWhoseSkinStaysClear) {
   const TempDir dir("walk");
   testing::RealRigShape shape;
   shape.fingers = true;

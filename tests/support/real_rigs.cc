@@ -227,9 +227,11 @@ VecX within_limits(const rig::Skeleton& skeleton, const VecX& q) {
   return out;
 }
 
+int root_node_index(const io::WriteStyle& style) { return (style.armature ? 1 : 0) + (style.control_root.empty() ? 0 : 1); }
+
 std::string loaded_name(const mesh::CharacterModel& model, const io::WriteStyle& style, const std::string& joint) {
   if (!style.unnamed_joints) return style.prefix + joint;
-  const int first = (style.armature ? 1 : 0) + (style.control_root.empty() ? 0 : 1);
+  const int first = root_node_index(style);
   for (size_t j = 0; j < model.joints.size(); ++j)
     if (model.joints[j].name == joint) return "node" + std::to_string(first + static_cast<int>(j));
   ADD_FAILURE() << "no joint " << joint;

@@ -51,6 +51,9 @@ VecX turn_bones(const rig::Skeleton& skeleton, const VecX& q, const std::vector<
 // axes at their value) whose rotation is nearest to q's, trying both Euler solutions.
 VecX within_limits(const rig::Skeleton& skeleton, const VecX& q);
 
+// The node index of the model's root joint (Hips) in a file of `style`.
+int root_node_index(const io::WriteStyle& style);
+
 // The name the loader gives a model joint in a file of `style` ("node<N>" when joints are unnamed).
 std::string loaded_name(const mesh::CharacterModel& model, const io::WriteStyle& style, const std::string& joint);
 
