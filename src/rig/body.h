@@ -28,10 +28,13 @@ struct Segment {
 };
 
 // World ends of a segment's axis.
+// (Bone segments start at their joint and end at their child, whose positions FK already has.)
 inline Vec3 segment_start(const JointFrames& frames, const Segment& s) {
+  if (s.start.isZero(0.0)) return frames.position[s.joint];
   return frames.position[s.joint] + frames.rotation[s.joint] * s.start;
 }
 inline Vec3 segment_end(const JointFrames& frames, const Segment& s) {
+  if (s.child >= 0) return frames.position[s.child];
   return frames.position[s.joint] + frames.rotation[s.joint] * s.end;
 }
 
