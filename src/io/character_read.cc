@@ -505,6 +505,25 @@ StatusOr<Character> load_character(const std::string& path, const std::vector<Li
   for (int j = 1; j < count; ++j)
     ch.pose.segment<3>(3 * j) = rig::coordinates_from_local_rotation(ch.skeleton.joint(j), map.node_rotation[j]);
 
+  // A pose outside its joints' limits is taken as it is; say so, since the solver then holds those
+  // coordinates where they are (moving them only back toward their range).
+  std::vector<std::string> outside;
+  constexpr double kLimitSlack = 1e-6;  // radians: float rotations of a pose at a limit
+  for (int j = 1; j < count; ++j) {
+    const rig::Joint& joint = ch.skeleton.joint(j);
+    if (!joint.has_limits || joint.fixed) continue;
+    for (int a = 0; a < 3; ++a) {
+      const double v = ch.pose[3 * j + a];
+      if (v < joint.limits[a].lo - kLimitSlack || v > joint.limits[a].hi + kLimitSlack) {
+        outside.push_back(joint.name);
+        break;
+      }
+    }
+  }
+  if (!outside.empty())
+    ch.notes.push_back("the pose has " + std::to_string(outside.size()) + " joints outside their limits (" +
+                       join_names(outside) + "): the solver holds their out-of-range coordinates or moves them back toward their range");
+
   auto animations = read_animations(*doc, map, &ch.notes);
   if (!animations.is_ok()) return animations.status();
   ch.animations = std::move(*animations);

@@ -74,8 +74,11 @@ Vec3 coordinates_from_local_rotation(const Joint& joint, const Quat& local) {
   Quat relative = joint.rest.conjugate() * local.normalized();
   if (!has_identity_axes(joint)) relative = joint.axes.conjugate() * relative * joint.axes;
   const auto pair = matrix_to_euler_pair(relative.toRotationMatrix());
-  // Prefer the solution inside the limits; among equals, the one with |y| <= 90°.
-  return limit_violation(joint, pair[1]) + 1e-12 < limit_violation(joint, pair[0]) ? pair[1] : pair[0];
+  // The twin (|y| > 90°) only when it lies inside the limits and the first solution does not: a
+  // rotation outside the limits either way keeps the first, whose axes mean what they say (the
+  // twin of a slightly bent elbow has its hinge turned half round).
+  const bool twin_inside = limit_violation(joint, pair[1]) <= 1e-12;
+  return twin_inside && limit_violation(joint, pair[0]) > 1e-12 ? pair[1] : pair[0];
 }
 
 std::vector<Vec3> joint_positions(const Skeleton& skeleton, const VecX& q) {

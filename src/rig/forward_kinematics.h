@@ -20,8 +20,8 @@ void forward_kinematics(const Skeleton& skeleton, const VecX& q, JointFrames& ou
 // Local rotation of joint j at coordinates e = (x, y, z): rest · axes · Rz · Ry · Rx · axes⁻¹.
 Quat local_rotation(const Joint& joint, const Vec3& e);
 
-// Coordinates of joint j for a local rotation, picking of the two Euler solutions the one inside
-// the joint's limits (or nearest to them).
+// Coordinates of joint j for a local rotation: of the two Euler solutions the one with |y| <= 90°,
+// unless only the other lies inside the joint's limits.
 Vec3 coordinates_from_local_rotation(const Joint& joint, const Quat& local);
 
 // World position of every joint; convenience for tests and tools.
