@@ -156,6 +156,31 @@ TEST_P(RealRigPoses, UnfoldKeepsATrunkHumanAndInterpolationWorksBothWays) {
     expect_human_motion(out, model, style);
   }
 }
+// Poses from real files are often outside the human limits (an elbow's carrying angle against a
+// locked abduction axis): info says which joints, and unfolding still writes a verified motion.
+TEST(RealRigPosesOutsideLimits, AreNotedAndStillUnfold) {
+  const TempDir dir("outside_limits");
+  testing::RealRigShape shape;
+  shape.fingers = true;
+  const mesh::CharacterModel model = testing::real_rig_model(shape);
+  const io::WriteStyle style = testing::blender_mixamo_style();
+  const io::Character ch = load_ok(testing::write_rig(model, style, dir.path, "rig"));
+  std::vector<std::pair<std::string, Quat>> named;
+  for (const auto& [n, q] : arms_folded()) named.push_back({testing::loaded_name(model, style, n), q});
+  const VecX q = testing::turn_bones(ch.skeleton, ch.pose, named);  // not pulled into the limits
+  const std::string pose = dir.path + "/outside.glb", out = dir.path + "/out.glb";
+  ASSERT_TRUE(io::save_pose(ch, q, pose).is_ok());
+  const CliRun info = run_cli("info " + pose);
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const size_t note = info.out.find("joints outside their limits");
+  ASSERT_NE(note, std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("LeftForeArm", note), std::string::npos) << info.out;
+  EXPECT_EQ(run_cli("info " + dir.path + "/rig.glb").out.find("outside their limits"), std::string::npos);
+  const CliRun unfold = run_cli("unfold " + pose + " -o " + out);
+  ASSERT_EQ(unfold.exit_code, 0) << unfold.out << unfold.err;
+  EXPECT_EQ(run_cli("verify " + out).exit_code, 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Exporters, RealRigPoses, ::testing::Range(0, static_cast<int>(testing::exporter_styles().size())),
                          [](const ::testing::TestParamInfo<int>& info) { return testing::exporter_styles()[info.param].name; });
 
