@@ -8,6 +8,7 @@
 #include "rig/forward_kinematics.h"
 #include "io/character.h"
 #include "io/glb_edit.h"
+#include "mesh/vtk_export.h"
 #include "rig/body.h"
 #include "solver/energy.h"
 #include "support/real_rigs.h"
@@ -179,6 +180,27 @@ TEST(RealRigPosesOutsideLimits, AreNotedAndStillUnfold) {
   const CliRun unfold = run_cli("unfold " + pose + " -o " + out);
   ASSERT_EQ(unfold.exit_code, 0) << unfold.out << unfold.err;
   EXPECT_EQ(run_cli("verify " + out).exit_code, 0);
+}
+
+// export-vtk places the skin by glTF's rule too: on Blender's layout (the mesh node carries a
+// 0.01 scale, a turn and a 3 m shift of its own) the exported surface wraps the exported capsules.
+TEST(RealRigExport, VtkSurfaceWrapsTheCapsules) {
+  const TempDir dir("real_vtk");
+  const mesh::CharacterModel model = testing::real_rig_model({});
+  const std::string rig = testing::write_rig(model, testing::blender_mixamo_style(), dir.path, "rig");
+  const CliRun run = run_cli("export-vtk " + rig + " -o " + dir.path + "/vtk");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto capsules = mesh::read_vtp(dir.path + "/vtk/capsules_0000.vtp");
+  auto surface = mesh::read_vtp(dir.path + "/vtk/surface_0000.vtp");
+  ASSERT_TRUE(capsules.is_ok() && surface.is_ok());
+  auto box = [](const std::vector<Vec3>& points) {
+    Eigen::AlignedBox3d b;
+    for (const Vec3& p : points) b.extend(p);
+    return b;
+  };
+  const Eigen::AlignedBox3d c = box(capsules->first.points), sk = box(surface->first.points);
+  EXPECT_LT((c.min() - sk.min()).cwiseAbs().maxCoeff(), 0.05);
+  EXPECT_LT((c.max() - sk.max()).cwiseAbs().maxCoeff(), 0.05);
 }
 
 INSTANTIATE_TEST_SUITE_P(Exporters, RealRigPoses, ::testing::Range(0, static_cast<int>(testing::exporter_styles().size())),
