@@ -12,6 +12,7 @@ add_library(untangle_io STATIC
   limits_file.cc
   match_pose.cc
   node_transform.cc
+  skeleton_read.cc
   skin_read.cc)
 target_link_libraries(untangle_io
   PUBLIC untangle_rig untangle_mesh

@@ -1,7 +1,9 @@
 #pragma once
-// PRIVATE to the io module. The pieces of load_character, one file each: the skeleton
-// (character_read.cc), the skin mesh (skin_read.cc) and the animations (animation_read.cc).
+// PRIVATE to the io module. The pieces of load_character (character_read.cc), one file each: the
+// skins and the skeleton (skeleton_read.cc), the skin mesh (skin_read.cc) and the animations
+// (animation_read.cc).
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,57 @@ struct SkeletonMap {
   std::vector<int> node_to_joint; // node -> skeleton joint, -1 for other nodes
   std::vector<Quat> node_rotation;  // skeleton joint -> its node's local rotation (the file's pose)
 };
+
+// The skins of one character (README.md, "One body per character") and their inverse bind
+// matrices by node (empty for a skin without them: the spec's identity).
+struct CharacterSkins {
+  std::vector<int> skins;
+  std::map<int, std::map<int, Mat4>> inverse_bind;  // skin -> node -> inverse bind matrix
+};
+StatusOr<CharacterSkins> read_character_skins(const tinygltf::Model& m, const std::string& path,
+                                             std::vector<std::string>* notes);
+
+// Which joint nodes form the skeleton, in topological order (see skeleton_read.cc): the root is
+// the lowest joint above every joint that moves skin (`weighted`, per node); helpers are left out.
+StatusOr<std::vector<int>> skeleton_nodes(const tinygltf::Model& m, const std::vector<int>& skins,
+                                          const std::vector<int>& parents, const std::vector<bool>& weighted,
+                                          const std::string& path, std::vector<std::string>* notes);
+
+// What a joint node's extras say beyond its limits and radius (which go into the joint).
+struct JointExtras {
+  bool has_radius = false;
+  bool has_tip = false;
+  Vec3 tip_in_node = Vec3::Zero();  // the node's own units
+};
+
+// The skeleton in its bind pose (from the inverse bind matrices, never the file's node values),
+// placed where the file puts its root.
+struct BindSkeleton {
+  std::vector<rig::Joint> joints;   // bind offsets and rest rotations, the file's extras applied
+  Eigen::Isometry3d root_frame = Eigen::Isometry3d::Identity();
+  SkeletonMap map;
+  std::map<int, Mat4> bind;         // node -> bind matrix (inverse of its inverse bind), bind space
+  Mat4 placement = Mat4::Identity();  // bind space -> the rest pose's world
+  std::vector<double> node_scale;   // per joint: metres per unit of its node's frame
+  std::vector<JointExtras> extras;  // per joint
+};
+StatusOr<BindSkeleton> read_bind_skeleton(const tinygltf::Model& m, const CharacterSkins& skins,
+                                          const std::vector<int>& parents, const std::vector<Mat4>& world,
+                                          const std::vector<bool>& weighted, const std::vector<int>& joint_nodes,
+                                          const std::string& path, std::vector<std::string>* notes);
+
+// The raw skin placed in the rest pose by glTF's rule (vertex = sum of weight * joint world *
+// inverse bind * position, every joint at its bind), influences on skeleton joints.
+rig::SkinMesh place_skin(const RawSkin& raw, const CharacterSkins& skins, const BindSkeleton& skeleton,
+                         const std::vector<int>& parents, const std::vector<Mat4>& world);
+
+std::string skin_label(const tinygltf::Model& m, int skin);
+
+inline std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
 
 // The document's animations as keyed local rotations of the skeleton's joints.
 StatusOr<std::vector<NamedAnimation>> read_animations(const Document& doc, const SkeletonMap& map,

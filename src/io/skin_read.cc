@@ -2,6 +2,7 @@
 // skins, with influences on node indices (character_read.cc places it).
 #include <algorithm>
 #include <array>
+#include <map>
 #include <utility>
 
 #include "io/accessor.h"
@@ -153,6 +154,60 @@ StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& ski
     notes->push_back(std::to_string(zero_weight_vertices) + " skin vertices have no weight (kept with zero weights)");
   if (notes && out.positions.empty()) notes->push_back("no skinned triangle mesh uses the skin: radii cannot be fitted");
   return out;
+}
+
+rig::SkinMesh place_skin(const RawSkin& raw, const CharacterSkins& skins, const BindSkeleton& skeleton,
+                         const std::vector<int>& parents, const std::vector<Mat4>& world) {
+  // The skin in the rest pose, by the glTF rule (vertex = sum of weight * joint world * inverse
+  // bind * position), with every joint at its bind: the mesh node's own transform plays no part.
+  const std::map<int, std::map<int, Mat4>>& ibm = skins.inverse_bind;
+  const std::map<int, Mat4>& bind = skeleton.bind;
+  const Mat4& placement = skeleton.placement;
+  const SkeletonMap& map = skeleton.map;
+  std::map<std::pair<int, int>, Mat4> to_rest;  // (skin, node) -> position to rest-pose world
+  auto vertex_map = [&](int skin, int node) -> const Mat4& {
+    auto it = to_rest.find({skin, node});
+    if (it != to_rest.end()) return it->second;
+    const std::map<int, Mat4>& own_skin = ibm.at(skin);
+    const auto own = own_skin.find(node);
+    const Mat4 inverse_bind = own == own_skin.end() ? Mat4(Mat4::Identity()) : own->second;
+    const auto b = bind.find(node);
+    const Mat4 joint_bind = b == bind.end() ? world[node] : b->second;
+    return to_rest[{skin, node}] = placement * joint_bind * inverse_bind;
+  };
+  // An influence on a joint outside the skeleton moves with its nearest ancestor inside it.
+  auto skeleton_joint = [&](int node) {
+    for (int a = node; a >= 0; a = parents[a])
+      if (map.node_to_joint[a] >= 0) return map.node_to_joint[a];
+    return -1;
+  };
+  rig::SkinMesh skin;
+  skin.triangles = raw.triangles;
+  for (size_t v = 0; v < raw.positions.size(); ++v) {
+    Vec3 placed = Vec3::Zero();
+    std::array<int, 4> js{0, 0, 0, 0};
+    Vec4 ws = Vec4::Zero();
+    int used = 0;
+    for (int k = 0; k < 4; ++k) {
+      const int node = raw.nodes[v][k];
+      if (node < 0 || raw.weights[v][k] <= 0.0) continue;
+      placed += raw.weights[v][k] * (vertex_map(raw.skin[v], node) * raw.positions[v].homogeneous()).head<3>();
+      const int j = skeleton_joint(node);
+      if (j < 0) continue;
+      js[used] = j;
+      ws[used++] = raw.weights[v][k];
+    }
+    if (ws.sum() > 0.0) {
+      ws /= ws.sum();
+    } else {
+      placed = (placement * raw.positions[v].homogeneous()).head<3>();
+    }
+    skin.positions.push_back(placed);
+    skin.joints.push_back(js);
+    skin.weights.push_back(ws);
+  }
+
+  return skin;
 }
 
 }  // namespace untangle::io
