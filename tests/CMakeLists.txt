@@ -45,7 +45,7 @@ untangle_test_module(mesh_tests
 
 # nlohmann-json only for the test helper that edits glTF files (glb_edit.cc); io's own use stays private.
 untangle_test_module(io_tests
-  SOURCES io/glb_edit.cc io/atomic_file_test.cc io/character_read_test.cc io/load_errors_test.cc
+  SOURCES io/glb_edit.cc io/atomic_file_test.cc io/character_read_test.cc io/document_read_test.cc io/load_errors_test.cc
           io/gltf_write_test.cc io/match_pose_test.cc io/validator_test.cc
   LIBS untangle_io nlohmann_json::nlohmann_json)
 # The export tests run the Khronos validator (tests/tools, installed by third_party/install-deps.sh);
@@ -57,7 +57,7 @@ target_compile_definitions(io_tests PRIVATE
 # End to end through the built untangle-cli on the real benchmark (../shared/bench).
 untangle_test_module(cli_tests
   SOURCES cli/cli_runner.cc cli/export_vtk_test.cc cli/inspect_commands_test.cc cli/solve_commands_test.cc
-          cli/real_rig_cli_test.cc io/glb_edit.cc
+          cli/real_rig_cli_test.cc cli/hostile_input_cli_test.cc io/glb_edit.cc
   LIBS untangle_io untangle_solver untangle_mesh_gen untangle_real_rigs nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE UNTANGLE_CLI="$<TARGET_FILE:untangle-cli>")
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

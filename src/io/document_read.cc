@@ -1,5 +1,14 @@
 // Reading a file into a Document: the bytes, the glb container checks, then tinygltf's parser.
+// The external files a glTF names (buffers, images) are read through callbacks that admit only
+// regular files inside the glTF file's own folder: a file from elsewhere could carry /etc/passwd
+// into a motion the user shares, and a FIFO or device would hang or never end.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <exception>
@@ -15,6 +24,132 @@ namespace untangle::io {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The largest external buffer or image file read: far beyond any character's, and a bound on the
+// memory a file can make the reader take.
+constexpr uint64_t kMaxExternalFileBytes = uint64_t(512) << 20;
+
+// What the file-system callbacks need: where the glTF file lies, and the first URI they refused.
+struct ExternalFiles {
+  std::string base_prefix;  // the absolute folder handed to tinygltf, with a trailing '/'
+  fs::path canonical_base;  // the same with symbolic links resolved
+  std::string refusal;      // why the first refused URI was refused ("" while none was)
+};
+
+// Why `uri` (as tinygltf hands it over, percent-decoded) may not be read, or "" when it is a path
+// that stays inside the folder by its words alone.
+std::string uri_words_refusal(const std::string& uri) {
+  if (uri.find('\0') != std::string::npos) return "holds a NUL character";
+  // A scheme ("file:", "http:", "C:") is letters, digits, '+', '-', '.' before a ':', led by a letter.
+  size_t i = 0;
+  while (i < uri.size() && (std::isalnum(static_cast<unsigned char>(uri[i])) || uri[i] == '+' || uri[i] == '-' || uri[i] == '.'))
+    ++i;
+  const bool has_scheme = i > 0 && i < uri.size() && uri[i] == ':' && std::isalpha(static_cast<unsigned char>(uri[0]));
+  // tinygltf decodes the data URIs it knows before asking for a file; any other reaches here.
+  if (has_scheme && uri.compare(0, 5, "data:") == 0)
+    return "is a data: URI that is not base64 data of a type glTF uses (application/octet-stream, "
+           "application/gltf-buffer, image/png, image/jpeg)";
+  if (has_scheme)
+    return "is a '" + uri.substr(0, i + 1) + "' URI (only relative paths and data: URIs are read)";
+  if (uri[0] == '/' || uri[0] == '\\') return "is an absolute path";
+  // Lexically: every ".." must close a folder the URI opened itself.
+  int depth = 0;
+  for (size_t at = 0; at <= uri.size();) {
+    const size_t end = std::min(uri.find_first_of("/\\", at), uri.size());
+    const std::string part = uri.substr(at, end - at);
+    if (part == "..") {
+      if (--depth < 0) return "leads out of the folder with '..'";
+    } else if (!part.empty() && part != ".") {
+      ++depth;
+    }
+    at = end + 1;
+  }
+  return "";
+}
+
+std::string file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "of an unknown kind";
+}
+
+// tinygltf asks whether JoinPath(base, uri) exists before reading it. Every refusal is recorded
+// (tinygltf only warns about a missing image), and the caller turns it into the error.
+bool external_file_exists(const std::string& abs_path, void* user) {
+  auto* files = static_cast<ExternalFiles*>(user);
+  auto refuse = [&](const std::string& uri, const std::string& why) {
+    if (files->refusal.empty()) files->refusal = "the external file URI '" + uri + "' " + why;
+    return false;
+  };
+  // tinygltf also tries the URI against the working directory ("./uri"): never read from there.
+  if (abs_path.compare(0, files->base_prefix.size(), files->base_prefix) != 0) return false;
+  const std::string uri = abs_path.substr(files->base_prefix.size());
+  if (uri.empty()) return false;
+  if (const std::string why = uri_words_refusal(uri); !why.empty())
+    return refuse(uri, why + ": a glTF file may name only files inside its own folder");
+  struct stat st {};
+  // stat, not open: opening a FIFO waits for a writer, and opening some devices acts on them.
+  if (::stat(abs_path.c_str(), &st) != 0) {
+    if (errno == ENOENT || errno == ENOTDIR) return false;  // missing: tinygltf says so
+    return refuse(uri, std::string("cannot be examined: ") + std::strerror(errno));
+  }
+  if (!S_ISREG(st.st_mode)) return refuse(uri, "is " + file_kind(st.st_mode) + ", not a regular file");
+  if (static_cast<uint64_t>(st.st_size) > kMaxExternalFileBytes)
+    return refuse(uri, "is " + std::to_string(st.st_size >> 20) + " MB, more than the " +
+                           std::to_string(kMaxExternalFileBytes >> 20) + " MB Untangle reads");
+  std::error_code ec;
+  const fs::path real = fs::canonical(abs_path, ec);
+  if (ec) return refuse(uri, "cannot be resolved: " + ec.message());
+  const auto base_end =
+      std::mismatch(files->canonical_base.begin(), files->canonical_base.end(), real.begin(), real.end()).first;
+  if (base_end != files->canonical_base.end())
+    return refuse(uri, "leads out of the glTF file's folder through a symbolic link (to " + real.string() + ")");
+  return true;
+}
+
+// No expansion of '~' or variables: a URI means its words.
+std::string keep_path(const std::string& path, void* /*user*/) { return path; }
+
+// Reads a file external_file_exists admitted. Opened without blocking and checked again on the
+// open descriptor, in case the name was swapped for a FIFO or a device in between.
+bool read_external_file(std::vector<unsigned char>* out, std::string* err, const std::string& abs_path, void* user) {
+  auto* files = static_cast<ExternalFiles*>(user);
+  const std::string uri = abs_path.substr(std::min(files->base_prefix.size(), abs_path.size()));
+  auto fail = [&](const std::string& why) {
+    if (files->refusal.empty()) files->refusal = "the external file URI '" + uri + "' " + why;
+    if (err) *err += why;
+    return false;
+  };
+  const int fd = ::open(abs_path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) return fail(std::string("cannot be opened: ") + std::strerror(errno));
+  struct stat st {};
+  bool ok = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && static_cast<uint64_t>(st.st_size) <= kMaxExternalFileBytes;
+  if (!ok) {
+    ::close(fd);
+    return fail("changed into something that is not a regular file of at most " +
+                std::to_string(kMaxExternalFileBytes >> 20) + " MB while it was being opened");
+  }
+  out->resize(static_cast<size_t>(st.st_size));
+  size_t done = 0;
+  while (ok && done < out->size()) {
+    const ssize_t n = ::read(fd, out->data() + done, out->size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) ok = false;
+    else done += static_cast<size_t>(n);
+  }
+  ::close(fd);
+  if (!ok) return fail("could not be read to its end");
+  return true;
+}
+
+bool refuse_writing(std::string* err, const std::string& /*path*/, const std::vector<unsigned char>& /*bytes*/,
+                    void* /*user*/) {
+  if (err) *err += "the reader writes no files";
+  return false;
+}
 
 // Keeps images encoded: Untangle never looks at pixels, and decoding would both cost time and
 // lose the original bytes. Images from a data URI are the only ones whose bytes would otherwise be
@@ -61,19 +196,32 @@ Status check_glb(const std::vector<unsigned char>& b, const std::string& path) {
   return Status::ok();
 }
 
-std::string trim(std::string s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ' || s.back() == '\r')) s.pop_back();
-  for (char& c : s)
-    if (c == '\n') c = ';';
-  return s;
+// tinygltf quotes whole values in its messages (a data URI of a hundred megabytes among them):
+// a longer line keeps its head and its tail, which says what the value was for.
+constexpr size_t kMaxParserLineHead = 150;
+constexpr size_t kMaxParserLineTail = 50;
+
+// tinygltf's message as one line: its lines joined by ';', each one shortened as above.
+std::string trim(const std::string& s) {
+  std::string out;
+  for (size_t at = 0; at < s.size();) {
+    const size_t end = std::min(s.find('\n', at), s.size());
+    std::string line = s.substr(at, end - at);
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
+    if (line.size() > kMaxParserLineHead + kMaxParserLineTail + 3)
+      line = line.substr(0, kMaxParserLineHead) + "..." + line.substr(line.size() - kMaxParserLineTail);
+    if (!line.empty()) out += (out.empty() ? "" : ";") + line;
+    at = end + 1;
+  }
+  return out;
 }
 
 }  // namespace
 
 StatusOr<std::shared_ptr<Document>> read_document(const std::string& path) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) return Status(StatusCode::kNotFound, path + ": no such file");
+  std::error_code status_ec;
+  const fs::file_status st = fs::status(path, status_ec);
+  if (status_ec || !fs::exists(st)) return Status(StatusCode::kNotFound, path + ": no such file");
   if (fs::is_directory(st)) return io_error(path + ": is a directory, not a glTF file");
   std::ifstream in(path, std::ios::binary);
   if (!in) return io_error(path + ": cannot be opened for reading");
@@ -97,8 +245,15 @@ StatusOr<std::shared_ptr<Document>> read_document(const std::string& path) {
   doc->path = path;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&keep_encoded_image, nullptr);
+  std::error_code ec;
+  const fs::path folder = fs::absolute(path, ec).parent_path();
+  ExternalFiles files;
+  files.canonical_base = fs::canonical(folder, ec);
+  if (ec) return io_error(path + ": its folder cannot be resolved: " + ec.message());
+  const std::string base_dir = folder.string();
+  files.base_prefix = base_dir.empty() || base_dir.back() != '/' ? base_dir + "/" : base_dir;
+  loader.SetFsCallbacks({&external_file_exists, &keep_path, &read_external_file, &refuse_writing, &files});
   std::string err, warn;
-  const std::string base_dir = fs::path(path).parent_path().string();
   bool ok = false;
   try {
     if (binary)
@@ -111,6 +266,7 @@ StatusOr<std::shared_ptr<Document>> read_document(const std::string& path) {
     // tinygltf parses with a JSON library that may throw on malformed input.
     return file_error(path, std::string("not a valid glTF file: ") + e.what());
   }
+  if (!files.refusal.empty()) return file_error(path, files.refusal);
   if (!ok) return file_error(path, "not a valid glTF file: " + trim(err.empty() ? warn : err));
   if (!warn.empty()) doc->notes.push_back("glTF parser: " + trim(warn));
   return doc;

@@ -10,10 +10,13 @@
 
 namespace untangle::test {
 
-CliRun run_cli(const std::string& arguments) {
+CliRun run_cli(const std::string& arguments) { return run_cli_via("", arguments); }
+
+CliRun run_cli_via(const std::string& wrapper, const std::string& arguments) {
   const std::string dir = make_temp_dir("cli-run");
   const std::string out = dir + "/out.txt", err = dir + "/err.txt";
-  const std::string command = std::string(UNTANGLE_CLI) + " " + arguments + " >" + out + " 2>" + err;
+  const std::string command =
+      (wrapper.empty() ? "" : wrapper + " ") + std::string(UNTANGLE_CLI) + " " + arguments + " >" + out + " 2>" + err;
   const int status = std::system(command.c_str());
   CliRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

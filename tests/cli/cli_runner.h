@@ -15,5 +15,7 @@ struct CliRun {
 
 // `arguments` is appended to the binary's path as is (quote paths with spaces yourself).
 CliRun run_cli(const std::string& arguments);
+// The same behind a wrapper command (`timeout 30`, `env X=1`) put in front of the binary.
+CliRun run_cli_via(const std::string& wrapper, const std::string& arguments);
 
 }  // namespace untangle::test
