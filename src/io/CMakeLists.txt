@@ -9,6 +9,7 @@ add_library(untangle_io STATIC
   character_write.cc
   document_read.cc
   gltf_write.cc
+  json_scan.cc
   limits_file.cc
   match_pose.cc
   node_transform.cc

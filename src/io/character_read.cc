@@ -262,6 +262,7 @@ StatusOr<Character> load_character(const std::string& path, const std::vector<Li
   auto skins_or = character_skins(m, path, &ch.notes);
   if (!skins_or.is_ok()) return skins_or.status();
   const std::vector<int>& skins = *skins_or;
+  if (Status s = check_joint_count(m, skins, path); !s.is_ok()) return s;
   for (const int s : skins)
     if (m.skins[s].joints.empty()) return file_error(path, skin_label(m, s) + " has no joints");
   std::map<int, std::map<int, Mat4>> ibm;  // skin -> node -> inverse bind matrix

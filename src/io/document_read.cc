@@ -13,11 +13,10 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 
 #include "io/document.h"
+#include "io/json_scan.h"
 
 namespace untangle::io {
 
@@ -25,9 +24,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The largest external buffer or image file read: far beyond any character's, and a bound on the
-// memory a file can make the reader take.
-constexpr uint64_t kMaxExternalFileBytes = uint64_t(512) << 20;
+// The largest file read, the glTF file itself or an external buffer or image: far beyond any
+// character's (the benchmark rig is 0.2 MB), and a bound on the memory a file can make the reader
+// take. Checked with stat, before a byte is read.
+constexpr uint64_t kMaxFileBytes = uint64_t(512) << 20;
+static_assert(kMaxFileBytes < std::numeric_limits<uint32_t>::max(), "tinygltf takes 32-bit lengths");
+
+// Deepest nesting of JSON arrays and objects read. glTF's own structure needs 7 levels; the rest
+// is room for extras and extensions, which tinygltf parses recursively (15,000 levels would take
+// the stack of a thread).
+constexpr int kMaxJsonDepth = 64;
 
 // What the file-system callbacks need: where the glTF file lies, and the first URI they refused.
 struct ExternalFiles {
@@ -97,9 +103,9 @@ bool external_file_exists(const std::string& abs_path, void* user) {
     return refuse(uri, std::string("cannot be examined: ") + std::strerror(errno));
   }
   if (!S_ISREG(st.st_mode)) return refuse(uri, "is " + file_kind(st.st_mode) + ", not a regular file");
-  if (static_cast<uint64_t>(st.st_size) > kMaxExternalFileBytes)
+  if (static_cast<uint64_t>(st.st_size) > kMaxFileBytes)
     return refuse(uri, "is " + std::to_string(st.st_size >> 20) + " MB, more than the " +
-                           std::to_string(kMaxExternalFileBytes >> 20) + " MB Untangle reads");
+                           std::to_string(kMaxFileBytes >> 20) + " MB Untangle reads");
   std::error_code ec;
   const fs::path real = fs::canonical(abs_path, ec);
   if (ec) return refuse(uri, "cannot be resolved: " + ec.message());
@@ -126,11 +132,11 @@ bool read_external_file(std::vector<unsigned char>* out, std::string* err, const
   const int fd = ::open(abs_path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
   if (fd < 0) return fail(std::string("cannot be opened: ") + std::strerror(errno));
   struct stat st {};
-  bool ok = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && static_cast<uint64_t>(st.st_size) <= kMaxExternalFileBytes;
+  bool ok = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && static_cast<uint64_t>(st.st_size) <= kMaxFileBytes;
   if (!ok) {
     ::close(fd);
     return fail("changed into something that is not a regular file of at most " +
-                std::to_string(kMaxExternalFileBytes >> 20) + " MB while it was being opened");
+                std::to_string(kMaxFileBytes >> 20) + " MB while it was being opened");
   }
   out->resize(static_cast<size_t>(st.st_size));
   size_t done = 0;
@@ -216,29 +222,86 @@ std::string trim(const std::string& s) {
   return out;
 }
 
+// The glTF file's bytes. Only a regular file of at most kMaxFileBytes is opened: a FIFO would
+// block, /dev/zero would never end, and stat tells both before anything is read.
+StatusOr<std::vector<unsigned char>> read_input(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT || errno == ENOTDIR) return Status(StatusCode::kNotFound, path + ": no such file");
+    return io_error(path + ": cannot be examined: " + std::strerror(errno));
+  }
+  if (S_ISDIR(st.st_mode)) return io_error(path + ": is a directory, not a glTF file");
+  if (!S_ISREG(st.st_mode)) return file_error(path, "is " + file_kind(st.st_mode) + ", not a regular file: Untangle reads glTF files");
+  const std::string limit = std::to_string(kMaxFileBytes >> 20) + " MB";
+  if (static_cast<uint64_t>(st.st_size) > kMaxFileBytes)
+    return file_error(path, "is " + std::to_string(st.st_size >> 20) + " MB, more than the " + limit + " Untangle reads");
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) return io_error(path + ": cannot be opened for reading: " + std::strerror(errno));
+  struct stat opened {};
+  if (::fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode) || opened.st_size != st.st_size) {
+    ::close(fd);
+    return io_error(path + ": changed while it was being opened");
+  }
+  // Read to the end, not to the size stat gave: a /proc file says 0 bytes and has more.
+  std::vector<unsigned char> bytes;
+  int read_errno = 0;
+  try {
+    bytes.resize(static_cast<size_t>(st.st_size) + 1);
+    size_t done = 0;
+    for (;;) {
+      if (done == bytes.size()) {
+        if (done > kMaxFileBytes) break;
+        bytes.resize(std::min<uint64_t>(2 * done + 4096, kMaxFileBytes + 1));
+      }
+      const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) read_errno = errno;
+      if (n <= 0) break;
+      done += static_cast<size_t>(n);
+    }
+    bytes.resize(done);
+  } catch (const std::bad_alloc&) {
+    ::close(fd);
+    return io_error(path + ": not enough memory to read its " + std::to_string(st.st_size >> 20) + " MB");
+  }
+  ::close(fd);
+  if (read_errno != 0) return io_error(path + ": reading failed: " + std::strerror(read_errno));
+  if (bytes.size() > kMaxFileBytes) return file_error(path, "grew past the " + limit + " Untangle reads while it was read");
+  if (bytes.size() != static_cast<size_t>(st.st_size))
+    return file_error(path, "is no ordinary file: its size says " + std::to_string(st.st_size) + " bytes, reading gave " +
+                                std::to_string(bytes.size()) + " (a /proc or /sys file, or a file being written)");
+  if (bytes.empty()) return file_error(path, "empty file, not glTF");
+  return bytes;
+}
+
+// Nesting too deep for the parser, refused before it runs; the JSON is text[0, size).
+Status check_json_depth(const char* text, size_t size, const std::string& path) {
+  const JsonScan scan = scan_json(text, size, kMaxJsonDepth);
+  if (!scan.too_deep) return Status::ok();
+  return file_error(path, "its JSON nests arrays and objects more than " + std::to_string(kMaxJsonDepth) +
+                              " levels deep (at byte " + std::to_string(scan.too_deep_at) +
+                              (scan.too_deep_in.empty() ? "" : ", in '" + scan.too_deep_in + "'") +
+                              "); Untangle reads at most " + std::to_string(kMaxJsonDepth));
+}
+
 }  // namespace
 
 StatusOr<std::shared_ptr<Document>> read_document(const std::string& path) {
-  std::error_code status_ec;
-  const fs::file_status st = fs::status(path, status_ec);
-  if (status_ec || !fs::exists(st)) return Status(StatusCode::kNotFound, path + ": no such file");
-  if (fs::is_directory(st)) return io_error(path + ": is a directory, not a glTF file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return io_error(path + ": cannot be opened for reading");
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return io_error(path + ": reading failed");
-  if (bytes.empty()) return file_error(path, "empty file, not glTF");
-  // tinygltf takes 32-bit lengths; glb cannot be larger anyway.
-  if (bytes.size() >= std::numeric_limits<uint32_t>::max()) return file_error(path, "larger than 4 GB, not glTF");
+  auto bytes_or = read_input(path);
+  if (!bytes_or.is_ok()) return bytes_or.status();
+  const std::vector<unsigned char>& bytes = *bytes_or;
 
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   if (binary) {
     const Status s = check_glb(bytes, path);
     if (!s.is_ok()) return s;
+    if (Status d = check_json_depth(reinterpret_cast<const char*>(bytes.data()) + 20, read_u32(bytes, 12), path); !d.is_ok())
+      return d;
   } else {
     size_t i = 0;
     while (i < bytes.size() && std::isspace(bytes[i])) ++i;
     if (i == bytes.size() || bytes[i] != '{') return file_error(path, "not a glTF file (neither glb nor glTF JSON)");
+    if (Status d = check_json_depth(reinterpret_cast<const char*>(bytes.data()), bytes.size(), path); !d.is_ok()) return d;
   }
 
   auto doc = std::make_shared<Document>();

@@ -147,11 +147,18 @@ StatusOr<std::vector<int>> node_parents(const tinygltf::Model& model, const std:
       parent[c] = p;
     }
   }
-  // Every node has at most one parent, so a cycle is a chain up from a node that never ends.
+  // Every node has at most one parent, so a cycle is a chain up from a node that comes back to
+  // itself. Each node is walked once (a long chain of nodes costs its length, not its square).
+  enum : char { kUnseen, kOnThisChain, kReachesARoot };
+  std::vector<char> state(n, kUnseen);
   for (int start = 0; start < n; ++start) {
-    int steps = 0;
-    for (int j = parent[start]; j >= 0; j = parent[j])
-      if (++steps > n) return file_error(path, node_label(model, start) + " lies on a cycle of parent links");
+    int j = start;
+    while (j >= 0 && state[j] == kUnseen) {
+      state[j] = kOnThisChain;
+      j = parent[j];
+    }
+    if (j >= 0 && state[j] == kOnThisChain) return file_error(path, node_label(model, j) + " lies on a cycle of parent links");
+    for (int k = start; k >= 0 && state[k] == kOnThisChain; k = parent[k]) state[k] = kReachesARoot;
   }
   return parent;
 }

@@ -23,6 +23,10 @@ struct RawSkin {
   std::vector<std::array<int, 3>> triangles; // #triangles
 };
 
+// Refuses a character whose skins list more distinct joints than Untangle takes (kMaxJoints in
+// skin_read.cc), before any work that grows with the joints.
+Status check_joint_count(const tinygltf::Model& m, const std::vector<int>& skins, const std::string& path);
+
 // Reads every triangle primitive of every mesh node whose skin is in `skins`.
 StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& skins, std::vector<std::string>* notes);
 

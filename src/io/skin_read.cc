@@ -2,6 +2,7 @@
 // skins, with influences on node indices (character_read.cc places it).
 #include <algorithm>
 #include <array>
+#include <set>
 #include <utility>
 
 #include "io/accessor.h"
@@ -31,7 +32,19 @@ int attribute(const tinygltf::Primitive& p, const char* name) {
 
 using Influence = std::pair<double, int>;  // weight, skin joint index
 
+// Far more joints than a character has (a rig with every finger and face bone has a few hundred),
+// and a bound on the solver's work, which grows with the square of the count (capsule pairs).
+constexpr size_t kMaxJoints = 1000;
+
 }  // namespace
+
+Status check_joint_count(const tinygltf::Model& m, const std::vector<int>& skins, const std::string& path) {
+  std::set<int> joints;
+  for (const int s : skins) joints.insert(m.skins[s].joints.begin(), m.skins[s].joints.end());
+  if (joints.size() <= kMaxJoints) return Status::ok();
+  return file_error(path, "its skin has " + std::to_string(joints.size()) + " joints, more than the " +
+                              std::to_string(kMaxJoints) + " Untangle takes");
+}
 
 StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& skins, std::vector<std::string>* notes) {
   const tinygltf::Model& m = doc.model;

@@ -1,11 +1,14 @@
 // read_document on hostile files: external URIs that would read outside the glTF file's folder, or
-// from something that is not a regular file, are refused quickly with the file and the URI named.
+// from something that is not a regular file, are refused quickly with the file and the URI named;
+// so are inputs that are no regular file, too large, or nested too deep for the parser.
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 
 #include "glb_edit.h"
@@ -152,6 +155,111 @@ TEST_F(DocumentRead, DataUriOfTheWrongSizeIsRefusedBriefly) {
   EXPECT_EQ(c.status().code(), StatusCode::kInvalidInput);
   EXPECT_NE(c.status().message().find("Buffer"), std::string::npos) << c.status().message().substr(0, 400);
   EXPECT_LT(c.status().message().size(), 1000u) << "the data URI is " << rig_.bin.size() * 4 / 3 << " characters";
+}
+
+// Loads `path` under the alarm; expects a refusal (any code: each is exit 2) that starts with the
+// path and holds `words`, within kQuickSeconds.
+void expect_input_refused(const std::string& path, const std::vector<std::string>& words) {
+  const auto start = std::chrono::steady_clock::now();
+  ::alarm(kHangSeconds);
+  auto c = load_character(path);
+  ::alarm(0);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_FALSE(c.is_ok()) << path << " loaded";
+  const std::string& m = c.status().message();
+  EXPECT_NE(c.status().code(), StatusCode::kSolverFailed) << m;
+  EXPECT_EQ(m.rfind(path + ": ", 0), 0u) << "message must start with the path: " << m;
+  for (const std::string& w : words) EXPECT_NE(m.find(w), std::string::npos) << "'" << w << "' not in: " << m;
+  EXPECT_LT(seconds, kQuickSeconds) << m;
+}
+
+TEST_F(DocumentRead, InputThatIsNoRegularFileIsRefused) {
+  const std::string fifo = tmp_.path + "/pose.glb";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_input_refused(fifo, {"a FIFO", "not a regular file"});
+  expect_input_refused("/dev/zero", {"a character device", "not a regular file"});
+  // A regular file by stat, 0 bytes by its size, and no bytes that can be read at offset 0.
+  expect_input_refused("/proc/self/mem", {"reading failed"});
+  // Regular by stat with a size of 0, yet full of text: a pseudo-file, not a glTF file.
+  expect_input_refused("/proc/self/status", {"its size says 0 bytes"});
+  expect_input_refused(tmp_.path, {"is a directory"});
+}
+
+TEST_F(DocumentRead, InputOverTheSizeLimitIsRefusedBeforeReading) {
+  // A sparse file: 513 MB by stat, no disk, and a glb header so only its size is wrong.
+  const std::string path = tmp_.path + "/huge.glb";
+  const std::vector<uint8_t> header = test::read_bytes(bench("rig.glb"));
+  test::write_bytes(path, std::vector<uint8_t>(header.begin(), header.begin() + 20));
+  ASSERT_EQ(::truncate(path.c_str(), off_t(513) << 20), 0);
+  expect_input_refused(path, {"513 MB", "more than the 512 MB"});
+}
+
+// The rig's JSON with `nested` spliced in as node 1's extras.depth_probe.
+std::string rig_text_with_extras(const GltfParts& rig, const std::string& nested) {
+  nlohmann::json j = rig.json;
+  j["nodes"][1]["extras"]["depth_probe"] = "@PROBE@";
+  std::string text = j.dump();
+  text.replace(text.find("\"@PROBE@\""), 9, nested);
+  return text;
+}
+
+void put_u32(std::vector<uint8_t>& out, uint32_t v) {
+  const auto* p = reinterpret_cast<const uint8_t*>(&v);
+  out.insert(out.end(), p, p + 4);
+}
+
+// A glb of JSON text as given (GltfParts would parse and re-dump it) and one BIN chunk.
+void write_glb_text(const std::string& path, std::string json, std::vector<uint8_t> bin) {
+  while (json.size() % 4) json += ' ';
+  while (bin.size() % 4) bin.push_back(0);
+  std::vector<uint8_t> out = {'g', 'l', 'T', 'F'};
+  put_u32(out, 2);
+  put_u32(out, static_cast<uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+  put_u32(out, static_cast<uint32_t>(json.size()));
+  put_u32(out, 0x4E4F534A);  // "JSON"
+  out.insert(out.end(), json.begin(), json.end());
+  put_u32(out, static_cast<uint32_t>(bin.size()));
+  put_u32(out, 0x004E4942);  // "BIN"
+  out.insert(out.end(), bin.begin(), bin.end());
+  test::write_bytes(path, out);
+}
+
+std::string nested_arrays(int levels) { return std::string(levels, '[') + std::string(levels, ']'); }
+
+TEST_F(DocumentRead, DeeplyNestedExtrasAreRefusedBeforeParsing) {
+  // 15,000 levels: tinygltf turns extras into values recursively, which this would take the stack.
+  constexpr int kLevels = 15000;
+  const std::string gltf = tmp_.path + "/deep.gltf";
+  rig_.write_gltf_embedded(gltf);
+  GltfParts embedded;  // the embedded .gltf's JSON, buffer and all, with the probe spliced in
+  embedded.json = nlohmann::json::parse(test::read_text(gltf));
+  const std::string text = rig_text_with_extras(embedded, nested_arrays(kLevels));
+  test::write_bytes(gltf, std::vector<uint8_t>(text.begin(), text.end()));
+  expect_input_refused(gltf, {"more than 64 levels deep", "in 'nodes'", "at most 64"});
+  // The same in a glb's JSON chunk, as objects, in the top-level extensions.
+  std::string objects;
+  for (int i = 0; i < kLevels; ++i) objects += "{\"a\":";
+  objects += "0" + std::string(kLevels, '}');
+  nlohmann::json j = rig_.json;
+  j["buffers"] = nlohmann::json::array({{{"byteLength", rig_.bin.size()}}});
+  j["extensions"] = {{"EXT_probe", "@PROBE@"}};
+  std::string glb_json = j.dump();
+  glb_json.replace(glb_json.find("\"@PROBE@\""), 9, objects);
+  const std::string glb = tmp_.path + "/deep.glb";
+  write_glb_text(glb, glb_json, rig_.bin);
+  expect_input_refused(glb, {"more than 64 levels deep", "in 'extensions'"});
+}
+
+TEST_F(DocumentRead, ModestNestingAndBracketsInStringsStillLoad) {
+  // Extras 40 levels deep (45 with the glTF structure around them) are legitimate.
+  const std::string text = rig_text_with_extras(rig_, nested_arrays(40));
+  nlohmann::json j = nlohmann::json::parse(text);
+  GltfParts parts = rig_;
+  parts.json = j;
+  // Brackets inside a string are text, however many.
+  parts.json["nodes"][2]["extras"]["note"] = std::string(20000, '[') + "\"{";
+  parts.write_glb(tmp_.path + "/modest.glb");
+  EXPECT_EQ(test::load_ok(tmp_.path + "/modest.glb").skeleton.joint_count(), 22);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // is wrong. The broken files are made here from the bench rig, in a temp dir.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -229,6 +230,48 @@ TEST_F(LoadErrors, NonUniformScale) {
         p.json["scenes"][0]["nodes"] = {23, 22};
       },
       {"'Armature'", "non-uniform scale"});
+}
+
+TEST_F(LoadErrors, TooManyJoints) {
+  // 1,001 joints: the rig's 22 and a chain of 979 more under its head. Refused before the inverse
+  // bind matrices are read (they are left for 22 joints).
+  expect_variant_error(
+      [](GltfParts& p) {
+        auto& nodes = p.json["nodes"];
+        int parent = p.node("Head");
+        for (int i = 0; i < 979; ++i) {
+          nodes.push_back({{"name", "Extra" + std::to_string(i)}, {"translation", {0.0, 0.001, 0.0}}});
+          const int n = static_cast<int>(nodes.size()) - 1;
+          nodes[parent]["children"].push_back(n);
+          p.json["skins"][0]["joints"].push_back(n);
+          parent = n;
+        }
+      },
+      {"1001 joints", "more than the 1000"});
+}
+
+TEST_F(LoadErrors, LongChainOfNodesCostsItsLength) {
+  // 200,000 nodes hanging in one chain beside the character: walking up from each of them to the
+  // top (to look for cycles) would cost 2e10 steps; the load must take well under a second or two.
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  auto& nodes = parts.json["nodes"];
+  const int first = static_cast<int>(nodes.size());
+  constexpr int kChain = 200000;
+  for (int i = 0; i < kChain; ++i) {
+    nodes.push_back(nlohmann::json::object());
+    if (i + 1 < kChain) nodes.back()["children"] = {first + i + 1};
+  }
+  parts.json["scenes"][0]["nodes"].push_back(first);
+  const std::string path = dir_ + "/chain.glb";
+  parts.write_glb(path);
+  const auto start = std::chrono::steady_clock::now();
+  const Character c = test::load_ok(path);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+  EXPECT_EQ(c.skeleton.joint_count(), 22);
+  // Closed into a ring, the chain is still found out, and named where the walk came round.
+  nodes.back()["children"] = {first};
+  parts.write_glb(path);
+  expect_error(path, StatusCode::kInvalidInput, {"node " + std::to_string(first) + " lies on a cycle"});
 }
 
 TEST_F(LoadErrors, AnimationKeysNotIncreasing) {
