@@ -1,15 +1,75 @@
 #include "cli/options.h"
 
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
 
 namespace untangle::cli {
 
 namespace {
-bool parse_number(const std::string& text, double& out) {
+
+// The ranges of the numeric options. Beyond them a value is a typo or an attack, not a wish: 240
+// frames a second is past any display, 0.01 rad/s would write days of frames for one motion,
+// 100 rad/s turns a limb round 16 times a second, and a million solver steps take minutes.
+constexpr double kMinFps = 1.0;
+constexpr double kMaxFps = 240.0;
+constexpr double kMinSpeed = 0.01;  // rad/s
+constexpr double kMaxSpeed = 100.0;
+constexpr long long kMinMaxSteps = 1;
+constexpr long long kMaxMaxSteps = 1000000;
+
+// A decimal number as people write it: optional sign, digits with at most one point, optional
+// exponent. strtod alone would also take "inf", "nan", hex floats and leading blanks.
+bool is_decimal(const std::string& text) {
+  size_t i = 0;
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  size_t digits = 0;
+  bool point = false;
+  for (; i < text.size(); ++i) {
+    if (std::isdigit(static_cast<unsigned char>(text[i]))) {
+      ++digits;
+    } else if (text[i] == '.' && !point) {
+      point = true;
+    } else {
+      break;
+    }
+  }
+  if (digits == 0) return false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    const size_t exponent_start = i;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+    if (i == exponent_start) return false;
+  }
+  return i == text.size();
+}
+
+bool parse_real(const std::string& text, double& out) {
+  if (!is_decimal(text)) return false;
   char* end = nullptr;
   out = std::strtod(text.c_str(), &end);
-  return end && *end == '\0' && !text.empty();
+  return end == text.c_str() + text.size() && std::isfinite(out);
 }
+
+// Digits only (an optional '+'): "1e6", "0.5" and "10.0" are not how a count is written.
+bool parse_integer(const std::string& text, long long& out) {
+  const char* begin = text.c_str() + (!text.empty() && text[0] == '+' ? 1 : 0);
+  const char* end = text.c_str() + text.size();
+  if (begin == end || !std::isdigit(static_cast<unsigned char>(*begin))) return false;
+  const auto [at, error] = std::from_chars(begin, end, out);
+  return error == std::errc() && at == end;
+}
+
+std::string number_text(double v) {
+  std::string s = std::to_string(v);
+  while (!s.empty() && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
 }  // namespace
 
 const char* usage() {
@@ -24,11 +84,11 @@ const char* usage() {
          "options:\n"
          "  -o, --output FILE   where to write (replaced atomically; nothing is written on failure)\n"
          "  --json              print a one-line JSON summary\n"
-         "  --fps N             frame rate of the written motion (default 30)\n"
-         "  --speed R           joint-space speed of the written motion in rad/s (default 1.5)\n"
+         "  --fps N             frame rate of the written motion, 1 to 240 (default 30)\n"
+         "  --speed R           joint-space speed of the written motion in rad/s, 0.01 to 100 (default 1.5)\n"
          "  --no-smooth         write the raw solver path instead of the smoothed one\n"
          "  --pin JOINT         keep JOINT's world position fixed (repeatable)\n"
-         "  --max-steps N       solver step limit\n"
+         "  --max-steps N       solver step limit, an integer from 1 to 1000000\n"
          "  --limits FILE.json  joint limits that win over the file's and the human defaults:\n"
          "                      {\"JointName\": [[xlo, xhi], [ylo, yhi], [zlo, zhi]], ...} in degrees (rest . Rz . Ry . Rx)\n"
          "exit: 0 done, 1 verify found a penetration, 2 bad input, 3 the solver did not reach its goal\n";
@@ -50,13 +110,17 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
       }
       return std::string(argv[++i]);
     };
-    auto number = [&](double& out, double lo, const char* what) {
-      const auto v = value(what);
+    // A real number within [lo, hi]; the message names the option, the range and the unit.
+    auto real_in = [&](double& out, double lo, double hi, const std::string& unit) {
+      const auto v = value(("a number in [" + number_text(lo) + ", " + number_text(hi) + "] " + unit).c_str());
       if (!v) return false;
-      if (!parse_number(*v, out) || !(out > lo)) {
-        error = word + " takes " + what + ", not '" + *v + "'";
+      double x = 0.0;
+      if (!parse_real(*v, x) || x < lo || x > hi) {
+        error = word + " takes a number in [" + number_text(lo) + ", " + number_text(hi) + "] " + unit + ", not '" +
+                *v + "'";
         return false;
       }
+      out = x;
       return true;
     };
     if (word == "-o" || word == "--output") {
@@ -68,12 +132,18 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
     } else if (word == "--no-smooth") {
       o.smooth = false;
     } else if (word == "--fps") {
-      if (!number(o.fps, 0.0, "a positive frame rate")) return std::nullopt;
+      if (!real_in(o.fps, kMinFps, kMaxFps, "(frames per second)")) return std::nullopt;
     } else if (word == "--speed") {
-      if (!number(o.speed, 0.0, "a positive speed in rad/s")) return std::nullopt;
+      if (!real_in(o.speed, kMinSpeed, kMaxSpeed, "(rad/s)")) return std::nullopt;
     } else if (word == "--max-steps") {
-      double steps = 0;
-      if (!number(steps, 0.0, "a positive step count")) return std::nullopt;
+      const std::string range = "an integer in [" + std::to_string(kMinMaxSteps) + ", " + std::to_string(kMaxMaxSteps) + "]";
+      const auto v = value(range.c_str());
+      if (!v) return std::nullopt;
+      long long steps = 0;
+      if (!parse_integer(*v, steps) || steps < kMinMaxSteps || steps > kMaxMaxSteps) {
+        error = word + " takes " + range + ", not '" + *v + "'";
+        return std::nullopt;
+      }
       o.max_steps = static_cast<int>(steps);
     } else if (word == "--limits") {
       const auto v = value("a JSON file of joint limits");
@@ -82,7 +152,9 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
     } else if (word == "--pin") {
       const auto v = value("a joint name");
       if (!v) return std::nullopt;
-      o.pins.push_back(*v);
+      // The same joint pinned twice is one pin: a second row in the constraints would only be
+      // repeated work (and rounding).
+      if (std::find(o.pins.begin(), o.pins.end(), *v) == o.pins.end()) o.pins.push_back(*v);
     } else if (!word.empty() && word[0] == '-') {
       error = "unknown option " + word;
       return std::nullopt;

@@ -73,5 +73,53 @@ TEST(HostileInput, InputsThatAreNoGltfFileAreExit2) {
   }
 }
 
+TEST(StrictOptions, NumbersOutsideTheirRangeOrNotPlainAreExit2) {
+  // Refused while reading the words: nothing is loaded, nothing written.
+  const TempDir dir("strict-options");
+  const std::string head = "unfold " + bench("unfold/pose_000.glb") + " -o " + dir.path + "/m.glb ";
+  const std::pair<std::string, std::string> bad[] = {
+      {"--fps 0", "[1, 240]"},         {"--fps 241", "[1, 240]"},        {"--fps inf", "[1, 240]"},
+      {"--fps nan", "[1, 240]"},       {"--fps 1e12", "[1, 240]"},       {"--fps 0x1E", "[1, 240]"},
+      {"--fps ' 30'", "[1, 240]"},     {"--fps 30fps", "[1, 240]"},      {"--speed 0.001", "[0.01, 100]"},
+      {"--speed 101", "[0.01, 100]"},  {"--speed -1.5", "[0.01, 100]"},  {"--speed 1e400", "[0.01, 100]"},
+      {"--max-steps 0", "[1, 1000000]"},      {"--max-steps 0.5", "[1, 1000000]"},
+      {"--max-steps 1e12", "[1, 1000000]"},   {"--max-steps 1000001", "[1, 1000000]"},
+      {"--max-steps inf", "[1, 1000000]"},    {"--max-steps 99999999999999999999", "[1, 1000000]"},
+      {"--max-steps 10.0", "[1, 1000000]"},   {"--max-steps -3", "[1, 1000000]"}};
+  for (const auto& [option, range] : bad) {
+    const CliRun run = run_cli(head + option);
+    EXPECT_EQ(run.exit_code, 2) << option << ": " << run.err;
+    const std::string name = option.substr(0, option.find(' '));
+    EXPECT_EQ(run.err.rfind("untangle-cli: " + name + " takes ", 0), 0u) << option << ": " << run.err;
+    EXPECT_NE(run.err.find(range), std::string::npos) << option << ": " << run.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.path + "/m.glb")) << option;
+  }
+  // The ends of each range, and plain notations, are taken.
+  // (The slowest speed at the lowest rate keeps the written motion short.)
+  for (const std::string good : {"--fps 1 --speed 0.01 --max-steps 1", "--fps 240 --speed 100 --max-steps 1000000",
+                                 "--fps 2.5e1 --speed +1.5 --max-steps +20"}) {
+    const CliRun run = run_cli(head + good + " --json");
+    EXPECT_NE(run.exit_code, 2) << good << ": " << run.err;
+  }
+}
+
+TEST(StrictOptions, RepeatedPinIsOnePin) {
+  // The same joint pinned four times writes exactly the motion of one pin (a repeated constraint
+  // row changed the solver's rounding, and so the bytes, before).
+  const TempDir dir("pins");
+  const std::string pose = bench("unfold/pose_003.glb");
+  const CliRun once = run_cli("unfold " + pose + " -o " + dir.path + "/once.glb --pin LeftFoot --json");
+  ASSERT_EQ(once.exit_code, 0) << once.err;
+  const CliRun four = run_cli("unfold " + pose + " -o " + dir.path + "/four.glb --pin LeftFoot --pin LeftFoot " +
+                              "--pin LeftFoot --pin LeftFoot --json");
+  ASSERT_EQ(four.exit_code, 0) << four.err;
+  EXPECT_EQ(read_bytes(dir.path + "/once.glb"), read_bytes(dir.path + "/four.glb"));
+  EXPECT_EQ(once.summary["steps"], four.summary["steps"]);
+  // Two different joints stay two pins.
+  const CliRun two = run_cli("unfold " + pose + " -o " + dir.path + "/two.glb --pin LeftFoot --pin RightFoot --json");
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_NE(read_bytes(dir.path + "/once.glb"), read_bytes(dir.path + "/two.glb"));
+}
+
 }  // namespace
 }  // namespace untangle::test
