@@ -8,6 +8,7 @@ add_library(untangle_io STATIC
   character_read.cc
   character_write.cc
   document_read.cc
+  extras_json.cc
   gltf_write.cc
   json_scan.cc
   limits_file.cc

@@ -66,12 +66,14 @@ struct JointExtras {
 StatusOr<JointExtras> read_joint_extras(const tinygltf::Model& m, int n, rig::Joint& joint, const std::string& path) {
   JointExtras out;
   const tinygltf::Value& extras = m.nodes[n].extras;
+  const Status bad = file_error(path, node_label(m, n) +
+                                          ": extras.limits_deg must be [[xlo, xhi], [ylo, yhi], [zlo, zhi]] "
+                                          "in degrees with lo <= hi");
+  // Judged as written: tinygltf's Value drops null, [] and {} (a joint would lose its limits).
+  if (extras_written_with(m.nodes[n], "limits_deg") && !extras_number_table(m.nodes[n], "limits_deg", 3, 2)) return bad;
   if (!extras.IsObject()) return out;
   if (extras.Has("limits_deg")) {
     const tinygltf::Value& v = extras.Get("limits_deg");
-    const Status bad = file_error(path, node_label(m, n) +
-                                            ": extras.limits_deg must be [[xlo, xhi], [ylo, yhi], [zlo, zhi]] "
-                                            "in degrees with lo <= hi");
     if (!v.IsArray() || v.ArrayLen() != 3) return bad;
     for (int a = 0; a < 3; ++a) {
       const tinygltf::Value& range = v.Get(a);

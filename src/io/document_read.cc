@@ -274,14 +274,45 @@ StatusOr<std::vector<unsigned char>> read_input(const std::string& path) {
   return bytes;
 }
 
-// Nesting too deep for the parser, refused before it runs; the JSON is text[0, size).
-Status check_json_depth(const char* text, size_t size, const std::string& path) {
+// What glTF 2.0 says each top-level member is. tinygltf skips a member of another kind without a
+// word ("animations": {} reads as no animations), so the text is judged instead.
+struct TopLevelKind {
+  const char* key;
+  char first;  // '[' array, '{' object, '0' integer
+};
+constexpr TopLevelKind kTopLevelKinds[] = {
+    {"accessors", '['}, {"animations", '['}, {"asset", '{'},  {"buffers", '['},    {"bufferViews", '['},
+    {"cameras", '['},   {"extensions", '{'}, {"extensionsRequired", '['}, {"extensionsUsed", '['}, {"extras", '{'},
+    {"images", '['},    {"materials", '['},  {"meshes", '['}, {"nodes", '['},      {"samplers", '['},
+    {"scene", '0'},     {"scenes", '['},     {"skins", '['},  {"textures", '['}};
+
+std::string kind_name(char first) {
+  if (first == '[') return "an array";
+  if (first == '{') return "an object";
+  if (first == '"') return "a string";
+  if (first == 'n') return "null";
+  if (first == 't' || first == 'f') return "a boolean";
+  return "a number";
+}
+
+// The JSON text (text[0, size)) before the parser sees it: nesting too deep for it, and top-level
+// members of the wrong kind.
+Status check_json_text(const char* text, size_t size, const std::string& path) {
   const JsonScan scan = scan_json(text, size, kMaxJsonDepth);
-  if (!scan.too_deep) return Status::ok();
-  return file_error(path, "its JSON nests arrays and objects more than " + std::to_string(kMaxJsonDepth) +
-                              " levels deep (at byte " + std::to_string(scan.too_deep_at) +
-                              (scan.too_deep_in.empty() ? "" : ", in '" + scan.too_deep_in + "'") +
-                              "); Untangle reads at most " + std::to_string(kMaxJsonDepth));
+  if (scan.too_deep)
+    return file_error(path, "its JSON nests arrays and objects more than " + std::to_string(kMaxJsonDepth) +
+                                " levels deep (at byte " + std::to_string(scan.too_deep_at) +
+                                (scan.too_deep_in.empty() ? "" : ", in '" + scan.too_deep_in + "'") +
+                                "); Untangle reads at most " + std::to_string(kMaxJsonDepth));
+  for (const JsonTopMember& member : scan.top_members)
+    for (const TopLevelKind& kind : kTopLevelKinds) {
+      if (member.key != kind.key) continue;
+      const bool integer = std::isdigit(static_cast<unsigned char>(member.first)) != 0;
+      if (kind.first == '0' ? integer : member.first == kind.first) continue;
+      return file_error(path, "its top-level '" + member.key + "' is " + kind_name(member.first) +
+                                  ", where glTF 2.0 wants " + (kind.first == '0' ? "a scene index" : kind_name(kind.first)));
+    }
+  return Status::ok();
 }
 
 }  // namespace
@@ -295,19 +326,21 @@ StatusOr<std::shared_ptr<Document>> read_document(const std::string& path) {
   if (binary) {
     const Status s = check_glb(bytes, path);
     if (!s.is_ok()) return s;
-    if (Status d = check_json_depth(reinterpret_cast<const char*>(bytes.data()) + 20, read_u32(bytes, 12), path); !d.is_ok())
+    if (Status d = check_json_text(reinterpret_cast<const char*>(bytes.data()) + 20, read_u32(bytes, 12), path); !d.is_ok())
       return d;
   } else {
     size_t i = 0;
     while (i < bytes.size() && std::isspace(bytes[i])) ++i;
     if (i == bytes.size() || bytes[i] != '{') return file_error(path, "not a glTF file (neither glb nor glTF JSON)");
-    if (Status d = check_json_depth(reinterpret_cast<const char*>(bytes.data()), bytes.size(), path); !d.is_ok()) return d;
+    if (Status d = check_json_text(reinterpret_cast<const char*>(bytes.data()), bytes.size(), path); !d.is_ok()) return d;
   }
 
   auto doc = std::make_shared<Document>();
   doc->path = path;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&keep_encoded_image, nullptr);
+  // Extras as written, beside tinygltf's Values, which drop null, [] and {} (extras_json.cc).
+  loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
   std::error_code ec;
   const fs::path folder = fs::absolute(path, ec).parent_path();
   ExternalFiles files;

@@ -1,5 +1,6 @@
 #include "io/node_transform.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/SVD>
@@ -38,9 +39,25 @@ Mat4 to_matrix(const std::vector<double>& m) {
   return out;
 }
 
+// Skin joints and every node above one: the nodes whose frames make up a skeleton. Out-of-range
+// children and cycles are left for node_parents to name.
+std::vector<bool> skeleton_frames(const tinygltf::Model& model) {
+  const int count = static_cast<int>(model.nodes.size());
+  std::vector<int> parent(count, -1);
+  for (int p = 0; p < count; ++p)
+    for (const int c : model.nodes[p].children)
+      if (c >= 0 && c < count && parent[c] < 0) parent[c] = p;
+  std::vector<bool> marked(count, false);
+  for (const tinygltf::Skin& skin : model.skins)
+    for (const int joint : skin.joints)
+      for (int a = joint; a >= 0 && a < count && !marked[a]; a = parent[a]) marked[a] = true;
+  return marked;
+}
+
 }  // namespace
 
 Status check_node_values(const tinygltf::Model& model, const std::string& path) {
+  const std::vector<bool> in_skeleton = skeleton_frames(model);
   for (int n = 0; n < static_cast<int>(model.nodes.size()); ++n) {
     const tinygltf::Node& node = model.nodes[n];
     for (const Status& s : {check_array(model, n, node.translation, 3, "translation", path),
@@ -48,6 +65,17 @@ Status check_node_values(const tinygltf::Model& model, const std::string& path) 
                             check_array(model, n, node.scale, 3, "scale", path),
                             check_array(model, n, node.matrix, 16, "matrix", path)})
       if (!s.is_ok()) return s;
+    // A negative scale on a bone frame mirrors it (or, two at a time, turns it in disguise): no
+    // joint rotation makes either, and the bone lengths would take the scale's sign.
+    if (in_skeleton[n] && node.scale.size() == 3 && (node.scale[0] < 0.0 || node.scale[1] < 0.0 || node.scale[2] < 0.0)) {
+      const bool joint = std::any_of(model.skins.begin(), model.skins.end(), [&](const tinygltf::Skin& s) {
+        return std::find(s.joints.begin(), s.joints.end(), n) != s.joints.end();
+      });
+      return file_error(path, node_label(model, n) + (joint ? " (a joint)" : " (above the skeleton's joints)") +
+                                  " has a negative scale (" + std::to_string(node.scale[0]) + ", " +
+                                  std::to_string(node.scale[1]) + ", " + std::to_string(node.scale[2]) +
+                                  "): Untangle needs positive scales on joints and the nodes above them");
+    }
     if (node.rotation.size() == 4) {
       const double norm = Vec4(node.rotation[0], node.rotation[1], node.rotation[2], node.rotation[3]).norm();
       if (norm < 1e-6) return file_error(path, node_label(model, n) + " has a zero rotation quaternion");

@@ -23,6 +23,12 @@ struct RawSkin {
   std::vector<std::array<int, 3>> triangles; // #triangles
 };
 
+// Whether the node's extras, as the file writes them, have the member `key` (null, [] and {}
+// included, which tinygltf's Value drops; extras_json.cc).
+bool extras_written_with(const tinygltf::Node& node, const char* key);
+// Whether that member, as written, is `rows` arrays of `columns` numbers each.
+bool extras_number_table(const tinygltf::Node& node, const char* key, size_t rows, size_t columns);
+
 // Refuses a character whose skins list more distinct joints than Untangle takes (kMaxJoints in
 // skin_read.cc), before any work that grows with the joints.
 Status check_joint_count(const tinygltf::Model& m, const std::vector<int>& skins, const std::string& path);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 
 #include "cli/cli_runner.h"
 #include "io/glb_edit.h"
@@ -70,6 +71,26 @@ TEST(HostileInput, InputsThatAreNoGltfFileAreExit2) {
     EXPECT_EQ(run.exit_code, 2) << path << ": " << run.err;
     EXPECT_EQ(run.err.rfind("untangle-cli: " + path + ": ", 0), 0u) << run.err;
     EXPECT_NE(run.err.find(words), std::string::npos) << run.err;
+  }
+}
+
+TEST(HostileInput, FieldsOfTheWrongShapeAreExit2) {
+  // Each loaded before, quietly wrong: no limits on the spine, a spine scaled by 1/3, no animations.
+  const TempDir dir("hostile-fields");
+  const std::pair<std::function<void(GltfParts&)>, std::vector<std::string>> cases[] = {
+      {[](GltfParts& p) { p.json["nodes"][p.node("Spine")]["extras"]["limits_deg"] = nlohmann::json::array(); },
+       {"'Spine'", "extras.limits_deg"}},
+      {[](GltfParts& p) { p.json["nodes"][p.node("Spine")]["scale"] = {-1.0, 1.0, 1.0}; }, {"'Spine'", "negative scale"}},
+      {[](GltfParts& p) { p.json["animations"] = nlohmann::json::object(); }, {"'animations' is an object"}}};
+  for (const auto& [edit, words] : cases) {
+    GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+    edit(parts);
+    const std::string path = dir.path + "/variant.glb";
+    parts.write_glb(path);
+    const CliRun run = run_cli("info " + path);
+    EXPECT_EQ(run.exit_code, 2) << run.err;
+    EXPECT_EQ(run.err.rfind("untangle-cli: " + path + ": ", 0), 0u) << run.err;
+    for (const std::string& w : words) EXPECT_NE(run.err.find(w), std::string::npos) << run.err;
   }
 }
 

@@ -221,6 +221,63 @@ TEST_F(LoadErrors, MalformedExtras) {
                        {"'Head'", "extras.radius"});
 }
 
+TEST_F(LoadErrors, LimitsGivenAsNothingAreRefused) {
+  // tinygltf's extras drop null, [] and {} (at every level): read through them, the joint would
+  // silently lose its limits (and get human ones), or its ranges would shift to other axes.
+  for (const char* written : {"[]", "{}", "null", "[[-30, 60], [], [0, 0], [0, 0]]", "[[-30, 60], null, [0, 0], [0, 0]]",
+                              "[[-30, 60], [null, 5], [0, 0]]", "[[], [], []]"}) {
+    SCOPED_TRACE(written);
+    // Beside another member of extras, and alone (then tinygltf drops the extras as a whole).
+    for (const bool alone : {false, true}) {
+      GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+      auto& extras = parts.json["nodes"][parts.node("Spine")]["extras"];
+      if (alone) extras = nlohmann::json::object();
+      extras["limits_deg"] = nlohmann::json::parse(written);
+      const std::string path = dir_ + "/limits.glb";
+      parts.write_glb(path);
+      expect_error(path, StatusCode::kInvalidInput, {"'Spine'", "extras.limits_deg must be"});
+    }
+  }
+}
+
+TEST_F(LoadErrors, NegativeScaleOnTheSkeletonIsRefused) {
+  // On a joint: the scale's absolute values are uniform, so it passed for a scale of 1/3 before.
+  for (const nlohmann::json scale : {nlohmann::json{-1.0, 1.0, 1.0}, nlohmann::json{-1.0, -1.0, -1.0},
+                                     nlohmann::json{-1.0, -1.0, 1.0}}) {
+    SCOPED_TRACE(scale.dump());
+    expect_variant_error([&](GltfParts& p) { p.json["nodes"][p.node("Spine")]["scale"] = scale; },
+                         {"'Spine' (a joint)", "negative scale"});
+    // Above the root (an armature), even when two negatives make a rotation.
+    expect_variant_error(
+        [&](GltfParts& p) {
+          p.json["nodes"].push_back({{"name", "Armature"}, {"children", {0}}, {"scale", scale}});
+          p.json["scenes"][0]["nodes"] = {23, 22};
+        },
+        {"'Armature' (above the skeleton's joints)", "negative scale"});
+  }
+  // Nodes outside the skeleton may mirror: the skinned mesh's own node plays no part in skinning.
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  parts.json["nodes"][parts.node("Body")]["scale"] = {-1.0, 1.0, 1.0};
+  parts.write_glb(dir_ + "/mirrored_mesh_node.glb");
+  EXPECT_EQ(test::load_ok(dir_ + "/mirrored_mesh_node.glb").skeleton.joint_count(), 22);
+}
+
+TEST_F(LoadErrors, TopLevelMembersOfTheWrongKind) {
+  // tinygltf skips them without a word: "animations": {} read as a file without animations.
+  expect_variant_error([](GltfParts& p) { p.json["animations"] = nlohmann::json::object(); },
+                       {"top-level 'animations' is an object, where glTF 2.0 wants an array"});
+  expect_variant_error([](GltfParts& p) { p.json["skins"] = "Armature"; }, {"'skins' is a string"});
+  expect_variant_error([](GltfParts& p) { p.json["nodes"] = nullptr; }, {"'nodes' is null"});
+  expect_variant_error([](GltfParts& p) { p.json["scene"] = "0"; }, {"'scene' is a string", "a scene index"});
+  expect_variant_error([](GltfParts& p) { p.json["asset"] = {{{"version", "2.0"}}}; }, {"'asset' is an array"});
+  // Members glTF does not define are not judged; an empty array is an array.
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  parts.json["animations"] = nlohmann::json::array();
+  parts.json["x_vendor"] = {{"nodes", {}}};
+  parts.write_glb(dir_ + "/fine.glb");
+  EXPECT_TRUE(test::load_ok(dir_ + "/fine.glb").animations.empty());
+}
+
 TEST_F(LoadErrors, NonUniformScale) {
   expect_variant_error([](GltfParts& p) { p.json["nodes"][p.node("Spine")]["scale"] = {1.0, 2.0, 1.0}; },
                        {"'Spine'", "non-uniform scale"});
