@@ -1,12 +1,16 @@
 #include "io/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
+#include <thread>
 
 namespace untangle::io {
 
@@ -24,25 +28,127 @@ std::string temp_name(const fs::path& target) {
   return (target.parent_path() / name).string();
 }
 
+// --- Removing the temporary file when the process is told to stop mid-write ---------------------
+// A signal handler may neither allocate nor lock, so the temporary paths live in fixed slots,
+// each published by an atomic flag; the handler unlinks every published path, puts back what the
+// signal did before (the default: end the process) and raises it again.
+
+// Writes at once: the editor's autosave and an export, the CLI's one output. A write that finds
+// no free slot still happens, only unguarded.
+constexpr int kTempSlots = 8;
+// PATH_MAX on Linux; a longer temporary path is written unguarded too.
+constexpr size_t kTempPathBytes = 4096;
+// The signals that ask a process to stop and that a user sends: Ctrl+C, kill, a closed terminal.
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+constexpr int kStopSignalCount = sizeof(kStopSignals) / sizeof(kStopSignals[0]);
+
+struct TempSlot {
+  std::atomic<bool> taken{false};      // owned by a write
+  std::atomic<bool> published{false};  // `path` is complete and may be unlinked
+  char path[kTempPathBytes];
+};
+TempSlot g_slots[kTempSlots];
+
+// What each stop signal did before the first guarded write installed the handler; restored when
+// the last one ends. `installed` is false for a signal that was ignored (it stops nothing).
+struct sigaction g_previous[kStopSignalCount];
+bool g_installed[kStopSignalCount];
+std::mutex g_install_mutex;
+int g_guarded_writes = 0;
+
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler reads the slots' flags");
+
+void on_stop_signal(int sig) {
+  const int saved_errno = errno;
+  for (TempSlot& slot : g_slots)
+    if (slot.published.load(std::memory_order_acquire)) ::unlink(slot.path);
+  for (int i = 0; i < kStopSignalCount; ++i)
+    if (kStopSignals[i] == sig) ::sigaction(sig, &g_previous[i], nullptr);
+  // Blocked while this handler runs: delivered, with the old action, as soon as it returns.
+  ::raise(sig);
+  errno = saved_errno;
+}
+
+void install_handlers() {
+  std::lock_guard<std::mutex> lock(g_install_mutex);
+  if (g_guarded_writes++ > 0) return;
+  struct sigaction action {};
+  action.sa_handler = &on_stop_signal;
+  action.sa_flags = SA_RESTART;
+  sigemptyset(&action.sa_mask);
+  for (const int sig : kStopSignals) sigaddset(&action.sa_mask, sig);  // one handler at a time
+  for (int i = 0; i < kStopSignalCount; ++i) {
+    ::sigaction(kStopSignals[i], nullptr, &g_previous[i]);
+    g_installed[i] = g_previous[i].sa_handler != SIG_IGN;
+    if (g_installed[i]) ::sigaction(kStopSignals[i], &action, nullptr);
+  }
+}
+
+void restore_handlers() {
+  std::lock_guard<std::mutex> lock(g_install_mutex);
+  if (--g_guarded_writes > 0) return;
+  for (int i = 0; i < kStopSignalCount; ++i)
+    if (g_installed[i]) ::sigaction(kStopSignals[i], &g_previous[i], nullptr);
+}
+
+// Claims a slot for `path` for the lifetime of the guard; published before the file exists, so
+// that no moment leaves a temporary file the handler does not know.
+class TempGuard {
+ public:
+  explicit TempGuard(const std::string& path) {
+    if (path.size() >= kTempPathBytes) return;
+    for (TempSlot& slot : g_slots) {
+      bool expected = false;
+      if (!slot.taken.compare_exchange_strong(expected, true)) continue;
+      std::memcpy(slot.path, path.c_str(), path.size() + 1);
+      slot_ = &slot;
+      break;
+    }
+    if (!slot_) return;
+    install_handlers();
+    slot_->published.store(true, std::memory_order_release);
+  }
+  ~TempGuard() {
+    if (!slot_) return;
+    slot_->published.store(false, std::memory_order_release);
+    restore_handlers();
+    slot_->taken.store(false, std::memory_order_release);
+  }
+  TempGuard(const TempGuard&) = delete;
+  TempGuard& operator=(const TempGuard&) = delete;
+
+ private:
+  TempSlot* slot_ = nullptr;
+};
+
+std::atomic<int> g_pause_mid_write_ms{0};
+
 Status write_all(int fd, const std::string& bytes) {
   size_t done = 0;
+  const size_t half = bytes.size() / 2;
   while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    const size_t chunk = done < half ? half - done : bytes.size() - done;
+    const ssize_t n = ::write(fd, bytes.data() + done, chunk);
     if (n < 0) {
       if (errno == EINTR) continue;
       return io_error(errno_text());
     }
     done += static_cast<size_t>(n);
+    if (done == half && g_pause_mid_write_ms.load() > 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(g_pause_mid_write_ms.load()));
   }
   return Status::ok();
 }
 
 }  // namespace
 
+void pause_mid_write_for_testing(int milliseconds) { g_pause_mid_write_ms.store(milliseconds); }
+
 Status write_file_atomically(const std::string& path, const std::string& bytes) {
   const fs::path target(path);
   if (target.filename().empty()) return io_error(path + ": not a file name");
   const std::string temp = temp_name(target);
+  const TempGuard guard(temp);
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) return io_error(path + ": cannot create a temporary file beside it: " + errno_text());
   Status s = write_all(fd, bytes);

@@ -9,7 +9,12 @@ namespace untangle::io {
 
 // Writes `bytes` to a temporary file in the target's directory (so the rename stays on one file
 // system), flushes it to disk, then renames it over `path`. On any failure the temporary file is
-// removed and io_error names `path` and the reason.
+// removed and io_error names `path` and the reason. SIGINT, SIGTERM or SIGHUP while it writes
+// remove the temporary file too, then do what they did before (by default, end the process).
 Status write_file_atomically(const std::string& path, const std::string& bytes);
+
+// Test hook: every later write sleeps this long halfway through its bytes (0, the default: none),
+// so that a test can signal a process while its temporary file exists.
+void pause_mid_write_for_testing(int milliseconds);
 
 }  // namespace untangle::io

@@ -2,7 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "glb_edit.h"
 
@@ -41,6 +47,79 @@ TEST(AtomicFile, FailureLeavesTargetAndNoTemporary) {
   // A directory that does not exist.
   const Status missing = write_file_atomically(dir + "/no/such/dir/file.glb", "data");
   EXPECT_EQ(missing.code(), StatusCode::kIoError);
+}
+
+// How long the child sleeps halfway through its write: the parent signals it well within this.
+constexpr int kPauseMs = 10000;
+// How long the parent waits for the child's temporary file to appear.
+constexpr double kAppearSeconds = 10.0;
+
+bool has_temporary(const std::string& dir) {
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".tmp") return true;
+  return false;
+}
+
+// Forks a child that replaces `target` with 1 MB (pausing halfway for `pause_ms`), waits for its
+// temporary file, sends it `sig`, and returns the child's wait status.
+int signal_mid_write(const std::string& dir, const std::string& target, int sig, int pause_ms, bool child_ignores) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    if (child_ignores) ::signal(sig, SIG_IGN);
+    pause_mid_write_for_testing(pause_ms);
+    const Status s = write_file_atomically(target, std::string(1 << 20, 'n'));
+    ::_exit(s.is_ok() ? 0 : 1);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  while (!has_temporary(dir) &&
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < kAppearSeconds)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  EXPECT_TRUE(has_temporary(dir)) << "the child's temporary file never appeared";
+  ::kill(child, sig);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return status;
+}
+
+TEST(AtomicFile, StopSignalMidWriteRemovesTheTemporaryFile) {
+  for (const int sig : {SIGTERM, SIGINT}) {
+    SCOPED_TRACE(sig);
+    const test::TempDir tmp("atomic-signal");
+    const std::string target = tmp.path + "/motion.glb";
+    ASSERT_TRUE(write_file_atomically(target, "old").is_ok());
+    const auto start = std::chrono::steady_clock::now();
+    const int status = signal_mid_write(tmp.path, target, sig, kPauseMs, false);
+    // The signal still ends the process as it would have (its default action, raised again),
+    // and at once: not after the pause.
+    EXPECT_TRUE(WIFSIGNALED(status));
+    if (WIFSIGNALED(status)) EXPECT_EQ(WTERMSIG(status), sig);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), kPauseMs / 2000.0);
+    EXPECT_FALSE(has_temporary(tmp.path)) << "the temporary file was left behind";
+    EXPECT_EQ(entries(tmp.path), 1u);
+    EXPECT_EQ(test::read_text(target), "old") << "the old output must stay whole";
+  }
+}
+
+TEST(AtomicFile, IgnoredSignalLetsTheWriteFinish) {
+  // A process that ignores SIGTERM (nohup and the like) keeps ignoring it while it writes.
+  const test::TempDir tmp("atomic-ignored");
+  const std::string target = tmp.path + "/motion.glb";
+  ASSERT_TRUE(write_file_atomically(target, "old").is_ok());
+  const int status = signal_mid_write(tmp.path, target, SIGTERM, 300, true);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(entries(tmp.path), 1u);
+  EXPECT_EQ(test::read_text(target), std::string(1 << 20, 'n'));
+}
+
+TEST(AtomicFile, HandlersAreOnlyThereWhileWriting) {
+  // Outside a write, the process's own signal dispositions are untouched.
+  const test::TempDir tmp("atomic-handlers");
+  struct sigaction before {}, after {};
+  ::sigaction(SIGTERM, nullptr, &before);
+  ASSERT_TRUE(write_file_atomically(tmp.path + "/f", "x").is_ok());
+  ::sigaction(SIGTERM, nullptr, &after);
+  EXPECT_EQ(before.sa_handler, after.sa_handler);
 }
 
 }  // namespace
