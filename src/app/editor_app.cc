@@ -168,7 +168,7 @@ void EditorApp::draw_scene(int width, int height) {
       overlay.point(frames.position[j], color);
     }
   }
-  for (const solver::Pin& pin : editor_.pins()) {
+  for (const rig::Pin& pin : editor_.pins()) {
     // The pin's anchor and how far the joint has drifted from it.
     overlay.point(pin.target, Vec4(0.2, 0.85, 1.0, 0.8));
     overlay.line(pin.target, frames.position[pin.joint], Vec4(0.2, 0.85, 1.0, 0.8), Vec4(0.2, 0.85, 1.0, 0.8));

@@ -5,6 +5,7 @@ add_library(untangle_solver STATIC
   interpolate.cc
   output_motion.cc
   path_metrics.cc
+  pose_drag.cc
   smooth.cc
   unfold.cc)
 target_include_directories(untangle_solver PUBLIC ${PROJECT_SOURCE_DIR}/src)

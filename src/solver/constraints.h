@@ -5,16 +5,14 @@
 #include <vector>
 
 #include "core/types.h"
+#include "rig/pin.h"
 #include "rig/forward_kinematics.h"
 #include "rig/skeleton.h"
 
 namespace untangle::solver {
 
 // Keep joint `joint`'s world origin at `target`.
-struct Pin {
-  int joint = -1;
-  Vec3 target = Vec3::Zero();
-};
+using Pin = rig::Pin;
 
 struct ProjectionOptions {
   // eq. 5: fraction of a pin's drift corrected per step. The paper's 0.01 let a pinned foot drift

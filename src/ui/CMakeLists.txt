@@ -9,7 +9,6 @@ add_library(untangle_ui STATIC
   panels.cc
   panels_dialogs.cc
   picking.cc
-  pose_drag.cc
   timeline.cc
   undo_stack.cc
   viewport.cc

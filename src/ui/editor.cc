@@ -21,7 +21,7 @@ const rig::Body& Editor::body() const { return doc_->body; }
 const rig::JointFrames& Editor::bind_frames() const { return doc_->bind_frames; }
 
 bool Editor::is_pinned(int joint) const {
-  return std::any_of(pins_.begin(), pins_.end(), [&](const solver::Pin& p) { return p.joint == joint; });
+  return std::any_of(pins_.begin(), pins_.end(), [&](const rig::Pin& p) { return p.joint == joint; });
 }
 
 void Editor::restore(const EditState& state) {
@@ -43,7 +43,7 @@ void Editor::toggle_pin(int joint) {
   if (!has_character() || joint < 0 || joint >= character().skeleton.joint_count()) return;
   undo_.push(edit_state());
   cancel_run();
-  auto it = std::find_if(pins_.begin(), pins_.end(), [&](const solver::Pin& p) { return p.joint == joint; });
+  auto it = std::find_if(pins_.begin(), pins_.end(), [&](const rig::Pin& p) { return p.joint == joint; });
   if (it != pins_.end()) {
     pins_.erase(it);
   } else {
@@ -68,24 +68,24 @@ void Editor::begin_drag() {
   drag_start_ = pose_;
 }
 
-DragResult Editor::drag_to(const Vec3& target, bool pass_through) {
-  DragResult result;
+runtime::DragResult Editor::drag_to(const Vec3& target, bool pass_through) {
+  runtime::DragResult result;
   result.pose = pose_;
   if (!dragging_) return result;
-  DragOptions options;
+  runtime::DragOptions options;
   options.collision_aware = !pass_through;
-  result = doc_->dragger->drag(pose_, selected_, target, pins_, options);
+  result = doc_->tools->drag(pose_, selected_, target, pins_, options);
   pose_ = result.pose;
   return result;
 }
 
-DragResult Editor::turn_selected(int axis, double radians, bool pass_through) {
-  DragResult result;
+runtime::DragResult Editor::turn_selected(int axis, double radians, bool pass_through) {
+  runtime::DragResult result;
   result.pose = pose_;
   if (!dragging_ || axis < 0 || axis > 2) return result;
-  DragOptions options;
+  runtime::DragOptions options;
   options.collision_aware = !pass_through;
-  result = doc_->dragger->turn(pose_, 3 * selected_ + axis, radians, options);
+  result = doc_->tools->turn(pose_, 3 * selected_ + axis, radians, options);
   pose_ = result.pose;
   return result;
 }
@@ -237,15 +237,13 @@ void Editor::update(double dt) {
 
 double Editor::energy_of(const VecX& q, double* min_clearance) const {
   if (!has_character()) return 0.0;
-  const solver::EnergySample s = doc_->energy->evaluate(q);
+  const runtime::PoseReading s = doc_->tools->read(q);
   if (min_clearance) *min_clearance = s.min_clearance;
   return s.energy;
 }
 
 std::vector<double> Editor::clearances_of(const VecX& q) const {
-  std::vector<double> c;
-  if (has_character()) doc_->energy->evaluate(q, &c);
-  return c;
+  return has_character() ? doc_->tools->clearances(q) : std::vector<double>{};
 }
 
 }  // namespace untangle::ui

@@ -13,8 +13,8 @@
 #include "rig/body.h"
 #include "rig/forward_kinematics.h"
 #include "runtime/solver_thread.h"
-#include "solver/constraints.h"
-#include "ui/pose_drag.h"
+#include "rig/pin.h"
+#include "runtime/pose_tools.h"
 #include "ui/timeline.h"
 #include "ui/undo_stack.h"
 
@@ -55,18 +55,18 @@ class Editor {
   void set_pose(const VecX& q);
   int selected() const { return selected_; }
   void select(int joint) { selected_ = joint; }
-  const std::vector<solver::Pin>& pins() const { return pins_; }
+  const std::vector<rig::Pin>& pins() const { return pins_; }
   bool is_pinned(int joint) const;
   void toggle_pin(int joint);  // pins the joint where it is now
   void rotate_selected(int axis, double radians);  // keys: turn one coordinate, within limits
   // The rotate gizmo, inside begin_drag/end_drag (one undo entry per drag): turns coordinate
   // `axis` of the selected joint by up to `radians`, within limits and, unless pass_through,
   // stopping short of other limbs (certified steps).
-  DragResult turn_selected(int axis, double radians, bool pass_through);
+  runtime::DragResult turn_selected(int axis, double radians, bool pass_through);
 
   void begin_drag();
   // Moves the selected joint toward target (world); pass_through turns certified stepping off.
-  DragResult drag_to(const Vec3& target, bool pass_through);
+  runtime::DragResult drag_to(const Vec3& target, bool pass_through);
   void end_drag();
   bool dragging() const { return dragging_; }
 
@@ -132,7 +132,7 @@ class Editor {
   bool dirty_ = false;
   double since_autosave_ = 0.0;
   VecX pose_;
-  std::vector<solver::Pin> pins_;
+  std::vector<rig::Pin> pins_;
   int selected_ = -1;
   bool dragging_ = false;
   VecX drag_start_;

@@ -1,14 +1,13 @@
 #pragma once
 // Private to the editor (editor.cc, editor_files.cc): one open character and what is derived from
-// it. Heap-allocated and never moved, because the dragger and the energy keep references into it.
+// it. Heap-allocated and never moved, because the pose tools keep references into it.
 #include <memory>
 
 #include "io/character.h"
 #include "rig/body.h"
 #include "rig/forward_kinematics.h"
-#include "solver/energy.h"
+#include "runtime/pose_tools.h"
 #include "ui/editor.h"
-#include "ui/pose_drag.h"
 
 namespace untangle::ui {
 
@@ -16,8 +15,7 @@ struct Editor::Document {
   io::Character character;
   rig::Body body;
   rig::JointFrames bind_frames;  // forward kinematics at q = 0: the bind pose of the skin
-  std::unique_ptr<PoseDragger> dragger;
-  std::unique_ptr<solver::RepulsiveEnergy> energy;
+  std::unique_ptr<runtime::PoseTools> tools;  // drag IK, turns, energy readings
 };
 
 }  // namespace untangle::ui

@@ -16,8 +16,7 @@ void Editor::install(std::unique_ptr<Document> doc, const std::string& path) {
   doc_ = std::move(doc);
   doc_->body = rig::build_body(doc_->character.skeleton);
   rig::forward_kinematics(doc_->character.skeleton, rig::rest_pose(doc_->character.skeleton), doc_->bind_frames);
-  doc_->dragger = std::make_unique<PoseDragger>(doc_->character.skeleton, doc_->body);
-  doc_->energy = std::make_unique<solver::RepulsiveEnergy>(doc_->character.skeleton, doc_->body);
+  doc_->tools = std::make_unique<runtime::PoseTools>(doc_->character.skeleton, doc_->body);
   solver_ = std::make_unique<runtime::SolverThread>(doc_->character.skeleton, doc_->body);
   solver_->set_steps_per_batch(steps_per_frame_);
   path_ = path;

@@ -8,13 +8,13 @@
 #include <vector>
 
 #include "core/types.h"
-#include "solver/constraints.h"
+#include "rig/pin.h"
 
 namespace untangle::ui {
 
 struct EditState {
   VecX pose;
-  std::vector<solver::Pin> pins;
+  std::vector<rig::Pin> pins;
 };
 
 class UndoStack {

@@ -29,7 +29,8 @@ forbid mesh "solver/|runtime/|io/|render/|ui/|app/|cli/|GL/|GLFW/|imgui|tiny_glt
 forbid io "solver/|runtime/|render/|ui/|app/|cli/|GL/|GLFW/|imgui|vtk|OpenMesh/" "the solver, modules above it, GL, ImGui or VTK"
 forbid runtime "mesh/|io/|render/|ui/|app/|cli/|$platform" "modules above it, GL, ImGui or file formats"
 forbid render "solver/|runtime/|ui/|app/|cli/|GLFW/|imgui|backends/|vtk|OpenMesh/" "the solver, UI, GLFW or ImGui"
-forbid ui "app/|cli/|GL/|GLFW/|backends/|vtk|OpenMesh/|tiny_gltf" "the app, GL or file-format libraries"
+forbid ui "solver/|app/|cli/|GL/|GLFW/|backends/|vtk|OpenMesh/|tiny_gltf" \
+  "the solver (it goes through runtime: the solver thread and runtime/pose_tools.h), the app, GL or file-format libraries"
 forbid cli "ui/|app/|runtime/|GLFW/|imgui|backends/" "the editor, GLFW or ImGui"
 
 # Heavy headers never in headers (one TU per heavy header keeps two-core builds fast); tinygltf

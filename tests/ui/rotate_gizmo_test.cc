@@ -156,7 +156,7 @@ class GizmoEditorTest : public ::testing::Test {
     for (int i = 1; i <= steps; ++i) {
       target = std::clamp(target + gizmo.drag(gizmo.to_pixel(ring[((first + direction * i) % 72 + 72) % 72])),
                           skeleton().lower(k), skeleton().upper(k));
-      const DragResult r = editor_.turn_selected(a, target - editor_.pose()[k], pass_through);
+      const runtime::DragResult r = editor_.turn_selected(a, target - editor_.pose()[k], pass_through);
       if (blocked && r.blocked) *blocked = true;
       lowest = std::min(lowest, clearance(editor_.pose()));
     }

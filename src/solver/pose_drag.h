@@ -14,7 +14,7 @@
 #include "solver/constraints.h"
 #include "solver/energy.h"
 
-namespace untangle::ui {
+namespace untangle::solver {
 
 struct DragOptions {
   bool collision_aware = true;
@@ -35,7 +35,7 @@ class PoseDragger {
   PoseDragger(const rig::Skeleton& skeleton, const rig::Body& body);
 
   // q  #coordinates start pose. Returns the pose after options.iterations steps toward target.
-  DragResult drag(const VecX& q, int joint, const Vec3& target, const std::vector<solver::Pin>& pins,
+  DragResult drag(const VecX& q, int joint, const Vec3& target, const std::vector<Pin>& pins,
                   const DragOptions& options) const;
 
   // Turns coordinate k of q by up to `radians`, within its limits; collision-aware, each piece
@@ -46,8 +46,8 @@ class PoseDragger {
  private:
   const rig::Skeleton& skeleton_;
   const rig::Body& body_;
-  solver::RepulsiveEnergy energy_;
-  solver::ClearanceBound bound_;
+  RepulsiveEnergy energy_;
+  ClearanceBound bound_;
 };
 
-}  // namespace untangle::ui
+}  // namespace untangle::solver

@@ -1,23 +1,23 @@
-#include "ui/pose_drag.h"
+#include "solver/pose_drag.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace untangle::ui {
+namespace untangle::solver {
 
 PoseDragger::PoseDragger(const rig::Skeleton& skeleton, const rig::Body& body)
     : skeleton_(skeleton), body_(body), energy_(skeleton, body), bound_(skeleton, body) {}
 
-DragResult PoseDragger::drag(const VecX& q0, int joint, const Vec3& target, const std::vector<solver::Pin>& pins,
+DragResult PoseDragger::drag(const VecX& q0, int joint, const Vec3& target, const std::vector<Pin>& pins,
                              const DragOptions& options) const {
   DragResult out;
   out.pose = q0;
   if (joint <= 0 || joint >= skeleton_.joint_count()) return out;  // the root never moves
-  std::vector<solver::Pin> rows = pins;
+  std::vector<Pin> rows = pins;
   // A pin on the dragged joint itself would fight the drag: the drag wins while it lasts.
   for (std::size_t i = 0; i < rows.size();) rows[i].joint == joint ? (void)rows.erase(rows.begin() + i) : (void)++i;
   rows.push_back({joint, target});
-  solver::ProjectionOptions projection;
+  ProjectionOptions projection;
   projection.alpha = 0.5;  // half the remaining distance per iteration: smooth, and converges in a frame
 
   std::vector<double> clearances;
@@ -26,7 +26,7 @@ DragResult PoseDragger::drag(const VecX& q0, int joint, const Vec3& target, cons
   VecX& q = out.pose;
   for (int it = 0; it < options.iterations; ++it) {
     VecX seed = VecX::Zero(q.size());
-    solver::EnergySample sample;
+    EnergySample sample;
     if (options.collision_aware) {
       sample = energy_.evaluate_with_gradient(q, gradient, &clearances);
       if (!std::isfinite(sample.energy)) break;  // already touching: certified steps are impossible
@@ -36,13 +36,13 @@ DragResult PoseDragger::drag(const VecX& q0, int joint, const Vec3& target, cons
       if (g > 0.0) seed = -options.slide * gradient / g;
     }
     rig::forward_kinematics(skeleton_, q, frames);
-    VecX step = solver::project_step(skeleton_, frames, q, seed, rows, nullptr, projection).step;
+    VecX step = project_step(skeleton_, frames, q, seed, rows, nullptr, projection).step;
     const double norm = step.norm();
     if (norm < 1e-9) break;
     if (norm > options.max_step) step *= options.max_step / norm;
-    step *= solver::limit_fraction(skeleton_, q, step);
+    step *= limit_fraction(skeleton_, q, step);
     if (options.collision_aware) {
-      const double s = solver::certified_fraction(bound_, skeleton_, clearances, step, options.keep);
+      const double s = certified_fraction(bound_, skeleton_, clearances, step, options.keep);
       if (s < 1.0) out.blocked = true;
       step *= s;
     }
@@ -66,12 +66,12 @@ DragResult PoseDragger::turn(const VecX& q0, int k, double radians, const DragOp
     VecX step = VecX::Zero(q.size());
     step[k] = piece;
     if (options.collision_aware) {
-      const solver::EnergySample sample = energy_.evaluate(q, &clearances);
+      const EnergySample sample = energy_.evaluate(q, &clearances);
       if (!std::isfinite(sample.energy)) {  // already touching: no certified step exists
         out.blocked = true;
         break;
       }
-      const double s = solver::certified_fraction(bound_, skeleton_, clearances, step, options.keep);
+      const double s = certified_fraction(bound_, skeleton_, clearances, step, options.keep);
       if (s < 1.0) out.blocked = true;
       step *= s;
       if (std::abs(step[k]) < 1e-9) break;  // pressed against a limb: the next frame tries again
@@ -82,4 +82,4 @@ DragResult PoseDragger::turn(const VecX& q0, int k, double radians, const DragOp
   return out;
 }
 
-}  // namespace untangle::ui
+}  // namespace untangle::solver
