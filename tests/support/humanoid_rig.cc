@@ -31,6 +31,7 @@ enum class Role {
   kToe,
   kToeEnd,
 };
+constexpr int kRoleCount = static_cast<int>(Role::kToeEnd) + 1;
 
 struct Spec {
   Role role;
@@ -41,297 +42,89 @@ struct Spec {
   Vec3 p;      // world position at rest
 };
 
-const char* side_word(Side s, const char* left, const char* right) { return s == Side::kLeft ? left : right; }
+// Each scheme's name of every role (nullptr: the scheme has no such joint), as a pattern: {S} the
+// side ({A} and {L}: the plain scheme's two spellings, for arms and legs), {F} / {f} the finger
+// (Index, Middle / index, middle), {n} the phalanx number, {P} VRM's phalanx word.
+struct SchemeNames {
+  Naming naming;
+  const char* left;
+  const char* right;
+  const char* names[kRoleCount];
+};
+
+const SchemeNames kSchemeNames[] = {
+    {Naming::kMixamo,
+     "Left",
+     "Right",
+     {nullptr,
+      "mixamorig:Hips",
+      "mixamorig:Spine",
+      "mixamorig:Spine1",
+      "mixamorig:Spine2",
+      "mixamorig:Neck",
+      "mixamorig:Head",
+      "mixamorig:HeadTop_End",
+      "mixamorig:{S}Shoulder",
+      "mixamorig:{S}Arm",
+      "mixamorig:{S}ForeArm",
+      "mixamorig:{S}Hand",
+      "mixamorig:{S}Hand_End",
+      "mixamorig:{S}Hand{F}{n}",
+      "mixamorig:{S}Hand{F}4",
+      "mixamorig:{S}UpLeg",
+      "mixamorig:{S}Leg",
+      "mixamorig:{S}Foot",
+      "mixamorig:{S}ToeBase",
+      "mixamorig:{S}Toe_End"}},
+    {Naming::kRigify, ".L", ".R", {nullptr,           "DEF-spine",         "DEF-spine.001",    "DEF-spine.002",
+                                   "DEF-spine.003",   "DEF-neck",          "DEF-head",         "DEF-head_end",
+                                   "DEF-shoulder{S}", "DEF-upper_arm{S}",  "DEF-forearm{S}",   "DEF-hand{S}",
+                                   "DEF-hand_end{S}", "DEF-f_{f}.0{n}{S}", "DEF-f_{f}_end{S}", "DEF-thigh{S}",
+                                   "DEF-shin{S}",     "DEF-foot{S}",       "DEF-toe{S}",       "DEF-toe_end{S}"}},
+    {Naming::kUnreal, "_l", "_r", {"root",        "pelvis",  "spine_01",    "spine_02",    "spine_03",
+                                   "neck_01",     "head",    "head_end",    "clavicle{S}", "upperarm{S}",
+                                   "lowerarm{S}", "hand{S}", "hand_end{S}", "{f}_0{n}{S}", "{f}_end{S}",
+                                   "thigh{S}",    "calf{S}", "foot{S}",     "ball{S}",     "ball_end{S}"}},
+    {Naming::kVroid,
+     "J_Bip_L_",
+     "J_Bip_R_",
+     {nullptr,        "J_Bip_C_Hips", "J_Bip_C_Spine",   "J_Bip_C_Chest", "J_Bip_C_UpperChest",
+      "J_Bip_C_Neck", "J_Bip_C_Head", "J_Adj_C_HeadTop", "{S}Shoulder",   "{S}UpperArm",
+      "{S}LowerArm",  "{S}Hand",      "{S}Hand_end",     "{S}{F}{n}",     "{S}{F}3_end",
+      "{S}UpperLeg",  "{S}LowerLeg",  "{S}Foot",         "{S}ToeBase",    "{S}ToeBase_end"}},
+    {Naming::kVrm, "left", "right", {nullptr,       "hips",        "spine",      "chest",       "upperChest",
+                                     "neck",        "head",        "headEnd",    "{S}Shoulder", "{S}UpperArm",
+                                     "{S}LowerArm", "{S}Hand",     "{S}HandEnd", "{S}{F}{P}",   "{S}{F}DistalEnd",
+                                     "{S}UpperLeg", "{S}LowerLeg", "{S}Foot",    "{S}Toes",     "{S}ToesEnd"}},
+    {Naming::kPlain, "L_", "R_", {nullptr,    "Pelvis",   "Spine",        "Chest",       "UpperChest",
+                                  "Neck",     "Head",     "Head_End",     "{A}Clavicle", "{A}UpperArm",
+                                  "{A}Elbow", "{A}Wrist", "{A}Wrist_End", "{A}{F}{n}",   "{A}{F}_End",
+                                  "{L}Hip",   "{L}Knee",  "{L}Ankle",     "{L}Toe",      "{L}Toe_End"}},
+};
+
+std::string replace_all(std::string text, const std::string& token, const std::string& value) {
+  for (size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + value.size()))
+    text.replace(at, token.size(), value);
+  return text;
+}
 
 std::string name_of(Naming naming, const Spec& s, int index) {
   const bool l = s.side == Side::kLeft;
-  const std::string finger_mixamo = s.digit == 0 ? "Index" : "Middle";
-  const std::string finger_lower = s.digit == 0 ? "index" : "middle";
-  const std::string n = std::to_string(s.bone);
-  switch (naming) {
-    case Naming::kMixamo: {
-      const std::string side = l ? "Left" : "Right";
-      switch (s.role) {
-        case Role::kHips:
-          return "mixamorig:Hips";
-        case Role::kSpine:
-          return "mixamorig:Spine";
-        case Role::kChest:
-          return "mixamorig:Spine1";
-        case Role::kUpperChest:
-          return "mixamorig:Spine2";
-        case Role::kNeck:
-          return "mixamorig:Neck";
-        case Role::kHead:
-          return "mixamorig:Head";
-        case Role::kHeadEnd:
-          return "mixamorig:HeadTop_End";
-        case Role::kClavicle:
-          return "mixamorig:" + side + "Shoulder";
-        case Role::kUpperArm:
-          return "mixamorig:" + side + "Arm";
-        case Role::kForearm:
-          return "mixamorig:" + side + "ForeArm";
-        case Role::kHand:
-          return "mixamorig:" + side + "Hand";
-        case Role::kHandEnd:
-          return "mixamorig:" + side + "Hand_End";
-        case Role::kFinger:
-          return "mixamorig:" + side + "Hand" + finger_mixamo + n;
-        case Role::kFingerEnd:
-          return "mixamorig:" + side + "Hand" + finger_mixamo + "4";
-        case Role::kThigh:
-          return "mixamorig:" + side + "UpLeg";
-        case Role::kShin:
-          return "mixamorig:" + side + "Leg";
-        case Role::kFoot:
-          return "mixamorig:" + side + "Foot";
-        case Role::kToe:
-          return "mixamorig:" + side + "ToeBase";
-        case Role::kToeEnd:
-          return "mixamorig:" + side + "Toe_End";
-        default:
-          break;
-      }
-      break;
-    }
-    case Naming::kRigify: {
-      const std::string side = l ? ".L" : ".R";
-      switch (s.role) {
-        case Role::kHips:
-          return "DEF-spine";
-        case Role::kSpine:
-          return "DEF-spine.001";
-        case Role::kChest:
-          return "DEF-spine.002";
-        case Role::kUpperChest:
-          return "DEF-spine.003";
-        case Role::kNeck:
-          return "DEF-neck";
-        case Role::kHead:
-          return "DEF-head";
-        case Role::kHeadEnd:
-          return "DEF-head_end";
-        case Role::kClavicle:
-          return "DEF-shoulder" + side;
-        case Role::kUpperArm:
-          return "DEF-upper_arm" + side;
-        case Role::kForearm:
-          return "DEF-forearm" + side;
-        case Role::kHand:
-          return "DEF-hand" + side;
-        case Role::kHandEnd:
-          return "DEF-hand_end" + side;
-        case Role::kFinger:
-          return "DEF-f_" + finger_lower + ".0" + n + side;
-        case Role::kFingerEnd:
-          return "DEF-f_" + finger_lower + "_end" + side;
-        case Role::kThigh:
-          return "DEF-thigh" + side;
-        case Role::kShin:
-          return "DEF-shin" + side;
-        case Role::kFoot:
-          return "DEF-foot" + side;
-        case Role::kToe:
-          return "DEF-toe" + side;
-        case Role::kToeEnd:
-          return "DEF-toe_end" + side;
-        default:
-          break;
-      }
-      break;
-    }
-    case Naming::kUnreal: {
-      const std::string side = l ? "_l" : "_r";
-      switch (s.role) {
-        case Role::kRoot:
-          return "root";
-        case Role::kHips:
-          return "pelvis";
-        case Role::kSpine:
-          return "spine_01";
-        case Role::kChest:
-          return "spine_02";
-        case Role::kUpperChest:
-          return "spine_03";
-        case Role::kNeck:
-          return "neck_01";
-        case Role::kHead:
-          return "head";
-        case Role::kHeadEnd:
-          return "head_end";
-        case Role::kClavicle:
-          return "clavicle" + side;
-        case Role::kUpperArm:
-          return "upperarm" + side;
-        case Role::kForearm:
-          return "lowerarm" + side;
-        case Role::kHand:
-          return "hand" + side;
-        case Role::kHandEnd:
-          return "hand_end" + side;
-        case Role::kFinger:
-          return finger_lower + "_0" + n + side;
-        case Role::kFingerEnd:
-          return finger_lower + "_end" + side;
-        case Role::kThigh:
-          return "thigh" + side;
-        case Role::kShin:
-          return "calf" + side;
-        case Role::kFoot:
-          return "foot" + side;
-        case Role::kToe:
-          return "ball" + side;
-        case Role::kToeEnd:
-          return "ball_end" + side;
-        default:
-          break;
-      }
-      break;
-    }
-    case Naming::kVroid: {
-      const std::string side = l ? "J_Bip_L_" : "J_Bip_R_";
-      switch (s.role) {
-        case Role::kHips:
-          return "J_Bip_C_Hips";
-        case Role::kSpine:
-          return "J_Bip_C_Spine";
-        case Role::kChest:
-          return "J_Bip_C_Chest";
-        case Role::kUpperChest:
-          return "J_Bip_C_UpperChest";
-        case Role::kNeck:
-          return "J_Bip_C_Neck";
-        case Role::kHead:
-          return "J_Bip_C_Head";
-        case Role::kHeadEnd:
-          return "J_Adj_C_HeadTop";
-        case Role::kClavicle:
-          return side + "Shoulder";
-        case Role::kUpperArm:
-          return side + "UpperArm";
-        case Role::kForearm:
-          return side + "LowerArm";
-        case Role::kHand:
-          return side + "Hand";
-        case Role::kHandEnd:
-          return side + "Hand_end";
-        case Role::kFinger:
-          return side + finger_mixamo + n;
-        case Role::kFingerEnd:
-          return side + finger_mixamo + "3_end";
-        case Role::kThigh:
-          return side + "UpperLeg";
-        case Role::kShin:
-          return side + "LowerLeg";
-        case Role::kFoot:
-          return side + "Foot";
-        case Role::kToe:
-          return side + "ToeBase";
-        case Role::kToeEnd:
-          return side + "ToeBase_end";
-        default:
-          break;
-      }
-      break;
-    }
-    case Naming::kVrm: {
-      const std::string side = l ? "left" : "right";
-      const char* phalanx[] = {"", "Proximal", "Intermediate", "Distal"};
-      const std::string finger = s.digit == 0 ? "Index" : "Middle";
-      switch (s.role) {
-        case Role::kHips:
-          return "hips";
-        case Role::kSpine:
-          return "spine";
-        case Role::kChest:
-          return "chest";
-        case Role::kUpperChest:
-          return "upperChest";
-        case Role::kNeck:
-          return "neck";
-        case Role::kHead:
-          return "head";
-        case Role::kHeadEnd:
-          return "headEnd";
-        case Role::kClavicle:
-          return side + "Shoulder";
-        case Role::kUpperArm:
-          return side + "UpperArm";
-        case Role::kForearm:
-          return side + "LowerArm";
-        case Role::kHand:
-          return side + "Hand";
-        case Role::kHandEnd:
-          return side + "HandEnd";
-        case Role::kFinger:
-          return side + finger + phalanx[s.bone];
-        case Role::kFingerEnd:
-          return side + finger + "DistalEnd";
-        case Role::kThigh:
-          return side + "UpperLeg";
-        case Role::kShin:
-          return side + "LowerLeg";
-        case Role::kFoot:
-          return side + "Foot";
-        case Role::kToe:
-          return side + "Toes";
-        case Role::kToeEnd:
-          return side + "ToesEnd";
-        default:
-          break;
-      }
-      break;
-    }
-    case Naming::kPlain: {
-      // Two spellings of the side in one rig, as hand-made rigs do.
-      const std::string arm = side_word(s.side, "L_", "R_"), leg = side_word(s.side, "Left_", "Right_");
-      switch (s.role) {
-        case Role::kHips:
-          return "Pelvis";
-        case Role::kSpine:
-          return "Spine";
-        case Role::kChest:
-          return "Chest";
-        case Role::kUpperChest:
-          return "UpperChest";
-        case Role::kNeck:
-          return "Neck";
-        case Role::kHead:
-          return "Head";
-        case Role::kHeadEnd:
-          return "Head_End";
-        case Role::kClavicle:
-          return arm + "Clavicle";
-        case Role::kUpperArm:
-          return arm + "UpperArm";
-        case Role::kForearm:
-          return arm + "Elbow";
-        case Role::kHand:
-          return arm + "Wrist";
-        case Role::kHandEnd:
-          return arm + "Wrist_End";
-        case Role::kFinger:
-          return arm + (s.digit == 0 ? "Index" : "Middle") + n;
-        case Role::kFingerEnd:
-          return arm + (s.digit == 0 ? "Index" : "Middle") + "_End";
-        case Role::kThigh:
-          return leg + "Hip";
-        case Role::kShin:
-          return leg + "Knee";
-        case Role::kFoot:
-          return leg + "Ankle";
-        case Role::kToe:
-          return leg + "Toe";
-        case Role::kToeEnd:
-          return leg + "Toe_End";
-        default:
-          break;
-      }
-      break;
-    }
-    case Naming::kMeaningless:
-      break;
+  const char* phalanx[] = {"", "Proximal", "Intermediate", "Distal"};
+  for (const SchemeNames& scheme : kSchemeNames) {
+    if (scheme.naming != naming) continue;
+    const char* pattern = scheme.names[static_cast<int>(s.role)];
+    if (!pattern) break;
+    std::string name = pattern;
+    name = replace_all(name, "{S}", l ? scheme.left : scheme.right);
+    // Two spellings of the side in one rig, as hand-made rigs do.
+    name = replace_all(name, "{A}", l ? "L_" : "R_");
+    name = replace_all(name, "{L}", l ? "Left_" : "Right_");
+    name = replace_all(name, "{F}", s.digit == 0 ? "Index" : "Middle");
+    name = replace_all(name, "{f}", s.digit == 0 ? "index" : "middle");
+    name = replace_all(name, "{n}", std::to_string(s.bone));
+    name = replace_all(name, "{P}", phalanx[s.bone >= 0 && s.bone <= 3 ? s.bone : 0]);
+    return name;
   }
   return "bone" + std::to_string(index);
 }
