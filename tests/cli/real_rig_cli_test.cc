@@ -18,6 +18,21 @@ namespace {
 
 Quat from_to(const Vec3& a, const Vec3& b) { return Quat::FromTwoVectors(a, b.normalized()); }
 
+// The 65-joint Mixamo-shaped rig with skinned fingers, written in `style` to dir/rig.glb and read back.
+struct Rig {
+  mesh::CharacterModel model;
+  io::WriteStyle style;
+  io::Character character;
+};
+
+Rig fingered_rig(const std::string& dir, const io::WriteStyle& style) {
+  testing::RealRigShape shape;
+  shape.fingers = true;
+  Rig rig{testing::real_rig_model(shape), style, {}};
+  rig.character = load_ok(testing::write_rig(rig.model, style, dir, "rig"));
+  return rig;
+}
+
 // The left arm forward, the forearm folded back so that the hand sits inside the chest: the
 // wrist 5 cm inside the chest's surface, the hand's capsule beyond it about 12 cm deep.
 VecX hand_in_chest(const rig::Skeleton& s, const VecX& q, const mesh::CharacterModel& m, const io::WriteStyle& style) {
@@ -129,11 +144,10 @@ class RealRigPoses : public ::testing::TestWithParam<int> {};
 
 TEST_P(RealRigPoses, UnfoldKeepsATrunkHumanAndInterpolationWorksBothWays) {
   const TempDir dir("real_poses");
-  testing::RealRigShape shape;
-  shape.fingers = true;
-  const mesh::CharacterModel model = testing::real_rig_model(shape);
-  const io::WriteStyle style = testing::exporter_styles()[GetParam()].style;
-  const io::Character ch = load_ok(testing::write_rig(model, style, dir.path, "rig"));
+  const Rig rig = fingered_rig(dir.path, testing::exporter_styles()[GetParam()].style);
+  const mesh::CharacterModel& model = rig.model;
+  const io::WriteStyle& style = rig.style;
+  const io::Character& ch = rig.character;
   const rig::Body body = rig::build_body(ch.skeleton);
   const std::string folded = dir.path + "/folded.glb", hanging = dir.path + "/hanging.glb";
   for (const auto& [file, turns] : {std::pair{folded, arms_folded()}, std::pair{hanging, arms_hanging()}}) {
@@ -161,11 +175,10 @@ TEST_P(RealRigPoses, UnfoldKeepsATrunkHumanAndInterpolationWorksBothWays) {
 // locked abduction axis): info says which joints, and unfolding still writes a verified motion.
 TEST(RealRigPosesOutsideLimits, AreNotedAndStillUnfold) {
   const TempDir dir("outside_limits");
-  testing::RealRigShape shape;
-  shape.fingers = true;
-  const mesh::CharacterModel model = testing::real_rig_model(shape);
-  const io::WriteStyle style = testing::blender_mixamo_style();
-  const io::Character ch = load_ok(testing::write_rig(model, style, dir.path, "rig"));
+  const Rig rig = fingered_rig(dir.path, testing::blender_mixamo_style());
+  const mesh::CharacterModel& model = rig.model;
+  const io::WriteStyle& style = rig.style;
+  const io::Character& ch = rig.character;
   std::vector<std::pair<std::string, Quat>> named;
   for (const auto& [n, q] : arms_folded()) named.push_back({testing::loaded_name(model, style, n), q});
   const VecX q = testing::turn_bones(ch.skeleton, ch.pose, named);  // not pulled into the limits
@@ -251,11 +264,10 @@ double arm_to_trunk_skin(const io::Character& ch, const VecX& q, const mesh::Cha
 // not flagged by verify: the capsules are no fatter than the skin where it matters.
 TEST(RealRigWalk, VerifyPassesAWalkCycleWhoseSkinStaysClear) {
   const TempDir dir("walk");
-  testing::RealRigShape shape;
-  shape.fingers = true;
-  const mesh::CharacterModel model = testing::real_rig_model(shape);
-  const io::WriteStyle style = testing::blender_mixamo_style();
-  const io::Character ch = load_ok(testing::write_rig(model, style, dir.path, "rig"));
+  const Rig rig = fingered_rig(dir.path, testing::blender_mixamo_style());
+  const mesh::CharacterModel& model = rig.model;
+  const io::WriteStyle& style = rig.style;
+  const io::Character& ch = rig.character;
   rig::Motion walk;
   walk.fps = 8.0;
   for (int k = 0; k <= 8; ++k) {
