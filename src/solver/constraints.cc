@@ -52,7 +52,8 @@ Projection project_step(const rig::Skeleton& skeleton, const rig::JointFrames& f
     c.segment<3>(3 * i) = -options.alpha * (frames.position[pins[i].joint] - pins[i].target);
   }
   std::vector<bool> held(n);
-  for (int k = 0; k < n; ++k) held[k] = !skeleton.is_free(k);
+  for (int k = 0; k < n; ++k)
+    held[k] = !skeleton.is_free(k) || (!options.movable.empty() && !options.movable[k]);
 
   Projection out;
   // Active set: holds every coordinate the step x pushes past a limit; true if any was added.

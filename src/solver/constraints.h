@@ -19,6 +19,8 @@ struct ProjectionOptions {
   // 12 mm over one unfold of the test pose; 0.2 holds it within 1 mm.
   double alpha = 0.2;
   double sigma = -0.01;  // eq. 8: cosine with the gradient the re-projected step keeps (< 0: descent)
+  // #coordinates: which may move (empty: every free coordinate). The drag IK moves one limb only.
+  std::vector<bool> movable;
 };
 
 struct Projection {

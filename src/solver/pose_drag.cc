@@ -5,6 +5,16 @@
 
 namespace untangle::solver {
 
+std::vector<int> drag_chain(const rig::Skeleton& skeleton, int joint, int chain_length) {
+  std::vector<int> chain;
+  for (int a = skeleton.joint(joint).parent; a > 0; a = skeleton.joint(a).parent) {
+    chain.push_back(a);
+    if (chain_length > 0 && static_cast<int>(chain.size()) >= chain_length) break;
+    if (chain_length == DragOptions::kLimbChain && skeleton.children(skeleton.joint(a).parent).size() > 1) break;
+  }
+  return chain;
+}
+
 PoseDragger::PoseDragger(const rig::Skeleton& skeleton, const rig::Body& body)
     : skeleton_(skeleton), body_(body), energy_(skeleton, body), bound_(skeleton, body) {}
 
@@ -19,6 +29,9 @@ DragResult PoseDragger::drag(const VecX& q0, int joint, const Vec3& target, cons
   rows.push_back({joint, target});
   ProjectionOptions projection;
   projection.alpha = 0.5;  // half the remaining distance per iteration: smooth, and converges in a frame
+  projection.movable.assign(skeleton_.coordinate_count(), false);
+  for (const int a : drag_chain(skeleton_, joint, options.chain_length))
+    for (int c = 0; c < 3; ++c) projection.movable[3 * a + c] = true;
 
   std::vector<double> clearances;
   VecX gradient;
@@ -30,9 +43,12 @@ DragResult PoseDragger::drag(const VecX& q0, int joint, const Vec3& target, cons
     if (options.collision_aware) {
       sample = energy_.evaluate_with_gradient(q, gradient, &clearances);
       if (!std::isfinite(sample.energy)) break;  // already touching: certified steps are impossible
-      const double g = gradient.norm();
       // The projection keeps the target and pin rows; in their null space this seed walks down the
-      // energy, which is what makes limbs slide past each other.
+      // energy, which is what makes limbs slide past each other. Only the chain slides: the rest of
+      // the body holds still.
+      for (int k = 0; k < seed.size(); ++k)
+        if (!projection.movable[k]) gradient[k] = 0.0;
+      const double g = gradient.norm();
       if (g > 0.0) seed = -options.slide * gradient / g;
     }
     rig::forward_kinematics(skeleton_, q, frames);

@@ -18,6 +18,11 @@ namespace untangle::solver {
 
 struct DragOptions {
   bool collision_aware = true;
+  // Joints that move, counted up from the dragged joint's parent (0: every joint above it, the
+  // whole body). By default the limb: up to the joint whose parent branches (hand -> shoulder,
+  // foot -> hip, head -> neck), as Blender's auto-IK does; the rest of the body holds still.
+  int chain_length = kLimbChain;
+  static constexpr int kLimbChain = -1;
   double max_step = 0.08;   // radians (joint-coordinate norm) per iteration
   int iterations = 12;      // per call: one call per frame while the mouse moves
   double keep = 0.5;        // a step uses at most this fraction of a pair's clearance
@@ -29,6 +34,11 @@ struct DragResult {
   double distance = 0.0;  // metres left between the joint and the target
   bool blocked = false;   // a certified step had to be cut short (a limb was in the way)
 };
+
+// The joints a drag of `joint` moves: its ancestors from the parent up, `chain_length` of them
+// (0: all but the root), or with DragOptions::kLimbChain up to and including the first whose parent
+// branches into several limbs. Never the root.
+std::vector<int> drag_chain(const rig::Skeleton& skeleton, int joint, int chain_length);
 
 class PoseDragger {
  public:

@@ -135,6 +135,9 @@ void Viewport::handle_input(Editor& editor, int width, int height) {
   if (editor.has_character() && mouse_valid) {
     const bool gizmo_shown = place_gizmo(editor, width, height);
     if (!editor.dragging()) hovered_ring_ = gizmo_shown && mouse_free ? gizmo_.pick(mouse) : -1;
+    // The selected joint's own dot wins over the rings drawn around it: it can still be dragged.
+    if (!editor.dragging() && gizmo_shown && (gizmo_.to_pixel(gizmo_.center()) - mouse).norm() <= kDotPickPixels)
+      hovered_ring_ = -1;
     if (mouse_free && io.MouseClicked[0] && !io.KeyAlt && hovered_ring_ >= 0) {
       // A ring of the gizmo: turn that coordinate of the selected joint.
       turning_ = hovered_ring_;
@@ -151,6 +154,8 @@ void Viewport::handle_input(Editor& editor, int width, int height) {
         if (editor.view() != View::kEdit) editor.adopt_shown_pose();
         editor.begin_drag();
         drag_point_ = frames.position[joint];
+        press_at_ = mouse;
+        drag_moved_ = false;
       }
     }
     if (editor.dragging() && turning_ >= 0) {
@@ -170,11 +175,13 @@ void Viewport::handle_input(Editor& editor, int width, int height) {
       }
     } else if (editor.dragging()) {
       if (io.MouseDown[0]) {
-        if (dx != 0.0 || dy != 0.0) {
+        drag_moved_ = drag_moved_ || (mouse - press_at_).norm() >= kDragThreshold;
+        if (drag_moved_ && (dx != 0.0 || dy != 0.0)) {
           drag_point_ = view_plane_point(camera_ray(camera, width, height, mouse), camera, drag_point_);
         }
-        // Every frame, not only on motion: a blocked limb keeps sliding toward the cursor.
-        blocked_ = editor.drag_to(drag_point_, io.KeyCtrl).blocked;
+        // Every frame once the drag has begun, not only on motion: a blocked limb keeps sliding
+        // toward the cursor.
+        if (drag_moved_) blocked_ = editor.drag_to(drag_point_, io.KeyCtrl).blocked;
       } else {
         editor.end_drag();
         blocked_ = false;

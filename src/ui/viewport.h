@@ -43,6 +43,13 @@ class Viewport {
   int hovered_ring_ = -1, turning_ = -1;
   double turn_target_ = 0.0;  // the coordinate value the drag asks for (within limits)
   Vec3 drag_point_ = Vec3::Zero();  // where the dragged joint should go, on the view plane
+  // A press selects; the pose changes only once the pointer has moved this far from the press
+  // (pixels), as in Blender: a click that means "select" never moves a limb.
+  static constexpr double kDragThreshold = 4.0;
+  // A press this close to the selected joint's dot (pixels) grabs the joint, not a gizmo ring.
+  static constexpr double kDotPickPixels = 8.0;
+  Eigen::Vector2d press_at_ = Eigen::Vector2d::Zero();
+  bool drag_moved_ = false;
   bool blocked_ = false;
   bool orbiting_ = false;
 };

@@ -4,6 +4,8 @@
 #include "app/editor_app.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +17,8 @@
 #include "render/osmesa_context.h"
 #include "rig/forward_kinematics.h"
 #include "ui/keys.h"
+
+#include "solver/pose_drag.h"
 
 namespace untangle::app {
 namespace {
@@ -137,6 +141,34 @@ TEST_F(ScriptedUiTest, SelectDragUndoThenPlayUnfolds) {
   app_->panels().request_close(editor);
   frame();
   EXPECT_FALSE(app_->panels().quit());
+}
+
+// Select is select: a press held still on a joint selects it and changes nothing; a drag moves the
+// limb (hand -> shoulder) and holds the rest of the body still.
+TEST_F(ScriptedUiTest, AClickSelectsWithoutMovingAndADragMovesOnlyTheLimb) {
+  ui::Editor& editor = app_->editor();
+  const rig::Skeleton& skeleton = editor.character().skeleton;
+  const int hand = skeleton.find("LeftHand");
+  ASSERT_GT(hand, 0);
+  const VecX start = editor.pose();
+  const Eigen::Vector2d at = pixel_of(hand);
+  mouse(at.x(), at.y(), false);
+  for (int i = 0; i < 8; ++i) mouse(at.x() + (i % 2), at.y(), true);  // held, a pixel of jitter
+  mouse(at.x(), at.y(), false);
+  EXPECT_EQ(editor.selected(), hand);
+  EXPECT_EQ(editor.pose(), start) << "a click must not move any limb";
+  EXPECT_FALSE(editor.dirty());
+
+  mouse(at.x(), at.y(), true);
+  for (int i = 1; i <= 10; ++i) mouse(at.x(), at.y() - 4.0 * i, true);
+  mouse(at.x(), at.y() - 40.0, false);
+  const std::vector<int> chain = solver::drag_chain(skeleton, hand, solver::DragOptions::kLimbChain);
+  ASSERT_FALSE(chain.empty());
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    const bool in_chain = std::find(chain.begin(), chain.end(), j) != chain.end();
+    if (!in_chain) EXPECT_EQ(editor.pose().segment<3>(3 * j), start.segment<3>(3 * j)) << skeleton.joint(j).name;
+  }
+  EXPECT_NE(editor.pose(), start);
 }
 
 TEST_F(ScriptedUiTest, HoveringARingHighlightsItAndDraggingItTurnsThatCoordinate) {
