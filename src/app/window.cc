@@ -71,6 +71,7 @@ int run_window(const RunOptions& options) {
   if (editor_app.editor().autosave_available()) editor_app.panels().offer_autosave();
   if (options.play) editor_app.editor().play();
 
+  std::string title;
   double last = glfwGetTime();
   for (int frame = 0; options.frames <= 0 || frame < options.frames; ++frame) {
     glfwPollEvents();
@@ -81,6 +82,10 @@ int run_window(const RunOptions& options) {
       editor_app.panels().request_close(editor_app.editor());
     }
     if (editor_app.panels().quit()) break;
+    if (const std::string now_title = editor_app.editor().window_title(); now_title != title) {
+      title = now_title;
+      glfwSetWindowTitle(window, title.c_str());
+    }
     const double now = glfwGetTime();
     const double dt = now > last ? now - last : 1.0 / 60.0;
     last = now;

@@ -12,9 +12,9 @@
 #include "io/character.h"
 #include "rig/body.h"
 #include "rig/forward_kinematics.h"
-#include "runtime/solver_thread.h"
 #include "rig/pin.h"
 #include "runtime/pose_tools.h"
+#include "runtime/solver_thread.h"
 #include "ui/timeline.h"
 #include "ui/undo_stack.h"
 
@@ -48,6 +48,9 @@ class Editor {
   const rig::JointFrames& bind_frames() const;  // forward kinematics at q = 0 (the skin's bind pose)
   const std::string& path() const { return path_; }
   bool dirty() const { return dirty_; }
+  // What the window's title says: the open file's name, marked when it has unsaved edits
+  // ("legs_crossed.glb* - Untangle"), or "Untangle" with nothing open.
+  std::string window_title() const;
 
   // --- pose editing ---
   const VecX& pose() const { return pose_; }

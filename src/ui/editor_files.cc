@@ -122,4 +122,9 @@ void Editor::remember_recent(const std::string& path) {
   for (const std::string& p : recent_) out << p << "\n";
 }
 
+std::string Editor::window_title() const {
+  if (!has_character()) return "Untangle";
+  return std::filesystem::path(path_).filename().string() + (dirty_ ? "*" : "") + " - Untangle";
+}
+
 }  // namespace untangle::ui

@@ -86,6 +86,14 @@ TEST_F(EditorTest, CollisionAwareDragStopsShortOfAnotherLimbPassThroughDoesNot) 
   EXPECT_LE(clearance, 0.0) << "pass-through dragging puts the hand into the chest";
 }
 
+TEST_F(EditorTest, TheTitleNamesTheFileAndMarksUnsavedEdits) {
+  const std::string name = fs::path(kPose).filename().string();
+  EXPECT_EQ(editor_->window_title(), name + " - Untangle");
+  editor_->toggle_pin(joint("RightFoot"));
+  EXPECT_EQ(editor_->window_title(), name + "* - Untangle");
+  EXPECT_EQ(Editor(dir_.string()).window_title(), "Untangle");
+}
+
 TEST_F(EditorTest, PinsHoldWhileDraggingAndUndoRedoRestoresEveryEdit) {
   const VecX original = editor_->pose();
   const int elbow = joint("LeftForeArm"), hand = joint("LeftHand"), foot = joint("RightFoot");
