@@ -51,12 +51,12 @@ TEST(HostileInput, InputsThatAreNoGltfFileAreExit2) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
   parts.json["nodes"][3]["extras"] = {{"probe", "@PROBE@"}};
+  parts.json["buffers"] = nlohmann::json::array({{{"byteLength", parts.bin.size()}}});
   std::string text = parts.json.dump();
   text.replace(text.find("\"@PROBE@\""), 9, std::string(15000, '[') + std::string(15000, ']'));
-  nlohmann::json j = nlohmann::json::parse(text);
+  // Written as text: parsing it back here would take the test's own stack (under ASan it does).
   const std::string deep = dir.path + "/deep.glb";
-  parts.json = j;
-  parts.write_glb(deep);
+  write_glb_json_text(deep, text, parts.bin);
   const std::string huge = dir.path + "/huge.glb";
   write_bytes(huge, {'g', 'l', 'T', 'F'});
   ASSERT_EQ(::truncate(huge.c_str(), off_t(600) << 20), 0);

@@ -87,7 +87,10 @@ GltfParts GltfParts::read_glb(const std::string& path) {
 void GltfParts::write_glb(const std::string& path) const {
   nlohmann::json j = json;
   if (!bin.empty()) j["buffers"] = nlohmann::json::array({{{"byteLength", bin.size()}}});
-  std::string text = j.dump();
+  write_glb_json_text(path, j.dump(), bin);
+}
+
+void write_glb_json_text(const std::string& path, std::string text, const std::vector<uint8_t>& bin) {
   while (text.size() % 4) text += ' ';
   std::vector<uint8_t> padded = bin;
   while (padded.size() % 4) padded.push_back(0);

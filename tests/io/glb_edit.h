@@ -46,6 +46,10 @@ struct GltfParts {
 
 std::string base64(const std::vector<uint8_t>& data);
 
+// Writes a .glb from JSON text as it is (for JSON no parser should be asked to hold, such as
+// 15,000 nested levels) and buffer 0's bytes.
+void write_glb_json_text(const std::string& path, std::string json_text, const std::vector<uint8_t>& bin);
+
 // Writes raw bytes to a file.
 void write_bytes(const std::string& path, const std::vector<uint8_t>& bytes);
 std::vector<uint8_t> read_bytes(const std::string& path);
