@@ -121,6 +121,7 @@ struct Fitter {
   // the trunk has no gap a forearm could pass through unseen.
   void fit_blended(int j) {
     const std::vector<int> all = candidates_of(j);
+    if (std::all_of(all.begin(), all.end(), [&](int c) { return fit.radius[c] >= 0.0; })) return;
     std::vector<std::vector<std::pair<double, double>>> samples(all.size());
     for (size_t v = 0; v < skin.positions.size(); ++v) {
       bool moved = false;

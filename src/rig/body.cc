@@ -59,7 +59,7 @@ Body build_body(const Skeleton& skeleton) {
     } else if (child.radius < 0.0) {
       body.skipped.push_back({name, "no radius given or fitted"});
     } else {
-      body.segments.push_back({child.parent, c, child.radius, name, Vec3::Zero(), child.offset});
+      body.segments.push_back({child.parent, c, child.radius, name, child.offset});
     }
   }
   for (int j = 0; j < skeleton.joint_count(); ++j) {
@@ -69,7 +69,7 @@ Body build_body(const Skeleton& skeleton) {
       body.skipped.push_back({segment_name(skeleton, j, -1), "shorter than 2% of the body height"});
       continue;
     }
-    body.segments.push_back({j, -1, joint.tip_radius, segment_name(skeleton, j, -1), Vec3::Zero(), joint.tip});
+    body.segments.push_back({j, -1, joint.tip_radius, segment_name(skeleton, j, -1), joint.tip});
   }
   JointFrames rest;
   forward_kinematics(skeleton, rest_pose(skeleton), rest);

@@ -21,18 +21,14 @@ struct Segment {
   int child = -1;  // the child joint where the axis ends; -1 for a leaf's tip capsule
   double radius = 0.0;
   std::string name;
-  // The axis's ends in the carrying joint's frame (metres): its origin, and the child's offset or
-  // the tip.
-  Vec3 start = Vec3::Zero();
+  // The axis runs from the carrying joint's origin to `end`, in that joint's frame (metres): the
+  // child's offset, or the tip.
   Vec3 end = Vec3::Zero();
 };
 
 // World ends of a segment's axis.
-// (Bone segments start at their joint and end at their child, whose positions FK already has.)
-inline Vec3 segment_start(const JointFrames& frames, const Segment& s) {
-  if (s.start.isZero(0.0)) return frames.position[s.joint];
-  return frames.position[s.joint] + frames.rotation[s.joint] * s.start;
-}
+// (Bone segments end at their child, whose position FK already has.)
+inline Vec3 segment_start(const JointFrames& frames, const Segment& s) { return frames.position[s.joint]; }
 inline Vec3 segment_end(const JointFrames& frames, const Segment& s) {
   if (s.child >= 0) return frames.position[s.child];
   return frames.position[s.joint] + frames.rotation[s.joint] * s.end;

@@ -37,7 +37,7 @@ ClearanceBound::ClearanceBound(const rig::Skeleton& skeleton, const rig::Body& b
       for (int j = seg->joint; j != lca && j >= 0; j = skeleton.joint(j).parent) {
         joints_.push_back(j);
         // A point of the capsule's axis lies at most this far from joint j's origin.
-        levers_.push_back(chain_length(skeleton, j, seg->joint) + std::max(seg->start.norm(), seg->end.norm()));
+        levers_.push_back(chain_length(skeleton, j, seg->joint) + seg->end.norm());
       }
     }
     offsets_.push_back(static_cast<int>(joints_.size()));

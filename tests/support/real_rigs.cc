@@ -121,11 +121,20 @@ mesh::CharacterModel real_rig_model(const RealRigShape& shape) {
   return model;
 }
 
-io::WriteStyle blender_mixamo_style() {
+namespace {
+// What every exporter shares: no capsule or limit extras (real files carry none).
+io::WriteStyle bare_style(const char* generator) {
   io::WriteStyle s;
+  s.radius_extras = s.limit_extras = false;
+  s.generator = generator;
+  return s;
+}
+}  // namespace
+
+io::WriteStyle blender_mixamo_style() {
+  io::WriteStyle s = bare_style("Khronos glTF Blender I/O (shape only)");
   s.prefix = "mixamorig:";
   s.bone_aligned = true;
-  s.radius_extras = s.limit_extras = false;
   s.armature = true;
   s.armature_scale = 0.01;
   s.armature_rotation = Quat(Eigen::AngleAxisd(kPi / 2, Vec3::UnitX()));
@@ -133,30 +142,24 @@ io::WriteStyle blender_mixamo_style() {
   s.mesh_node_scale = 0.01;
   s.mesh_node_rotation = Quat(Eigen::AngleAxisd(kPi / 2, Vec3::UnitX()));
   s.mesh_node_translation = Vec3(0.0, 0.0, 3.0);
-  s.generator = "Khronos glTF Blender I/O (shape only)";
   return s;
 }
 
 io::WriteStyle collada2gltf_style() {
-  io::WriteStyle s;
-  s.radius_extras = s.limit_extras = false;
+  io::WriteStyle s = bare_style("COLLADA2GLTF (shape only)");
   s.bind_shape_scale = 0.01;  // positions in centimetres, the inverse binds scale them back
-  s.generator = "COLLADA2GLTF (shape only)";
   return s;
 }
 
 io::WriteStyle ready_player_me_style() {
-  io::WriteStyle s;
-  s.radius_extras = s.limit_extras = false;
+  io::WriteStyle s = bare_style("Ready Player Me (shape only)");
   s.armature = true;
   s.skin_count = 4;
-  s.generator = "Ready Player Me (shape only)";
   return s;
 }
 
 io::WriteStyle ik_rig_style() {
-  io::WriteStyle s;
-  s.radius_extras = s.limit_extras = false;
+  io::WriteStyle s = bare_style("rig with IK and control bones (shape only)");
   s.bone_aligned = true;
   s.armature = true;
   s.control_root = "Root";
@@ -164,15 +167,12 @@ io::WriteStyle ik_rig_style() {
                {"Pole_Knee.L", "", Vec3(0.1, 0.5, 0.5)},   {"Pole_Knee.R", "", Vec3(-0.1, 0.5, 0.5)},
                {"IK_Hand.L", "", Vec3(0.9, 1.45, 0.0)},    {"IK_Hand.R", "", Vec3(-0.9, 1.45, 0.0)},
                {"Socket_Weapon", "RightHand", Vec3(-0.8, 1.47, 0.03)}};
-  s.generator = "rig with IK and control bones (shape only)";
   return s;
 }
 
 io::WriteStyle unnamed_joints_style() {
-  io::WriteStyle s;
-  s.radius_extras = s.limit_extras = false;
+  io::WriteStyle s = bare_style("THREE.GLTFExporter (shape only)");
   s.unnamed_joints = true;
-  s.generator = "THREE.GLTFExporter (shape only)";
   return s;
 }
 
