@@ -6,6 +6,7 @@ add_library(untangle_solver STATIC
   output_motion.cc
   path_metrics.cc
   pose_drag.cc
+  separate.cc
   smooth.cc
   unfold.cc)
 target_include_directories(untangle_solver PUBLIC ${PROJECT_SOURCE_DIR}/src)
