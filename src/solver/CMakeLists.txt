@@ -6,6 +6,7 @@ add_library(untangle_solver STATIC
   output_motion.cc
   path_metrics.cc
   pose_drag.cc
+  repair.cc
   separate.cc
   smooth.cc
   unfold.cc)

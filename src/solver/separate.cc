@@ -12,8 +12,9 @@ namespace untangle::solver {
 
 namespace {
 
-// Pin drift corrected per iteration (as ProjectionOptions::alpha does for solver steps).
-constexpr double kPinCorrection = 0.5;
+// Pins are corrected fully each iteration (the line search guards the step) and held to this, in
+// metres summed over the pins, before separation stops.
+constexpr double kPinTolerance = 1e-5;
 // Step halvings tried before an iteration gives up on lowering the shortfall.
 constexpr int kLineSearchHalvings = 10;
 // Linearised steps approach the target from below without reaching it: they aim this much above.
@@ -85,6 +86,12 @@ Shortfall shortfall_of(const std::vector<double>& clearance, double target) {
   return s;
 }
 
+double pin_drift(const rig::JointFrames& frames, const std::vector<rig::Pin>& pins) {
+  double drift = 0.0;
+  for (const rig::Pin& pin : pins) drift += (frames.position[pin.joint] - pin.target).norm();
+  return drift;
+}
+
 // All pair clearances at q (and the frames, for the next linearisation).
 std::vector<double> all_clearances(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& q,
                                    rig::JointFrames& frames) {
@@ -148,7 +155,10 @@ SeparationResult separate(const rig::Skeleton& skeleton, const rig::Body& body, 
   rig::JointFrames frames;
   std::vector<double> clearance = all_clearances(skeleton, body, result.pose, frames);
   Shortfall now = shortfall_of(clearance, options.target);
-  for (; now.total > 0.0 && result.iterations < options.max_iterations; ++result.iterations) {
+  double drift = pin_drift(frames, options.pins);
+  // What each iteration must lower: the clearance shortfall and the pins' drift together.
+  auto unfinished = [&] { return now.total > 0.0 || drift > kPinTolerance; };
+  for (; unfinished() && result.iterations < options.max_iterations; ++result.iterations) {
     std::vector<int> watched;
     for (size_t p = 0; p < clearance.size(); ++p)
       if (clearance[p] < options.target + options.watch) watched.push_back(static_cast<int>(p));
@@ -163,7 +173,7 @@ SeparationResult separate(const rig::Skeleton& skeleton, const rig::Body& body, 
     for (size_t i = 0; i < options.pins.size(); ++i) {
       const Eigen::Index r = m + 3 * static_cast<Eigen::Index>(i);
       rows.middleRows(r, 3) = position_jacobian(skeleton, frames, options.pins[i].joint);
-      rhs.segment<3>(r) = -kPinCorrection * (frames.position[options.pins[i].joint] - options.pins[i].target);
+      rhs.segment<3>(r) = -(frames.position[options.pins[i].joint] - options.pins[i].target);
     }
     VecX dq = least_norm_step(skeleton, result.pose, rows, rhs, held, options.damping);
     if (dq.norm() > options.max_step) dq *= options.max_step / dq.norm();
@@ -174,11 +184,13 @@ SeparationResult separate(const rig::Skeleton& skeleton, const rig::Body& body, 
       rig::JointFrames trial_frames;
       std::vector<double> trial = all_clearances(skeleton, body, candidate, trial_frames);
       const Shortfall after = shortfall_of(trial, options.target);
-      if (after.total < now.total) {
+      const double trial_drift = pin_drift(trial_frames, options.pins);
+      if (after.total + trial_drift < now.total + drift) {
         result.pose = candidate;
         clearance.swap(trial);
         frames = std::move(trial_frames);
         now = after;
+        drift = trial_drift;
         accepted = true;
         break;
       }
@@ -188,6 +200,7 @@ SeparationResult separate(const rig::Skeleton& skeleton, const rig::Body& body, 
   result.separated = now.total <= 0.0;
   result.min_clearance = now.min_clearance;
   result.worst_pair = now.worst;
+  result.pin_drift = drift;
   return result;
 }
 

@@ -10,7 +10,8 @@
 // they are (so one fix does not push another limb in), adds the pins as rows that keep their joints
 // in place, and takes the least-norm dq of that linear system over the coordinates that may move
 // (damped least squares; coordinates a step would push past a limit are held, active set). The step
-// is capped in length and accepted only when the total shortfall sum_p max(0, target - D_p) falls:
+// is capped in length and accepted only when the total shortfall sum_p max(0, target - D_p) plus the
+// pins' drift falls (with no shortfall, an iteration only brings the pins back):
 // separation moves through contact on purpose, so it is not certified; what it returns is checked.
 #include <vector>
 
@@ -37,6 +38,7 @@ struct SeparationResult {
   bool separated = false;      // every pair at or above the target
   double min_clearance = 0.0;  // metres, of the returned pose
   int worst_pair = -1;         // index into Body::pairs of the closest pair left
+  double pin_drift = 0.0;      // metres, summed over the pins: how far they ended from their targets
   int iterations = 0;
 };
 

@@ -1,0 +1,55 @@
+#pragma once
+// Repairing a clip: the closest intersection-free version of a keyed motion in which limbs pass
+// through each other (a retargeted take, a blocking pass, a slerp between two key poses).
+//
+// 1. Problem spans: keys whose clearance, or whose interval to the next key (checked at every
+//    instant, certify.h), comes closer than the margin; consecutive ones form a span.
+// 2. Each key of a span is pushed out by separation (separate.h): the smallest joint change that
+//    clears every pair, with planted feet and the user's pinned joints held where the clip has them.
+// 3. The change is blended out over a window on either side of the span (a cosine ease), so that
+//    nothing pops; keys outside spans and windows keep their values exactly.
+// 4. The whole clip is checked again at every instant; keys of an interval that still comes too
+//    close are pushed further (a larger target), a few rounds at most. What is left is reported.
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "rig/body.h"
+#include "rig/motion.h"
+#include "rig/skeleton.h"
+
+namespace untangle::solver {
+
+struct RepairOptions {
+  double margin = 0.002;   // metres: every instant of the result keeps at least this clearance
+  double blend = 0.25;     // seconds over which a span's change fades in and out
+  std::vector<int> pins;   // joints held where the clip has them, at every key
+  bool hold_planted_feet = true;  // joints that rest on the clip's ground are held (planted_joints)
+  int max_rounds = 8;
+};
+
+struct RepairSpan {
+  double begin = 0.0, end = 0.0;  // seconds: the first and last key of the span
+  std::vector<int> pairs;          // indices into Body::pairs that came too close in it
+  int keys_changed = 0;            // keys of the span and its blend windows whose values changed
+  double max_joint_change = 0.0;   // radians: the largest change of one joint's local rotation
+  double max_displacement = 0.0;   // metres: the largest move of a joint's world position
+  bool fixed = false;              // every instant of the span clears the margin after repair
+};
+
+struct RepairResult {
+  rig::KeyedMotion motion;       // same times; only keys in spans and their windows differ
+  std::vector<RepairSpan> spans;
+  bool clean = false;            // the whole result clears the margin at every instant
+  double min_clearance = 0.0;    // metres, over every instant of the result
+};
+
+// Joints that stand on the clip's ground: extremities (joints without children, and their parents)
+// within kPlantedHeight of the lowest such point over the clip that stay still (within
+// kPlantedDrift between neighbouring keys) for at least kPlantedKeys keys. Returns per key the joints planted then.
+std::vector<std::vector<int>> planted_joints(const rig::Skeleton& skeleton, const rig::KeyedMotion& motion);
+
+RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
+                         const RepairOptions& options = {});
+
+}  // namespace untangle::solver

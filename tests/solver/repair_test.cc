@@ -1,0 +1,154 @@
+// Clip repair (solver/repair.h): a clip in which limbs pass through each other comes back
+// intersection-free at every instant, changed only around its problem spans, with planted feet held.
+#include "solver/repair.h"
+
+#include <gtest/gtest.h>
+
+#include "rig/forward_kinematics.h"
+#include "solver/certify.h"
+#include "solver/energy.h"
+#include "solver/pose_drag.h"
+#include "support/test_rig.h"
+
+namespace untangle::solver {
+namespace {
+
+constexpr double kFps = 30.0;
+
+struct Fixture {
+  rig::Skeleton skeleton = testing::make_humanoid();
+  rig::Body body = rig::build_body(skeleton);
+};
+
+// A pass-through drag of `joint` to `target` from the rest pose (penetrations are the point).
+VecX pushed(const Fixture& f, const std::string& joint, const Vec3& target) {
+  DragOptions options;
+  options.collision_aware = false;
+  options.iterations = 200;
+  return PoseDragger(f.skeleton, f.body).drag(rig::rest_pose(f.skeleton), f.skeleton.find(joint), target, {}, options).pose;
+}
+
+// A clip that rests, eases into `through` over `ramp` keys, holds it (with a slight sway) for `hold`
+// keys, eases back and rests again: the limb passes through for the hold and part of both ramps.
+rig::KeyedMotion through_clip(const Fixture& f, const VecX& through, int rest = 8, int ramp = 8, int hold = 20) {
+  const VecX q0 = rig::rest_pose(f.skeleton);
+  std::vector<VecX> poses;
+  for (int i = 0; i < rest; ++i) poses.push_back(q0);
+  for (int i = 1; i <= ramp; ++i) poses.push_back(q0 + (through - q0) * (double(i) / ramp));
+  for (int i = 0; i < hold; ++i) poses.push_back(through * (1.0 + 0.02 * std::sin(0.5 * i)));
+  for (int i = ramp - 1; i >= 0; --i) poses.push_back(q0 + (through - q0) * (double(i) / ramp));
+  for (int i = 0; i < rest; ++i) poses.push_back(q0);
+  rig::Motion motion;
+  motion.fps = kFps;
+  motion.frames = poses;
+  return rig::keyed_from_motion(f.skeleton, motion);
+}
+
+VecX hand_in_chest(const Fixture& f) {
+  const std::vector<Vec3> at = rig::joint_positions(f.skeleton, rig::rest_pose(f.skeleton));
+  return pushed(f, "LeftHand", 0.5 * (at[f.skeleton.find("Chest")] + at[f.skeleton.find("Neck")]));
+}
+
+// The left knee lifted across the right leg (the left foot off the ground, the right one planted).
+VecX legs_crossed(const Fixture& f, const Vec3& beyond_right_foot = Vec3(-0.05, 0.3, 0.05)) {
+  const std::vector<Vec3> at = rig::joint_positions(f.skeleton, rig::rest_pose(f.skeleton));
+  return pushed(f, "LeftFoot", at[f.skeleton.find("RightFoot")] + beyond_right_foot);
+}
+
+TEST(RepairClip, AHandThroughTheChestComesBackClearAndOnlyAroundTheSpan) {
+  const Fixture f;
+  const rig::KeyedMotion clip = through_clip(f, hand_in_chest(f));
+  ASSERT_FALSE(check_keyed_motion(f.skeleton, f.body, clip).intersection_free) << "the fixture must penetrate";
+  RepairOptions options;
+  const RepairResult r = repair_clip(f.skeleton, f.body, clip, options);
+  EXPECT_TRUE(r.clean);
+  const MotionCheck after = check_keyed_motion(f.skeleton, f.body, r.motion, options.margin);
+  EXPECT_TRUE(after.intersection_free) << "contact at t = " << after.first_contact_time;
+  ASSERT_EQ(r.motion.times, clip.times);
+  ASSERT_FALSE(r.spans.empty());
+  for (const RepairSpan& span : r.spans) {
+    EXPECT_TRUE(span.fixed);
+    EXPECT_FALSE(span.pairs.empty());
+    EXPECT_GT(span.keys_changed, 0);
+    EXPECT_GT(span.max_joint_change, 0.0);
+  }
+  // Keys further than the blend window from every span keep their exact values.
+  int kept = 0;
+  for (size_t k = 0; k < clip.times.size(); ++k) {
+    bool near = false;
+    for (const RepairSpan& span : r.spans)
+      near = near || (clip.times[k] >= span.begin - options.blend && clip.times[k] <= span.end + options.blend);
+    if (near) continue;
+    ++kept;
+    for (int j = 0; j < f.skeleton.joint_count(); ++j)
+      EXPECT_EQ(r.motion.rotation[k][j].coeffs(), clip.rotation[k][j].coeffs()) << "key " << k;
+  }
+  EXPECT_GT(kept, 0) << "the fixture's rest keys lie outside the windows";
+}
+
+TEST(RepairClip, IsDeterministic) {
+  const Fixture f;
+  const rig::KeyedMotion clip = through_clip(f, hand_in_chest(f));
+  const RepairResult a = repair_clip(f.skeleton, f.body, clip);
+  const RepairResult b = repair_clip(f.skeleton, f.body, clip);
+  for (size_t k = 0; k < clip.times.size(); ++k)
+    for (int j = 0; j < f.skeleton.joint_count(); ++j)
+      EXPECT_EQ(a.motion.rotation[k][j].coeffs(), b.motion.rotation[k][j].coeffs());
+}
+
+TEST(RepairClip, LeavesAClearClipAsItIs) {
+  const Fixture f;
+  VecX wave = rig::rest_pose(f.skeleton);
+  wave[3 * f.skeleton.find("LeftArm") + 2] = 0.6;
+  const rig::KeyedMotion clip = through_clip(f, wave);
+  ASSERT_TRUE(check_keyed_motion(f.skeleton, f.body, clip, 0.002).intersection_free);
+  const RepairResult r = repair_clip(f.skeleton, f.body, clip);
+  EXPECT_TRUE(r.clean);
+  EXPECT_TRUE(r.spans.empty());
+  for (size_t k = 0; k < clip.times.size(); ++k)
+    for (int j = 0; j < f.skeleton.joint_count(); ++j)
+      EXPECT_EQ(r.motion.rotation[k][j].coeffs(), clip.rotation[k][j].coeffs());
+}
+
+TEST(RepairClip, CrossedLegsSeparateWithThePlantedFootHeld) {
+  const Fixture f;
+  const rig::KeyedMotion clip = through_clip(f, legs_crossed(f));
+  ASSERT_FALSE(check_keyed_motion(f.skeleton, f.body, clip).intersection_free) << "the fixture must penetrate";
+  const int toe = f.skeleton.find("RightToeEnd");
+  const std::vector<std::vector<int>> planted = planted_joints(f.skeleton, clip);
+  for (size_t k = 0; k < clip.times.size(); ++k)
+    EXPECT_NE(std::find(planted[k].begin(), planted[k].end(), toe), planted[k].end()) << "key " << k;
+  const RepairResult r = repair_clip(f.skeleton, f.body, clip);
+  EXPECT_TRUE(r.clean);
+  rig::Motion before, after;
+  for (size_t k = 0; k < clip.times.size(); ++k) {
+    auto at = [&](const std::vector<Quat>& local) {
+      VecX q(f.skeleton.coordinate_count());
+      for (int j = 0; j < f.skeleton.joint_count(); ++j)
+        q.segment<3>(3 * j) = rig::coordinates_from_local_rotation(f.skeleton.joint(j), local[j]);
+      return rig::joint_positions(f.skeleton, q)[toe];
+    };
+    EXPECT_LT((at(r.motion.rotation[k]) - at(clip.rotation[k])).norm(), 1e-3) << "key " << k;
+  }
+}
+
+TEST(RepairClip, ReportsASpanItCannotFixWithoutMovingAPlantedFoot) {
+  const Fixture f;
+  // Both feet on the ground with the legs through each other: no change that holds both feet clears them.
+  const rig::KeyedMotion clip = through_clip(f, legs_crossed(f, Vec3(-0.05, 0.1, 0.0)));
+  const std::vector<std::vector<int>> planted = planted_joints(f.skeleton, clip);
+  ASSERT_EQ(planted[clip.times.size() / 2].size(), 2u) << "both toes rest on the ground mid-clip";
+  const RepairResult r = repair_clip(f.skeleton, f.body, clip);
+  EXPECT_FALSE(r.clean);
+  bool unfixed = false;
+  for (const RepairSpan& span : r.spans) unfixed = unfixed || !span.fixed;
+  EXPECT_TRUE(unfixed);
+  EXPECT_LT(r.min_clearance, RepairOptions{}.margin);
+  // Without holding planted feet it can be done.
+  RepairOptions free_feet;
+  free_feet.hold_planted_feet = false;
+  EXPECT_TRUE(repair_clip(f.skeleton, f.body, clip, free_feet).clean);
+}
+
+}  // namespace
+}  // namespace untangle::solver
