@@ -7,6 +7,7 @@ add_library(untangle_solver STATIC
   path_metrics.cc
   pose_drag.cc
   repair.cc
+  repair_keys.cc
   separate.cc
   smooth.cc
   unfold.cc)

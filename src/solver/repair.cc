@@ -9,95 +9,30 @@
 #include "rig/forward_kinematics.h"
 #include "solver/certify.h"
 #include "solver/energy.h"
+#include "solver/repair_keys.h"
 #include "solver/separate.h"
 
 namespace untangle::solver {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using namespace repair_detail;
+
 // Planted: near the clip's ground, still between neighbouring keys, for long enough to mean it.
 constexpr double kPlantedHeight = 0.05;  // metres above the lowest extremity of the clip
-constexpr double kPlantedDrift = 0.005;  // metres between neighbouring keys
-constexpr int kPlantedKeys = 3;
+constexpr double kPlantedSpeed = 0.15;   // m/s between neighbouring keys (5 mm a frame at 30 fps)
+constexpr double kPlantedTime = 0.1;     // seconds the joint must rest to count as planted
 // A key whose interval still comes too close is pushed out to margin + extra, extra doubling from
 // this (in margins) each round.
 constexpr double kFirstExtra = 1.0;
+// Keys are inserted into failing intervals down to this spacing, then halved down to the finest
+// where a fixed key bounds them (seconds).
+constexpr double kDenseSpacing = 1.0 / 30.0;
+constexpr double kFinestSpacing = 1.0 / 480.0;
+// The extra clearance grows in steps of the margin, or of this for tiny margins (metres).
+constexpr double kExtraUnitFloor = 1e-3;
 // A separation target no pair falls below: separation then only brings pins back.
 constexpr double kNoClearanceAsked = -1e9;
-
-VecX pose_of(const rig::Skeleton& skeleton, const std::vector<Quat>& local) {
-  VecX q(skeleton.coordinate_count());
-  for (int j = 0; j < skeleton.joint_count(); ++j)
-    q.segment<3>(3 * j) = rig::coordinates_from_local_rotation(skeleton.joint(j), local[j]);
-  return q;
-}
-
-std::vector<Quat> rotations_of(const rig::Skeleton& skeleton, const VecX& q) {
-  std::vector<Quat> local(skeleton.joint_count());
-  for (int j = 0; j < skeleton.joint_count(); ++j)
-    local[j] = rig::local_rotation(skeleton.joint(j), q.segment<3>(3 * j));
-  return local;
-}
-
-// Which keys are part of a problem, and which pairs were too close there.
-struct Problems {
-  std::vector<bool> key;
-  std::vector<std::set<int>> pairs;  // per key
-  bool any = false;
-};
-
-Problems find_problems(const MotionChecker& checker, const std::vector<VecX>& poses, const rig::KeyedMotion& motion,
-                       double margin) {
-  const size_t keys = poses.size();
-  Problems out;
-  out.key.assign(keys, false);
-  out.pairs.resize(keys);
-  std::vector<double> clearance;
-  for (size_t k = 0; k < keys; ++k) {
-    checker.energy().evaluate(poses[k], &clearance);
-    for (size_t p = 0; p < clearance.size(); ++p) {
-      if (clearance[p] >= margin) continue;
-      out.key[k] = out.any = true;
-      out.pairs[k].insert(static_cast<int>(p));
-    }
-  }
-  for (size_t k = 0; k + 1 < keys; ++k) {
-    rig::KeyedMotion interval;
-    interval.times = {motion.times[k], motion.times[k + 1]};
-    interval.rotation = {motion.rotation[k], motion.rotation[k + 1]};
-    interval.interpolation = motion.interpolation;
-    const MotionCheck check = checker.check_keyed(interval, margin);
-    if (check.intersection_free) continue;
-    out.key[k] = out.key[k + 1] = out.any = true;
-    out.pairs[k].insert(check.contact_pair);
-  }
-  return out;
-}
-
-// The change of key k given the changes of the separated ("core") keys: its own inside a span,
-// eased in from the neighbouring core keys within the blend window outside, zero beyond.
-VecX blended_change(const std::vector<double>& times, const std::vector<bool>& core, const std::vector<VecX>& change,
-                    size_t k, double blend) {
-  if (core[k]) return change[k];
-  int left = -1, right = -1;
-  for (int i = static_cast<int>(k) - 1; i >= 0 && left < 0; --i)
-    if (core[i]) left = i;
-  for (size_t i = k + 1; i < times.size() && right < 0; ++i)
-    if (core[i]) right = static_cast<int>(i);
-  const double t = times[k];
-  const bool near_left = left >= 0 && t - times[left] < blend;
-  const bool near_right = right >= 0 && times[right] - t < blend;
-  if (near_left && near_right) {  // between two spans closer than two windows: ease from one to the other
-    const double u = (t - times[left]) / (times[right] - times[left]);
-    const double s = u * u * (3.0 - 2.0 * u);
-    return (1.0 - s) * change[left] + s * change[right];
-  }
-  auto ease = [blend](double distance) { return 0.5 * (1.0 + std::cos(kPi * distance / blend)); };
-  if (near_left) return ease(t - times[left]) * change[left];
-  if (near_right) return ease(times[right] - t) * change[right];
-  return VecX::Zero(change[k].size());
-}
 
 std::vector<rig::Pin> pins_at(const rig::Skeleton& skeleton, const VecX& original, const std::vector<int>& joints) {
   const std::vector<Vec3> at = rig::joint_positions(skeleton, original);
@@ -106,37 +41,13 @@ std::vector<rig::Pin> pins_at(const rig::Skeleton& skeleton, const VecX& origina
   return pins;
 }
 
-// Per key, what the repair knows: the clip's pose, the pose now, its change, whether separation
-// pushed it out ("core": the key is part of a span), whether its values differ from the clip, the
-// extra clearance its separation aims for, and the pairs found too close there.
-struct KeyStates {
-  std::vector<VecX> original, poses, change;
-  std::vector<bool> core, changed;
-  std::vector<double> extra;
-  std::vector<std::set<int>> pairs;
-};
-
-KeyStates initial_states(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip) {
-  const size_t keys = clip.times.size();
-  KeyStates state;
-  state.original.resize(keys);
-  for (size_t k = 0; k < keys; ++k) state.original[k] = pose_of(skeleton, clip.rotation[k]);
-  state.poses = state.original;
-  state.change.assign(keys, VecX::Zero(skeleton.coordinate_count()));
-  state.core.assign(keys, false);
-  state.changed.assign(keys, false);
-  state.extra.assign(keys, 0.0);
-  state.pairs.resize(keys);
-  return state;
-}
-
 // Spans: runs of core keys; each reports its changes over its blend windows too, and whether the
 // repaired clip clears the margin from the key before it to the key after it.
-std::vector<RepairSpan> report_spans(const MotionChecker& checker, const rig::KeyedMotion& clip,
-                                     const rig::KeyedMotion& repaired, const KeyStates& state, double blend,
-                                     double margin) {
+std::vector<RepairSpan> report_spans(const MotionChecker& checker, const KeyStates& state,
+                                     const rig::KeyedMotion& repaired, double blend, double margin) {
   const rig::Skeleton& skeleton = checker.energy().skeleton();
-  const size_t keys = clip.times.size();
+  const std::vector<double>& times = state.base.times;
+  const size_t keys = state.size();
   std::vector<RepairSpan> spans;
   for (size_t k = 0; k < keys;) {
     if (!state.core[k]) {
@@ -146,27 +57,26 @@ std::vector<RepairSpan> report_spans(const MotionChecker& checker, const rig::Ke
     size_t last = k;
     while (last + 1 < keys && state.core[last + 1]) ++last;
     RepairSpan span;
-    span.begin = clip.times[k];
-    span.end = clip.times[last];
+    span.begin = times[k];
+    span.end = times[last];
     std::set<int> span_pairs;
     for (size_t i = k; i <= last; ++i) span_pairs.insert(state.pairs[i].begin(), state.pairs[i].end());
     span.pairs.assign(span_pairs.begin(), span_pairs.end());
-    const size_t from = k > 0 ? k - 1 : k, to = last + 1 < keys ? last + 1 : last;
     for (size_t i = 0; i < keys; ++i) {
-      if (!state.changed[i] || clip.times[i] < span.begin - blend || clip.times[i] > span.end + blend) continue;
+      if (!state.changed[i] || times[i] < span.begin - blend || times[i] > span.end + blend) continue;
       ++span.keys_changed;
       for (int j = 0; j < skeleton.joint_count(); ++j)
-        span.max_joint_change = std::max(span.max_joint_change,
-                                         rig::rotation_angle_between(clip.rotation[i][j], repaired.rotation[i][j]));
+        span.max_joint_change = std::max(
+            span.max_joint_change, rig::rotation_angle_between(state.base.rotation[i][j], repaired.rotation[i][j]));
       const std::vector<Vec3> before = rig::joint_positions(skeleton, state.original[i]);
       const std::vector<Vec3> after = rig::joint_positions(skeleton, state.poses[i]);
       for (int j = 0; j < skeleton.joint_count(); ++j)
         span.max_displacement = std::max(span.max_displacement, (after[j] - before[j]).norm());
     }
     rig::KeyedMotion around;
-    around.interpolation = clip.interpolation;
-    for (size_t i = from; i <= to; ++i) {
-      around.times.push_back(clip.times[i]);
+    around.interpolation = repaired.interpolation;
+    for (size_t i = k > 0 ? k - 1 : k; i <= std::min(last + 1, keys - 1); ++i) {
+      around.times.push_back(times[i]);
       around.rotation.push_back(repaired.rotation[i]);
     }
     span.fixed = checker.check_keyed(around, margin).intersection_free;
@@ -195,13 +105,16 @@ std::vector<std::vector<int>> planted_joints(const rig::Skeleton& skeleton, cons
     for (const int j : extremities) ground = std::min(ground, at[k][j].y());
   }
   for (const int j : extremities) {
-    // Runs of keys near the ground with the joint still from one key to the next.
+    // Runs of keys near the ground with the joint still from one key to the next (by speed, so
+    // that denser keys do not make a sliding foot look planted).
     size_t run_start = 0;
     for (size_t k = 0; k <= keys; ++k) {
-      const bool still = k < keys && at[k][j].y() < ground + kPlantedHeight &&
-                         (k == run_start || (at[k][j] - at[k - 1][j]).norm() < kPlantedDrift);
+      const bool still =
+          k < keys && at[k][j].y() < ground + kPlantedHeight &&
+          (k == run_start ||
+           (at[k][j] - at[k - 1][j]).norm() < kPlantedSpeed * (motion.times[k] - motion.times[k - 1]));
       if (still) continue;
-      if (k - run_start >= static_cast<size_t>(kPlantedKeys))
+      if (k > run_start && motion.times[k - 1] - motion.times[run_start] >= kPlantedTime)
         for (size_t i = run_start; i < k; ++i) planted[i].push_back(j);
       run_start = k < keys && at[k][j].y() < ground + kPlantedHeight ? k : k + 1;
     }
@@ -230,14 +143,16 @@ std::vector<std::vector<rig::Pin>> holds_per_key(const rig::Skeleton& skeleton, 
 
 RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
                          const RepairOptions& options) {
-  const size_t keys = clip.times.size();
-  const MotionChecker checker(skeleton, body);
-  KeyStates state = initial_states(skeleton, clip);
-
   RepairResult result;
   result.motion = clip;
-  const double unit = std::max(options.margin, 1e-3);
-  const std::vector<std::vector<rig::Pin>> holds = holds_per_key(skeleton, clip, state.original, options);
+  if (clip.times.empty()) {
+    result.clean = true;
+    return result;
+  }
+  const MotionChecker checker(skeleton, body);
+  KeyStates state = initial_states(skeleton, clip, checker, options.margin);
+  const double unit = std::max(options.margin, kExtraUnitFloor);
+  std::vector<std::vector<rig::Pin>> holds = holds_per_key(skeleton, state.base, state.original, options);
   auto held_at = [&](size_t k, double target) {
     SeparationOptions separation;
     separation.target = target;
@@ -245,10 +160,16 @@ RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, c
     return separation;
   };
   for (int round = 0; round < options.max_rounds; ++round) {
-    const Problems problems = find_problems(checker, state.poses, result.motion, options.margin);
+    const Problems problems = find_problems(checker, state, result.motion, options.margin);
     if (!problems.any) break;
-    for (size_t k = 0; k < keys; ++k) {
-      if (!problems.key[k]) continue;
+    // Long failing intervals get keys first, so that the change has room to ease in and out.
+    if (subdivide(skeleton, clip, problems, kDenseSpacing, kFinestSpacing, state)) {
+      holds = holds_per_key(skeleton, state.base, state.original, options);
+      result.motion = current_motion(skeleton, state);
+      continue;
+    }
+    for (size_t k = 0; k < state.size(); ++k) {
+      if (!problems.key[k] || state.locked[k]) continue;
       state.pairs[k].insert(problems.pairs[k].begin(), problems.pairs[k].end());
       // A key already pushed out whose interval still comes close is pushed further.
       if (state.core[k]) state.extra[k] = state.extra[k] > 0.0 ? 2.0 * state.extra[k] : kFirstExtra * unit;
@@ -257,24 +178,24 @@ RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, c
       // the other limb on the same side (two keys pushed out opposite ways would pass through
       // between them) and the change varies smoothly along the span.
       const VecX from = k > 0 && state.core[k - 1] ? VecX(state.original[k] + state.change[k - 1]) : state.poses[k];
-      const SeparationResult s = separate(skeleton, body, from, held_at(k, options.margin + state.extra[k]));
-      state.change[k] = s.pose - state.original[k];
+      const SeparationResult sep = separate(skeleton, body, from, held_at(k, options.margin + state.extra[k]));
+      state.change[k] = sep.pose - state.original[k];
     }
-    for (size_t k = 0; k < keys; ++k) {
-      VecX d = blended_change(clip.times, state.core, state.change, k, options.blend);
+    for (size_t k = 0; k < state.size(); ++k) {
+      VecX d = blended_change(state, k, options.blend);
       state.changed[k] = d.squaredNorm() > 0.0;
       // An eased change holds pins only to first order: bring them back (no clearance asked).
       if (state.changed[k] && !state.core[k] && !holds[k].empty())
         d = separate(skeleton, body, state.original[k] + d, held_at(k, kNoClearanceAsked)).pose - state.original[k];
       state.poses[k] = state.original[k] + d;
-      result.motion.rotation[k] = state.changed[k] ? rotations_of(skeleton, state.poses[k]) : clip.rotation[k];
     }
+    result.motion = current_motion(skeleton, state);
   }
 
   const MotionCheck final_check = checker.check_keyed(result.motion, options.margin);
   result.clean = final_check.intersection_free;
   result.min_clearance = final_check.min_clearance;
-  result.spans = report_spans(checker, clip, result.motion, state, options.blend, options.margin);
+  result.spans = report_spans(checker, state, result.motion, options.blend, options.margin);
   return result;
 }
 

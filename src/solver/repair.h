@@ -8,8 +8,11 @@
 //    clears every pair, with planted feet and the user's pinned joints held where the clip has them.
 // 3. The change is blended out over a window on either side of the span (a cosine ease), so that
 //    nothing pops; keys outside spans and windows keep their values exactly.
-// 4. The whole clip is checked again at every instant; keys of an interval that still comes too
-//    close are pushed further (a larger target), a few rounds at most. What is left is reported.
+// 4. The whole clip is checked again at every instant. An interval that still comes too close gets
+//    keys inserted (sampled from the clip: sparse keys, a slerp between two poses, leave the change
+//    no room otherwise), or its keys are pushed further (a larger target); a few rounds at most.
+//    A clear first or last key never changes: the clip starts and ends where it did. What is left
+//    is reported.
 #include <string>
 #include <vector>
 
@@ -25,7 +28,7 @@ struct RepairOptions {
   double blend = 0.25;     // seconds over which a span's change fades in and out
   std::vector<int> pins;   // joints held where the clip has them, at every key
   bool hold_planted_feet = true;  // joints that rest on the clip's ground are held (planted_joints)
-  int max_rounds = 8;
+  int max_rounds = 16;
 };
 
 struct RepairSpan {
@@ -38,15 +41,18 @@ struct RepairSpan {
 };
 
 struct RepairResult {
-  rig::KeyedMotion motion;       // same times; only keys in spans and their windows differ
+  // The clip's times plus any keys inserted into intervals that came too close; keys outside spans
+  // and their windows keep the clip's values, and a clear first and last key stay as they were.
+  rig::KeyedMotion motion;
   std::vector<RepairSpan> spans;
   bool clean = false;            // the whole result clears the margin at every instant
   double min_clearance = 0.0;    // metres, over every instant of the result
 };
 
 // Joints that stand on the clip's ground: extremities (joints without children, and their parents)
-// within kPlantedHeight of the lowest such point over the clip that stay still (within
-// kPlantedDrift between neighbouring keys) for at least kPlantedKeys keys. Returns per key the joints planted then.
+// within kPlantedHeight of the lowest such point over the clip that stay still (slower than
+// kPlantedSpeed between neighbouring keys) for at least kPlantedTime. Returns per key the joints
+// planted then.
 std::vector<std::vector<int>> planted_joints(const rig::Skeleton& skeleton, const rig::KeyedMotion& motion);
 
 RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,

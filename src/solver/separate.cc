@@ -15,6 +15,8 @@ namespace {
 // Pins are corrected fully each iteration (the line search guards the step) and held to this, in
 // metres summed over the pins, before separation stops.
 constexpr double kPinTolerance = 1e-5;
+// How far (metres, summed) a step may let pins drift on the way: linearised steps are not exact.
+constexpr double kPinSlack = 1e-3;
 // Step halvings tried before an iteration gives up on lowering the shortfall.
 constexpr int kLineSearchHalvings = 10;
 // Linearised steps approach the target from below without reaching it: they aim this much above.
@@ -156,9 +158,10 @@ SeparationResult separate(const rig::Skeleton& skeleton, const rig::Body& body, 
   std::vector<double> clearance = all_clearances(skeleton, body, result.pose, frames);
   Shortfall now = shortfall_of(clearance, options.target);
   double drift = pin_drift(frames, options.pins);
-  // What each iteration must lower: the clearance shortfall and the pins' drift together.
-  auto unfinished = [&] { return now.total > 0.0 || drift > kPinTolerance; };
-  for (; unfinished() && result.iterations < options.max_iterations; ++result.iterations) {
+
+  // One linearised step: watched pairs rise to the target (or, for a pin correction, hold), the
+  // pins come back; then the step is capped and halved until `accept(shortfall, drift)` holds.
+  auto try_step = [&](bool ask_clearance, auto accept) {
     std::vector<int> watched;
     for (size_t p = 0; p < clearance.size(); ++p)
       if (clearance[p] < options.target + options.watch) watched.push_back(static_cast<int>(p));
@@ -169,7 +172,7 @@ SeparationResult separate(const rig::Skeleton& skeleton, const rig::Body& body, 
     MatX rows(m + pin_rows, n);
     VecX rhs(m + pin_rows);
     rows.topRows(m) = pair_rows;
-    for (Eigen::Index i = 0; i < m; ++i) rhs[i] = std::max(0.0, options.target + kAimAbove - d[i]);
+    for (Eigen::Index i = 0; i < m; ++i) rhs[i] = ask_clearance ? std::max(0.0, options.target + kAimAbove - d[i]) : 0.0;
     for (size_t i = 0; i < options.pins.size(); ++i) {
       const Eigen::Index r = m + 3 * static_cast<Eigen::Index>(i);
       rows.middleRows(r, 3) = position_jacobian(skeleton, frames, options.pins[i].joint);
@@ -178,24 +181,36 @@ SeparationResult separate(const rig::Skeleton& skeleton, const rig::Body& body, 
     VecX dq = least_norm_step(skeleton, result.pose, rows, rhs, held, options.damping);
     if (dq.norm() > options.max_step) dq *= options.max_step / dq.norm();
     dq *= limit_fraction(skeleton, result.pose, dq);
-    bool accepted = false;
     for (int h = 0; h <= kLineSearchHalvings && dq.norm() > 1e-12; ++h, dq *= 0.5) {
       const VecX candidate = result.pose + dq;
       rig::JointFrames trial_frames;
       std::vector<double> trial = all_clearances(skeleton, body, candidate, trial_frames);
       const Shortfall after = shortfall_of(trial, options.target);
       const double trial_drift = pin_drift(trial_frames, options.pins);
-      if (after.total + trial_drift < now.total + drift) {
-        result.pose = candidate;
-        clearance.swap(trial);
-        frames = std::move(trial_frames);
-        now = after;
-        drift = trial_drift;
-        accepted = true;
-        break;
-      }
+      if (!accept(after, trial_drift)) continue;
+      result.pose = candidate;
+      clearance.swap(trial);
+      frames = std::move(trial_frames);
+      now = after;
+      drift = trial_drift;
+      return true;
     }
-    if (!accepted) break;
+    return false;
+  };
+  // Separating steps lower the shortfall and may let pins drift by the slack (linearised steps
+  // bend them a little); a pin correction then brings them back without losing clearance.
+  auto separates = [&](const Shortfall& after, double trial_drift) {
+    return trial_drift <= std::max(drift, kPinSlack) && after.total + trial_drift < now.total + drift;
+  };
+  auto corrects_pins = [&](const Shortfall& after, double trial_drift) {
+    return trial_drift < drift && after.total <= now.total;
+  };
+  for (; (now.total > 0.0 || drift > kPinTolerance) && result.iterations < options.max_iterations;
+       ++result.iterations) {
+    bool moved = false;
+    if (now.total > 0.0) moved = try_step(true, separates);
+    if (drift > kPinTolerance) moved = try_step(false, corrects_pins) || moved;
+    if (!moved) break;
   }
   result.separated = now.total <= 0.0;
   result.min_clearance = now.min_clearance;

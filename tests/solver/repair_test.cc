@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "rig/forward_kinematics.h"
 #include "solver/certify.h"
 #include "solver/energy.h"
@@ -55,6 +57,13 @@ VecX legs_crossed(const Fixture& f, const Vec3& beyond_right_foot = Vec3(-0.05, 
   return pushed(f, "LeftFoot", at[f.skeleton.find("RightFoot")] + beyond_right_foot);
 }
 
+// The key of `motion` at time t (repair keeps every key time of the clip; it may add others).
+size_t key_at(const rig::KeyedMotion& motion, double t) {
+  const auto found = std::find(motion.times.begin(), motion.times.end(), t);
+  EXPECT_NE(found, motion.times.end()) << "no key at t = " << t;
+  return found == motion.times.end() ? 0 : static_cast<size_t>(found - motion.times.begin());
+}
+
 TEST(RepairClip, AHandThroughTheChestComesBackClearAndOnlyAroundTheSpan) {
   const Fixture f;
   const rig::KeyedMotion clip = through_clip(f, hand_in_chest(f));
@@ -64,7 +73,8 @@ TEST(RepairClip, AHandThroughTheChestComesBackClearAndOnlyAroundTheSpan) {
   EXPECT_TRUE(r.clean);
   const MotionCheck after = check_keyed_motion(f.skeleton, f.body, r.motion, options.margin);
   EXPECT_TRUE(after.intersection_free) << "contact at t = " << after.first_contact_time;
-  ASSERT_EQ(r.motion.times, clip.times);
+  EXPECT_EQ(r.motion.times.front(), clip.times.front());
+  EXPECT_EQ(r.motion.times.back(), clip.times.back());
   ASSERT_FALSE(r.spans.empty());
   for (const RepairSpan& span : r.spans) {
     EXPECT_TRUE(span.fixed);
@@ -80,8 +90,9 @@ TEST(RepairClip, AHandThroughTheChestComesBackClearAndOnlyAroundTheSpan) {
       near = near || (clip.times[k] >= span.begin - options.blend && clip.times[k] <= span.end + options.blend);
     if (near) continue;
     ++kept;
+    const size_t out = key_at(r.motion, clip.times[k]);
     for (int j = 0; j < f.skeleton.joint_count(); ++j)
-      EXPECT_EQ(r.motion.rotation[k][j].coeffs(), clip.rotation[k][j].coeffs()) << "key " << k;
+      EXPECT_EQ(r.motion.rotation[out][j].coeffs(), clip.rotation[k][j].coeffs()) << "key " << k;
   }
   EXPECT_GT(kept, 0) << "the fixture's rest keys lie outside the windows";
 }
@@ -128,7 +139,8 @@ TEST(RepairClip, CrossedLegsSeparateWithThePlantedFootHeld) {
         q.segment<3>(3 * j) = rig::coordinates_from_local_rotation(f.skeleton.joint(j), local[j]);
       return rig::joint_positions(f.skeleton, q)[toe];
     };
-    EXPECT_LT((at(r.motion.rotation[k]) - at(clip.rotation[k])).norm(), 1e-3) << "key " << k;
+    EXPECT_LT((at(r.motion.rotation[key_at(r.motion, clip.times[k])]) - at(clip.rotation[k])).norm(), 1e-3)
+        << "key " << k;
   }
 }
 

@@ -1,0 +1,162 @@
+#include "solver/repair_keys.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rig/forward_kinematics.h"
+#include "solver/energy.h"
+
+namespace untangle::solver::repair_detail {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Key times are rounded: an interval this much longer than the dense spacing is not split for it.
+constexpr double kSpacingSlack = 1e-6;
+
+// The clip's local rotations at time t, as glTF plays it (slerp or hold between keys).
+std::vector<Quat> sample_clip(const rig::KeyedMotion& clip, double t) {
+  const std::vector<double>& times = clip.times;
+  if (t <= times.front()) return clip.rotation.front();
+  if (t >= times.back()) return clip.rotation.back();
+  const size_t i = static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
+  if (clip.interpolation == rig::KeyInterpolation::kStep) return clip.rotation[i];
+  const double u = (t - times[i]) / (times[i + 1] - times[i]);
+  std::vector<Quat> out(clip.rotation[i].size());
+  for (size_t j = 0; j < out.size(); ++j) out[j] = clip.rotation[i][j].slerp(u, clip.rotation[i + 1][j]).normalized();
+  return out;
+}
+
+// A key at time t between keys k and k + 1.
+void insert_key(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, size_t k, double t, KeyStates& s) {
+  const double u = (t - s.base.times[k]) / (s.base.times[k + 1] - s.base.times[k]);
+  const auto at = static_cast<std::ptrdiff_t>(k + 1);
+  const std::vector<Quat> local = sample_clip(clip, t);
+  const VecX original = pose_of(skeleton, local);
+  const VecX change = (1.0 - u) * s.change[k] + u * s.change[k + 1];
+  s.base.times.insert(s.base.times.begin() + at, t);
+  s.base.rotation.insert(s.base.rotation.begin() + at, local);
+  s.original.insert(s.original.begin() + at, original);
+  s.change.insert(s.change.begin() + at, change);
+  s.poses.insert(s.poses.begin() + at, original + change);
+  s.core.insert(s.core.begin() + at, s.core[k] && s.core[k + 1]);
+  s.changed.insert(s.changed.begin() + at, change.squaredNorm() > 0.0);
+  s.locked.insert(s.locked.begin() + at, false);
+  s.extra.insert(s.extra.begin() + at, std::max(s.extra[k], s.extra[k + 1]));
+  s.pairs.insert(s.pairs.begin() + at, std::set<int>{});
+}
+
+}  // namespace
+
+VecX pose_of(const rig::Skeleton& skeleton, const std::vector<Quat>& local) {
+  VecX q(skeleton.coordinate_count());
+  for (int j = 0; j < skeleton.joint_count(); ++j)
+    q.segment<3>(3 * j) = rig::coordinates_from_local_rotation(skeleton.joint(j), local[j]);
+  return q;
+}
+
+std::vector<Quat> rotations_of(const rig::Skeleton& skeleton, const VecX& q) {
+  std::vector<Quat> local(skeleton.joint_count());
+  for (int j = 0; j < skeleton.joint_count(); ++j)
+    local[j] = rig::local_rotation(skeleton.joint(j), q.segment<3>(3 * j));
+  return local;
+}
+
+KeyStates initial_states(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, const MotionChecker& checker,
+                         double margin) {
+  const size_t keys = clip.times.size();
+  KeyStates s;
+  s.base = clip;
+  s.original.resize(keys);
+  for (size_t k = 0; k < keys; ++k) s.original[k] = pose_of(skeleton, clip.rotation[k]);
+  s.poses = s.original;
+  s.change.assign(keys, VecX::Zero(skeleton.coordinate_count()));
+  s.core.assign(keys, false);
+  s.changed.assign(keys, false);
+  s.locked.assign(keys, false);
+  for (const size_t k : {size_t{0}, keys - 1})
+    s.locked[k] = checker.energy().evaluate(s.original[k]).min_clearance >= margin;
+  s.extra.assign(keys, 0.0);
+  s.pairs.resize(keys);
+  return s;
+}
+
+rig::KeyedMotion current_motion(const rig::Skeleton& skeleton, const KeyStates& s) {
+  rig::KeyedMotion m = s.base;
+  for (size_t k = 0; k < s.size(); ++k)
+    if (s.changed[k]) m.rotation[k] = rotations_of(skeleton, s.poses[k]);
+  return m;
+}
+
+Problems find_problems(const MotionChecker& checker, const KeyStates& s, const rig::KeyedMotion& motion,
+                       double margin) {
+  const size_t keys = s.size();
+  Problems out;
+  out.key.assign(keys, false);
+  out.interval.assign(keys > 0 ? keys - 1 : 0, false);
+  out.pairs.resize(keys);
+  std::vector<double> clearance;
+  for (size_t k = 0; k < keys; ++k) {
+    checker.energy().evaluate(s.poses[k], &clearance);
+    for (size_t p = 0; p < clearance.size(); ++p) {
+      if (clearance[p] >= margin) continue;
+      out.key[k] = out.any = true;
+      out.pairs[k].insert(static_cast<int>(p));
+    }
+  }
+  for (size_t k = 0; k + 1 < keys; ++k) {
+    rig::KeyedMotion interval;
+    interval.times = {motion.times[k], motion.times[k + 1]};
+    interval.rotation = {motion.rotation[k], motion.rotation[k + 1]};
+    interval.interpolation = motion.interpolation;
+    const MotionCheck check = checker.check_keyed(interval, margin);
+    if (check.intersection_free) continue;
+    out.interval[k] = out.key[k] = out.key[k + 1] = out.any = true;
+    out.pairs[k].insert(check.contact_pair);
+  }
+  return out;
+}
+
+bool subdivide(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, const Problems& problems, double dense,
+               double finest, KeyStates& s) {
+  // Walk from the end so that insertions do not shift the intervals still to visit.
+  bool inserted = false;
+  for (size_t k = problems.interval.size(); k-- > 0;) {
+    if (!problems.interval[k]) continue;
+    const double t0 = s.base.times[k], t1 = s.base.times[k + 1], length = t1 - t0;
+    if (length > dense * (1.0 + kSpacingSlack)) {
+      const int pieces = static_cast<int>(std::ceil(length / dense));
+      for (int i = pieces - 1; i >= 1; --i) insert_key(skeleton, clip, k, t0 + length * i / pieces, s);
+      inserted = true;
+    } else if (length > 2.0 * finest && (s.locked[k] || s.locked[k + 1] || s.extra[k] > 0.0 || s.extra[k + 1] > 0.0)) {
+      insert_key(skeleton, clip, k, 0.5 * (t0 + t1), s);
+      inserted = true;
+    }
+  }
+  return inserted;
+}
+
+VecX blended_change(const KeyStates& s, size_t k, double blend) {
+  if (s.locked[k]) return VecX::Zero(s.change[k].size());
+  if (s.core[k]) return s.change[k];
+  const std::vector<double>& times = s.base.times;
+  int left = -1, right = -1;
+  for (int i = static_cast<int>(k) - 1; i >= 0 && left < 0; --i)
+    if (s.core[i]) left = i;
+  for (size_t i = k + 1; i < times.size() && right < 0; ++i)
+    if (s.core[i]) right = static_cast<int>(i);
+  const double t = times[k];
+  const bool near_left = left >= 0 && t - times[left] < blend;
+  const bool near_right = right >= 0 && times[right] - t < blend;
+  if (near_left && near_right) {  // between two spans closer than two windows: ease from one to the other
+    const double u = (t - times[left]) / (times[right] - times[left]);
+    const double e = u * u * (3.0 - 2.0 * u);
+    return (1.0 - e) * s.change[left] + e * s.change[right];
+  }
+  auto ease = [blend](double distance) { return 0.5 * (1.0 + std::cos(kPi * distance / blend)); };
+  if (near_left) return ease(t - times[left]) * s.change[left];
+  if (near_right) return ease(times[right] - t) * s.change[right];
+  return VecX::Zero(s.change[k].size());
+}
+
+}  // namespace untangle::solver::repair_detail
