@@ -6,6 +6,7 @@ add_library(untangle_cli_commands STATIC
   motion_output.cc
   options.cc
   pose_library.cc
+  repair_command.cc
   report.cc
   solve_commands.cc)
 target_link_libraries(untangle_cli_commands PUBLIC untangle_io untangle_solver untangle_mesh_gen PRIVATE nlohmann_json::nlohmann_json)

@@ -9,5 +9,6 @@ int run_interpolate(const Options& options);
 int run_verify(const Options& options);
 int run_info(const Options& options);
 int run_export_vtk(const Options& options);
+int run_repair(const Options& options);
 
 }  // namespace untangle::cli

@@ -19,6 +19,8 @@ constexpr double kMinSpeed = 0.01;  // rad/s
 constexpr double kMaxSpeed = 100.0;
 constexpr long long kMinMaxSteps = 1;
 constexpr long long kMaxMaxSteps = 1000000;
+constexpr double kMinMarginMm = 0.0;
+constexpr double kMaxMarginMm = 100.0;
 
 // A decimal number as people write it: optional sign, digits with at most one point, optional
 // exponent. strtod alone would also take "inf", "nan", hex floats and leading blanks.
@@ -79,6 +81,7 @@ const char* usage() {
          "  verify MOTION.glb                         check every instant of every animation for penetration\n"
          "  info FILE.glb                             joints, capsules, pairs, energy and clearance\n"
          "  export-vtk MOTION.glb -o DIR              each frame's capsules and skinned surface as .vtp, plus DIR/motion.pvd\n"
+         "  repair CLIP.glb -o FIXED.glb              remove self-penetration from a clip with the smallest change\n"
          "  make-character -o FILE.glb                generate the default character (mesh, skin, capsules, limits)\n"
          "  make-poses CHARACTER.glb SCRIPT.txt -o DIR walk each pose of the script; write the tangled ones as DIR/NAME.glb\n"
          "options:\n"
@@ -91,6 +94,9 @@ const char* usage() {
          "  --max-steps N       solver step limit, an integer from 1 to 1000000\n"
          "  --limits FILE.json  joint limits that win over the file's and the human defaults:\n"
          "                      {\"JointName\": [[xlo, xhi], [ylo, yhi], [zlo, zhi]], ...} in degrees (rest . Rz . Ry . Rx)\n"
+         "  --margin MM         repair: the clearance every pair keeps at every instant, 0 to 100 (default 2)\n"
+         "  --animation NAME    repair: the clip to repair (default: the file's only clip)\n"
+         "  --all               repair: every clip of the file\n"
          "exit: 0 done, 1 verify found a penetration, 2 bad input, 3 the solver did not reach its goal\n";
 }
 
@@ -145,6 +151,14 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
         return std::nullopt;
       }
       o.max_steps = static_cast<int>(steps);
+    } else if (word == "--margin") {
+      if (!real_in(o.margin_mm, kMinMarginMm, kMaxMarginMm, "(millimetres)")) return std::nullopt;
+    } else if (word == "--animation") {
+      const auto v = value("an animation name");
+      if (!v) return std::nullopt;
+      o.animation = *v;
+    } else if (word == "--all") {
+      o.all_animations = true;
     } else if (word == "--limits") {
       const auto v = value("a JSON file of joint limits");
       if (!v) return std::nullopt;

@@ -17,6 +17,9 @@ struct Options {
   int max_steps = 0;                // --max-steps, 0 = the solver's default
   std::vector<std::string> pins;    // --pin JOINT (repeatable): hold that joint where it starts
   std::string limits_file;          // --limits FILE.json: per-joint limits that win over the file's
+  double margin_mm = 2.0;           // --margin MM: repair keeps every pair at least this far apart
+  std::string animation;            // --animation NAME: the clip repair works on
+  bool all_animations = false;      // --all: repair every clip of the file
 };
 
 // Parses argv; on a bad word returns nullopt and fills `error` with a sentence.

@@ -23,6 +23,12 @@ void Summary::set(const std::string& key, double value) {
 void Summary::set(const std::string& key, int value) { impl_->object[key] = value; }
 void Summary::set(const std::string& key, bool value) { impl_->object[key] = value; }
 void Summary::set(const std::string& key, const std::string& value) { impl_->object[key] = value; }
+void Summary::set(const std::string& key, const std::vector<std::string>& values) { impl_->object[key] = values; }
+void Summary::append(const std::string& key, const Summary& item) {
+  nlohmann::ordered_json& list = impl_->object[key];
+  if (!list.is_array()) list = nlohmann::ordered_json::array();
+  list.push_back(item.impl_->object);
+}
 std::string Summary::json() const { return impl_->object.dump(); }
 
 int report_error(const Status& status, bool json) {

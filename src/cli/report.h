@@ -2,6 +2,7 @@
 // What a subcommand tells the user: a human sentence on stderr/stdout, or one line of JSON, and
 // the exit code (0 done, 1 penetration found, 2 bad input, 3 solver fell short).
 #include <string>
+#include <vector>
 
 #include "core/status.h"
 
@@ -21,6 +22,9 @@ class Summary {
   void set(const std::string& key, int value);
   void set(const std::string& key, bool value);
   void set(const std::string& key, const std::string& value);
+  void set(const std::string& key, const std::vector<std::string>& values);
+  // Appends `item` as one object to the array `key` (made on first use).
+  void append(const std::string& key, const Summary& item);
   std::string json() const;
 
  private:

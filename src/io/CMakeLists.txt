@@ -1,8 +1,9 @@
 # glTF in and out. tinygltf and nlohmann-json stay PRIVATE: no header outside io sees them
-# (document.h, accessor.h, node_transform.h, buffer_pack.h and read_parts.h are private to io).
+# (document.h, accessor.h, node_transform.h, buffer_pack.h, read_parts.h and write_parts.h are private to io).
 add_library(untangle_io STATIC
   accessor.cc
   animation_read.cc
+  animation_write.cc
   atomic_file.cc
   buffer_pack.cc
   character_read.cc

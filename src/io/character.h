@@ -86,4 +86,11 @@ Status save_pose(const Character& character, const VecX& q, const std::string& p
 Status save_motion(const Character& character, const rig::Motion& motion,
                    const std::string& animation_name, const std::string& path);
 
+// Writes the character (in its file's pose) with the joint rotations of each named animation of
+// the file replaced by `replacements[i].keys` (LINEAR or STEP at its key times): a repaired clip
+// under its own name. Other channels (root translation, scale, other nodes) and other animations
+// stay as they were. Atomic like save_pose.
+Status save_animations(const Character& character, const std::vector<NamedAnimation>& replacements,
+                       const std::string& path);
+
 }  // namespace untangle::io

@@ -13,13 +13,10 @@
 #include "io/character.h"
 #include "io/document.h"
 #include "io/node_transform.h"
+#include "io/write_parts.h"
 #include "rig/forward_kinematics.h"
 
 namespace untangle::io {
-
-namespace {
-
-enum class Format { kGlb, kGltf };
 
 StatusOr<Format> output_format(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -29,7 +26,6 @@ StatusOr<Format> output_format(const std::string& path) {
   return invalid_input(path + ": unknown output format '" + ext + "' (write .glb or .gltf)");
 }
 
-// The character can be written: it came from a file and its skeleton still maps onto it.
 Status check_character(const Character& ch, const std::string& out) {
   if (!ch.document) return invalid_input(out + ": the character has no glTF document to write into");
   const int nodes = static_cast<int>(ch.document->model.nodes.size());
@@ -39,6 +35,8 @@ Status check_character(const Character& ch, const std::string& out) {
     if (n < 0 || n >= nodes) return invalid_input(out + ": the character's joints do not match its document");
   return Status::ok();
 }
+
+namespace {
 
 Status check_pose(const Character& ch, const VecX& q, const std::string& out, const std::string& what) {
   if (q.size() != ch.skeleton.coordinate_count())
@@ -103,9 +101,8 @@ bool keep_image_as_is(const std::string*, const std::string*, const tinygltf::Im
   return false;
 }
 
-// The copy of the document with the pose applied, buffers packed. The file's own animations stay
-// as they were: they are the user's work, and packing moves views without renumbering them, so
-// their accessors still point at the same keys.
+}  // namespace
+
 StatusOr<tinygltf::Model> posed_copy(const Character& ch, const VecX& q) {
   tinygltf::Model m = ch.document->model;
   if (Status s = set_joint_rotations(m, ch, q); !s.is_ok()) return s;
@@ -113,6 +110,8 @@ StatusOr<tinygltf::Model> posed_copy(const Character& ch, const VecX& q) {
   if (Status s = pack_buffers(m, ch.path); !s.is_ok()) return s;
   return m;
 }
+
+namespace {
 
 // `wanted`, or the first of "wanted.1", "wanted.2", ... that no animation of `m` is called yet,
 // so that players and tools that pick animations by name can tell the new one from the file's.
@@ -125,6 +124,8 @@ std::string unused_animation_name(const tinygltf::Model& m, const std::string& w
   for (size_t k = 1;; ++k)
     if (const std::string name = wanted + "." + std::to_string(k); !taken(name)) return name;
 }
+
+}  // namespace
 
 Status serialize_and_write(tinygltf::Model& m, Format format, const std::string& out, const std::string& source) {
   if (Status s = fill_position_bounds(m, source); !s.is_ok()) return s;
@@ -142,6 +143,8 @@ Status serialize_and_write(tinygltf::Model& m, Format format, const std::string&
   if (!ok || !bytes) return io_error(out + ": serialising glTF failed");
   return write_file_atomically(out, bytes.str());
 }
+
+namespace {
 
 // Hook for a moving root: rig::Motion keeps the root in place (self-collision does not depend on
 // where the body stands), so there is no translation track yet. When motions carry one, return
@@ -187,43 +190,15 @@ Status save_motion(const Character& character, const rig::Motion& motion, const 
                             {times.front()}, {times.back()});
   tinygltf::Animation anim;
   anim.name = unused_animation_name(m, animation_name);
-  auto add_channel = [&](int node, const char* target, int output) {
-    tinygltf::AnimationSampler sampler;
-    sampler.input = time_accessor;
-    sampler.output = output;
-    sampler.interpolation = "LINEAR";
-    anim.samplers.push_back(sampler);
-    tinygltf::AnimationChannel channel;
-    channel.sampler = static_cast<int>(anim.samplers.size()) - 1;
-    channel.target_node = node;
-    channel.target_path = target;
-    anim.channels.push_back(channel);
-  };
-  std::vector<float> values(4 * frames);
-  for (int j = 0; j < character.skeleton.joint_count(); ++j) {
-    const rig::Joint& joint = character.skeleton.joint(j);
-    Quat previous = Quat::Identity();
-    for (size_t k = 0; k < frames; ++k) {
-      Quat q = rig::local_rotation(joint, motion.frames[k].segment<3>(3 * j));
-      // q and -q are one rotation, but players slerp between the stored numbers: keep each key on
-      // the side of its predecessor so that every interval takes the short way.
-      if (k > 0 && previous.coeffs().dot(q.coeffs()) < 0.0) q.coeffs() *= -1.0;
-      previous = q;
-      values[4 * k] = static_cast<float>(q.x());
-      values[4 * k + 1] = static_cast<float>(q.y());
-      values[4 * k + 2] = static_cast<float>(q.z());
-      values[4 * k + 3] = static_cast<float>(q.w());
-    }
-    const int view = append_view(m, values.data(), values.size() * sizeof(float));
-    add_channel(character.joint_nodes[j], "rotation", append_float_accessor(m, view, TINYGLTF_TYPE_VEC4, frames, {}, {}));
-  }
+  append_rotation_channels(m, character, rig::keyed_from_motion(character.skeleton, motion), time_accessor, anim);
   const std::vector<Vec3> root_track = root_translation_track(character, motion);
   if (root_track.size() == frames) {
     std::vector<float> t(3 * frames);
     for (size_t k = 0; k < frames; ++k)
       for (int c = 0; c < 3; ++c) t[3 * k + c] = static_cast<float>(root_track[k][c]);
     const int view = append_view(m, t.data(), t.size() * sizeof(float));
-    add_channel(character.joint_nodes[0], "translation", append_float_accessor(m, view, TINYGLTF_TYPE_VEC3, frames, {}, {}));
+    add_channel(anim, time_accessor, append_float_accessor(m, view, TINYGLTF_TYPE_VEC3, frames, {}, {}), "LINEAR",
+                character.joint_nodes[0], "translation");
   }
   m.animations.push_back(std::move(anim));
   return serialize_and_write(m, *format, path, character.path);

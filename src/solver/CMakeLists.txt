@@ -8,6 +8,7 @@ add_library(untangle_solver STATIC
   pose_drag.cc
   repair.cc
   repair_keys.cc
+  repair_reroute.cc
   separate.cc
   smooth.cc
   unfold.cc)

@@ -31,6 +31,8 @@ constexpr double kDenseSpacing = 1.0 / 30.0;
 constexpr double kFinestSpacing = 1.0 / 480.0;
 // The extra clearance grows in steps of the margin, or of this for tiny margins (metres).
 constexpr double kExtraUnitFloor = 1e-3;
+// A planted joint counts as held at one spot over a span when it moves less than this (metres).
+constexpr double kSamePlace = 1e-3;
 // A separation target no pair falls below: separation then only brings pins back.
 constexpr double kNoClearanceAsked = -1e9;
 
@@ -44,7 +46,8 @@ std::vector<rig::Pin> pins_at(const rig::Skeleton& skeleton, const VecX& origina
 // Spans: runs of core keys; each reports its changes over its blend windows too, and whether the
 // repaired clip clears the margin from the key before it to the key after it.
 std::vector<RepairSpan> report_spans(const MotionChecker& checker, const KeyStates& state,
-                                     const rig::KeyedMotion& repaired, double blend, double margin) {
+                                     const rig::KeyedMotion& repaired, double blend, double margin,
+                                     std::vector<std::pair<size_t, size_t>>& ranges) {
   const rig::Skeleton& skeleton = checker.energy().skeleton();
   const std::vector<double>& times = state.base.times;
   const size_t keys = state.size();
@@ -79,8 +82,9 @@ std::vector<RepairSpan> report_spans(const MotionChecker& checker, const KeyStat
       around.times.push_back(times[i]);
       around.rotation.push_back(repaired.rotation[i]);
     }
-    span.fixed = checker.check_keyed(around, margin).intersection_free;
+    span.fixed = checker.check_keyed(around, 0.0).intersection_free;
     spans.push_back(span);
+    ranges.emplace_back(k, last);
     k = last + 1;
   }
   return spans;
@@ -139,6 +143,26 @@ std::vector<std::vector<rig::Pin>> holds_per_key(const rig::Skeleton& skeleton, 
   return holds;
 }
 
+// The joints held at every key from a to b, at one spot: pins a route from key a to key b can keep.
+// False when some key of the range holds a joint that is not held so throughout (a foot that
+// plants or lifts inside it): no single route holds that.
+bool common_holds(const std::vector<std::vector<rig::Pin>>& holds, size_t a, size_t b, std::vector<rig::Pin>& out) {
+  out.clear();
+  for (const rig::Pin& pin : holds[a]) {
+    bool throughout = true;
+    for (size_t k = a + 1; k <= b && throughout; ++k)
+      throughout = std::any_of(holds[k].begin(), holds[k].end(), [&](const rig::Pin& other) {
+        return other.joint == pin.joint && (other.target - pin.target).norm() <= kSamePlace;
+      });
+    if (throughout) out.push_back(pin);
+  }
+  for (size_t k = a; k <= b; ++k)
+    for (const rig::Pin& pin : holds[k])
+      if (std::none_of(out.begin(), out.end(), [&](const rig::Pin& kept) { return kept.joint == pin.joint; }))
+        return false;
+  return true;
+}
+
 }  // namespace
 
 RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
@@ -192,10 +216,31 @@ RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, c
     result.motion = current_motion(skeleton, state);
   }
 
-  const MotionCheck final_check = checker.check_keyed(result.motion, options.margin);
+  std::vector<std::pair<size_t, size_t>> ranges;
+  result.spans = report_spans(checker, state, result.motion, options.blend, options.margin, ranges);
+  // A span pushing out could not clear, or cleared by straying further than a route around would,
+  // takes the route (from the last span, so that the key indices of the earlier ones stay put).
+  for (size_t i = result.spans.size(); i-- > 0;) {
+    RepairSpan& span = result.spans[i];
+    const auto [first, last] = ranges[i];
+    if (first == 0 || last + 1 >= result.motion.times.size()) continue;
+    std::vector<rig::Pin> pins;
+    if (!common_holds(holds, first - 1, last + 1, pins)) continue;
+    const double ta = result.motion.times[first - 1], tb = result.motion.times[last + 1];
+    rig::KeyedMotion rerouted = result.motion;
+    const Reroute reroute = reroute_span(skeleton, body, clip, first - 1, last + 1, options.margin, pins, rerouted);
+    if (!reroute.ok) continue;
+    if (span.fixed && deviation(rerouted, clip, ta, tb) >= deviation(result.motion, clip, ta, tb)) continue;
+    result.motion = std::move(rerouted);
+    span.fixed = true;
+    span.rerouted = true;
+    span.keys_changed = reroute.keys;
+    span.max_joint_change = reroute.max_joint_change;
+    span.max_displacement = reroute.max_displacement;
+  }
+  const MotionCheck final_check = checker.check_keyed(result.motion, 0.0);
   result.clean = final_check.intersection_free;
   result.min_clearance = final_check.min_clearance;
-  result.spans = report_spans(checker, state, result.motion, options.blend, options.margin);
   return result;
 }
 

@@ -11,8 +11,12 @@
 // 4. The whole clip is checked again at every instant. An interval that still comes too close gets
 //    keys inserted (sampled from the clip: sparse keys, a slerp between two poses, leave the change
 //    no room otherwise), or its keys are pushed further (a larger target); a few rounds at most.
-//    A clear first or last key never changes: the clip starts and ends where it did. What is left
-//    is reported.
+//    A clear first or last key never changes: the clip starts and ends where it did.
+// 5. A span that still fails, or that pushing out cleared by straying further from the clip than a
+//    route around would, is one where the clip takes a limb through the body to the other side:
+//    no push brings it back the way it came and still arrives. Its keys are replaced by a clear
+//    route between the keys around it (the solver's interpolation), timed like the span and pulled
+//    toward the clip as far as it stays clear. What is left is reported.
 #include <string>
 #include <vector>
 
@@ -24,7 +28,9 @@
 namespace untangle::solver {
 
 struct RepairOptions {
-  double margin = 0.002;   // metres: every instant of the result keeps at least this clearance
+  // Metres: spans are where pairs come closer than this, and pushing out aims for it. A route
+  // around is kept as clear as it can be, at least intersection-free.
+  double margin = 0.002;
   double blend = 0.25;     // seconds over which a span's change fades in and out
   std::vector<int> pins;   // joints held where the clip has them, at every key
   bool hold_planted_feet = true;  // joints that rest on the clip's ground are held (planted_joints)
@@ -37,7 +43,8 @@ struct RepairSpan {
   int keys_changed = 0;            // keys of the span and its blend windows whose values changed
   double max_joint_change = 0.0;   // radians: the largest change of one joint's local rotation
   double max_displacement = 0.0;   // metres: the largest move of a joint's world position
-  bool fixed = false;              // every instant of the span clears the margin after repair
+  bool fixed = false;              // every instant of the span is intersection-free after repair
+  bool rerouted = false;           // pushing out could not clear it: its keys follow a route around
 };
 
 struct RepairResult {
@@ -45,7 +52,8 @@ struct RepairResult {
   // and their windows keep the clip's values, and a clear first and last key stay as they were.
   rig::KeyedMotion motion;
   std::vector<RepairSpan> spans;
-  bool clean = false;            // the whole result clears the margin at every instant
+  bool clean = false;            // the whole result is intersection-free at every instant
+
   double min_clearance = 0.0;    // metres, over every instant of the result
 };
 

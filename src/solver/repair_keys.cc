@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rig/euler.h"
 #include "rig/forward_kinematics.h"
 #include "solver/energy.h"
 
@@ -13,18 +14,14 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 // Key times are rounded: an interval this much longer than the dense spacing is not split for it.
 constexpr double kSpacingSlack = 1e-6;
+// Instants at which two clips are compared over a span.
+constexpr int kDeviationSamples = 64;
 
-// The clip's local rotations at time t, as glTF plays it (slerp or hold between keys).
-std::vector<Quat> sample_clip(const rig::KeyedMotion& clip, double t) {
-  const std::vector<double>& times = clip.times;
-  if (t <= times.front()) return clip.rotation.front();
-  if (t >= times.back()) return clip.rotation.back();
-  const size_t i = static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
-  if (clip.interpolation == rig::KeyInterpolation::kStep) return clip.rotation[i];
-  const double u = (t - times[i]) / (times[i + 1] - times[i]);
-  std::vector<Quat> out(clip.rotation[i].size());
-  for (size_t j = 0; j < out.size(); ++j) out[j] = clip.rotation[i][j].slerp(u, clip.rotation[i + 1][j]).normalized();
-  return out;
+bool within_limits(const rig::Joint& joint, const Vec3& e) {
+  constexpr double kSlack = 1e-9;
+  for (int c = 0; c < 3; ++c)
+    if (e[c] < joint.limits[c].lo - kSlack || e[c] > joint.limits[c].hi + kSlack) return false;
+  return true;
 }
 
 // A key at time t between keys k and k + 1.
@@ -32,7 +29,7 @@ void insert_key(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, siz
   const double u = (t - s.base.times[k]) / (s.base.times[k + 1] - s.base.times[k]);
   const auto at = static_cast<std::ptrdiff_t>(k + 1);
   const std::vector<Quat> local = sample_clip(clip, t);
-  const VecX original = pose_of(skeleton, local);
+  const VecX original = pose_near(skeleton, local, s.original[k]);
   const VecX change = (1.0 - u) * s.change[k] + u * s.change[k + 1];
   s.base.times.insert(s.base.times.begin() + at, t);
   s.base.rotation.insert(s.base.rotation.begin() + at, local);
@@ -48,10 +45,43 @@ void insert_key(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, siz
 
 }  // namespace
 
+std::vector<Quat> sample_clip(const rig::KeyedMotion& clip, double t) {
+  const std::vector<double>& times = clip.times;
+  if (t <= times.front()) return clip.rotation.front();
+  if (t >= times.back()) return clip.rotation.back();
+  const size_t i = static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
+  if (clip.interpolation == rig::KeyInterpolation::kStep) return clip.rotation[i];
+  const double u = (t - times[i]) / (times[i + 1] - times[i]);
+  std::vector<Quat> out(clip.rotation[i].size());
+  for (size_t j = 0; j < out.size(); ++j) out[j] = clip.rotation[i][j].slerp(u, clip.rotation[i + 1][j]).normalized();
+  return out;
+}
+
 VecX pose_of(const rig::Skeleton& skeleton, const std::vector<Quat>& local) {
   VecX q(skeleton.coordinate_count());
   for (int j = 0; j < skeleton.joint_count(); ++j)
     q.segment<3>(3 * j) = rig::coordinates_from_local_rotation(skeleton.joint(j), local[j]);
+  return q;
+}
+
+VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, const VecX& reference) {
+  VecX q = pose_of(skeleton, local);
+  auto distance = [](const Vec3& a, const Vec3& b) {
+    double d = 0.0;
+    for (int c = 0; c < 3; ++c) d += std::abs(rig::wrap_angle(a[c] - b[c]));
+    return d;
+  };
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    const Vec3 e = q.segment<3>(3 * j), r = reference.segment<3>(3 * j);
+    const Vec3 twin(rig::wrap_angle(e.x() + kPi), rig::wrap_angle(kPi - e.y()), rig::wrap_angle(e.z() + kPi));
+    // Within the joint's limits first (as coordinates_from_local_rotation decides), nearest second.
+    const bool e_inside = within_limits(skeleton.joint(j), e), twin_inside = within_limits(skeleton.joint(j), twin);
+    if (twin_inside != e_inside) {
+      if (twin_inside) q.segment<3>(3 * j) = twin;
+    } else if (distance(twin, r) < distance(e, r)) {
+      q.segment<3>(3 * j) = twin;
+    }
+  }
   return q;
 }
 
@@ -68,7 +98,8 @@ KeyStates initial_states(const rig::Skeleton& skeleton, const rig::KeyedMotion& 
   KeyStates s;
   s.base = clip;
   s.original.resize(keys);
-  for (size_t k = 0; k < keys; ++k) s.original[k] = pose_of(skeleton, clip.rotation[k]);
+  for (size_t k = 0; k < keys; ++k)
+    s.original[k] = k == 0 ? pose_of(skeleton, clip.rotation[k]) : pose_near(skeleton, clip.rotation[k], s.original[k - 1]);
   s.poses = s.original;
   s.change.assign(keys, VecX::Zero(skeleton.coordinate_count()));
   s.core.assign(keys, false);
@@ -134,6 +165,16 @@ bool subdivide(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, cons
     }
   }
   return inserted;
+}
+
+double deviation(const rig::KeyedMotion& motion, const rig::KeyedMotion& clip, double ta, double tb) {
+  double total = 0.0;
+  for (int i = 0; i < kDeviationSamples; ++i) {
+    const double t = ta + (tb - ta) * i / (kDeviationSamples - 1);
+    const std::vector<Quat> a = sample_clip(motion, t), b = sample_clip(clip, t);
+    for (size_t j = 0; j < a.size(); ++j) total += rig::rotation_angle_between(a[j], b[j]);
+  }
+  return total / kDeviationSamples;
 }
 
 VecX blended_change(const KeyStates& s, size_t k, double blend) {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "rig/body.h"
 #include "rig/motion.h"
 #include "rig/pin.h"
 #include "rig/skeleton.h"
@@ -34,6 +35,12 @@ struct Problems {
 };
 
 VecX pose_of(const rig::Skeleton& skeleton, const std::vector<Quat>& local);
+// The coordinates of `local` nearest `reference`, joint by joint: each rotation has two Euler
+// triples (euler.h), and a clip's keys must agree on which, or a locked axis would read 0 at one
+// key and 180 degrees at the next and the solver could not move between them.
+VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, const VecX& reference);
+// The clip's local rotations at time t, as glTF plays it (slerp or hold between keys).
+std::vector<Quat> sample_clip(const rig::KeyedMotion& clip, double t);
 std::vector<Quat> rotations_of(const rig::Skeleton& skeleton, const VecX& q);
 
 KeyStates initial_states(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, const MotionChecker& checker,
@@ -55,5 +62,27 @@ bool subdivide(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, cons
 // The change of key k given the changes of the core keys: its own inside a span, eased in from the
 // neighbouring core keys within the blend window outside, zero beyond and at locked keys.
 VecX blended_change(const KeyStates& state, size_t k, double blend);
+
+// How far `motion` strays from `clip` over [ta, tb]: the mean, over evenly spaced instants, of the
+// summed joint rotation angles between the two (radians).
+double deviation(const rig::KeyedMotion& motion, const rig::KeyedMotion& clip, double ta, double tb);
+
+// What replaced one span's keys when pushing out could not clear it.
+struct Reroute {
+  bool ok = false;
+  int keys = 0;                  // keys strictly between the two kept ones
+  double max_joint_change = 0.0; // radians, against the clip at the same instants
+  double max_displacement = 0.0; // metres
+};
+
+// For a span that pushing out cannot clear (a limb that the clip takes through the body to the
+// other side cannot be pushed back the way it came and still arrive): replaces the keys strictly
+// between keys a and b of `motion` by a clear route from key a's pose to key b's (the solver's
+// interpolation on capsules grown by half the margin, smoothed), timed over the same interval, then pulls each new key toward the clip
+// at its instant as far as it stays clear, so the result strays as little as the route allows.
+// `pins` hold along the whole route. Key a and key b must be clear; `motion` is left as it was
+// when no route is found.
+Reroute reroute_span(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip, size_t a,
+                     size_t b, double margin, const std::vector<rig::Pin>& pins, rig::KeyedMotion& motion);
 
 }  // namespace untangle::solver::repair_detail

@@ -1,0 +1,146 @@
+// Rerouting a span that pushing out cannot clear (repair_keys.h): a clear route, timed like the
+// span, pulled toward the clip.
+#include <algorithm>
+#include <cmath>
+
+#include "rig/euler.h"
+#include "rig/forward_kinematics.h"
+#include "solver/energy.h"
+#include "solver/interpolate.h"
+#include "solver/repair_keys.h"
+#include "solver/output_motion.h"
+
+namespace untangle::solver::repair_detail {
+
+namespace {
+
+// Passes over the new keys, each trying these fractions of the way to the clip.
+constexpr int kPullPasses = 24;
+constexpr double kPullFractions[] = {1.0, 0.5, 0.25, 0.125};
+// Capsule growth tried for the route, in margins (each capsule grows by this, a pair by twice it).
+constexpr double kGrowths[] = {0.5, 0.25, 0.0};
+// Pulled keys keep pinned joints within this of their spots (metres).
+constexpr double kPinHold = 1e-3;
+
+// Whether key k of `keys` (poses at `times`) is clear by the margin, with both of its intervals.
+bool clear_around(const MotionChecker& checker, const std::vector<double>& times,
+                  const std::vector<std::vector<Quat>>& rotations, size_t k, rig::KeyInterpolation interpolation) {
+  rig::KeyedMotion around;
+  around.interpolation = interpolation;
+  for (size_t i = k > 0 ? k - 1 : k; i <= std::min(k + 1, times.size() - 1); ++i) {
+    around.times.push_back(times[i]);
+    around.rotation.push_back(rotations[i]);
+  }
+  return checker.check_keyed(around, 0.0).intersection_free;
+}
+
+Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
+                                size_t a, size_t b, double growth, const std::vector<rig::Pin>& pins,
+                                rig::KeyedMotion& motion) {
+  Reroute out;
+  rig::Body grown = body;
+  for (rig::Segment& segment : grown.segments) segment.radius += growth;
+  const MotionChecker checker(skeleton, grown);
+  const VecX qa = pose_of(skeleton, motion.rotation[a]), qb = pose_near(skeleton, motion.rotation[b], qa);
+  InterpolateOptions options;
+  options.pins = pins;
+  const InterpolateResult route = interpolate(skeleton, grown, qa, qb, options);
+  if (!route.success) return out;
+  // The same motion the CLI and the editor make of a route: smoothed unless pinned, checked as
+  // glTF plays it.
+  OutputMotionOptions shape;
+  shape.has_pins = !pins.empty();
+  const OutputMotion shaped = make_output_motion(skeleton, grown, route.path, shape);
+  if (!shaped.ok || shaped.motion.frames.size() < 2) return out;
+  std::vector<VecX> path = shaped.motion.frames;
+  auto pins_held = [&](const VecX& q) {
+    const std::vector<Vec3> at = rig::joint_positions(skeleton, q);
+    return std::all_of(pins.begin(), pins.end(),
+                       [&](const rig::Pin& pin) { return (at[pin.joint] - pin.target).norm() <= kPinHold; });
+  };
+
+  // The route's poses timed evenly by arc length over [t_a, t_b]; the ends are keys a and b.
+  const double ta = motion.times[a], tb = motion.times[b];
+  std::vector<double> arc(path.size(), 0.0);
+  for (size_t i = 1; i < path.size(); ++i) arc[i] = arc[i - 1] + (path[i] - path[i - 1]).norm();
+  std::vector<double> times;
+  std::vector<std::vector<Quat>> rotations;
+  for (size_t i = 0; i < path.size(); ++i) {
+    times.push_back(arc.back() > 0.0 ? ta + (tb - ta) * arc[i] / arc.back() : ta + (tb - ta) * i / (path.size() - 1));
+    rotations.push_back(rotations_of(skeleton, path[i]));
+  }
+  times.front() = ta;
+  times.back() = tb;
+  rotations.front() = motion.rotation[a];
+  rotations.back() = motion.rotation[b];
+  for (size_t i = 1; i < times.size(); ++i)
+    if (!(times[i] > times[i - 1])) return out;  // a route too fine for the span's time
+  for (size_t i = 1; i + 1 < path.size(); ++i)
+    if (!clear_around(checker, times, rotations, i, motion.interpolation)) return out;
+
+  // Pull toward the clip: each new key moves toward the clip's pose at its instant while it and
+  // its two intervals stay clear.
+  for (int pass = 0; pass < kPullPasses; ++pass) {
+    bool moved = false;
+    for (size_t i = 1; i + 1 < path.size(); ++i) {
+      const VecX reference = pose_near(skeleton, sample_clip(clip, times[i]), path[i]);
+      for (const double fraction : kPullFractions) {
+        const VecX trial = path[i] + fraction * (reference - path[i]);
+        if ((trial - path[i]).norm() < 1e-6) break;
+        if (!pins_held(trial)) continue;
+        const std::vector<Quat> saved = rotations[i];
+        rotations[i] = rotations_of(skeleton, trial);
+        if (clear_around(checker, times, rotations, i, motion.interpolation)) {
+          path[i] = trial;
+          moved = true;
+          break;
+        }
+        rotations[i] = saved;
+      }
+    }
+    if (!moved) break;
+  }
+
+  rig::KeyedMotion result;
+  result.interpolation = motion.interpolation;
+  for (size_t k = 0; k < a; ++k) {
+    result.times.push_back(motion.times[k]);
+    result.rotation.push_back(motion.rotation[k]);
+  }
+  for (size_t i = 0; i < times.size(); ++i) {
+    result.times.push_back(times[i]);
+    result.rotation.push_back(rotations[i]);
+  }
+  for (size_t k = b + 1; k < motion.times.size(); ++k) {
+    result.times.push_back(motion.times[k]);
+    result.rotation.push_back(motion.rotation[k]);
+  }
+  for (size_t i = 1; i + 1 < times.size(); ++i) {
+    const std::vector<Quat> reference = sample_clip(clip, times[i]);
+    for (size_t j = 0; j < reference.size(); ++j)
+      out.max_joint_change = std::max(out.max_joint_change, rig::rotation_angle_between(reference[j], rotations[i][j]));
+    const std::vector<Vec3> before = rig::joint_positions(skeleton, pose_near(skeleton, reference, path[i]));
+    const std::vector<Vec3> after = rig::joint_positions(skeleton, path[i]);
+    for (size_t j = 0; j < before.size(); ++j)
+      out.max_displacement = std::max(out.max_displacement, (after[j] - before[j]).norm());
+  }
+  motion = std::move(result);
+  out.ok = true;
+  out.keys = static_cast<int>(times.size()) - 2;
+  return out;
+}
+
+}  // namespace
+
+Reroute reroute_span(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip, size_t a,
+                     size_t b, double margin, const std::vector<rig::Pin>& pins, rig::KeyedMotion& motion) {
+  // The route is planned on capsules grown by half the margin (clear there is clear by the margin),
+  // or by less where that leaves no way through.
+  for (const double growth : kGrowths) {
+    Reroute out = route_on_grown_capsules(skeleton, body, clip, a, b, growth * margin, pins, motion);
+    if (out.ok) return out;
+  }
+  return Reroute{};
+}
+
+}  // namespace untangle::solver::repair_detail
