@@ -58,6 +58,10 @@ Quat local_rotation(const Joint& joint, const Vec3& e) {
 }
 
 namespace {
+// Files store rotations as 32-bit floats: a pose written at a joint limit reads back up to this
+// far past it (radians), and must not flip to its Euler twin for that.
+constexpr double kFloatAngle = 1e-5;
+
 // How far outside the limits a coordinate triple lies (0 when inside).
 double limit_violation(const Joint& joint, const Vec3& e) {
   double v = 0.0;
@@ -77,8 +81,8 @@ Vec3 coordinates_from_local_rotation(const Joint& joint, const Quat& local) {
   // The twin (|y| > 90°) only when it lies inside the limits and the first solution does not: a
   // rotation outside the limits either way keeps the first, whose axes mean what they say (the
   // twin of a slightly bent elbow has its hinge turned half round).
-  const bool twin_inside = limit_violation(joint, pair[1]) <= 1e-12;
-  return twin_inside && limit_violation(joint, pair[0]) > 1e-12 ? pair[1] : pair[0];
+  const bool twin_inside = limit_violation(joint, pair[1]) <= kFloatAngle;
+  return twin_inside && limit_violation(joint, pair[0]) > kFloatAngle ? pair[1] : pair[0];
 }
 
 std::vector<Vec3> joint_positions(const Skeleton& skeleton, const VecX& q) {

@@ -19,6 +19,8 @@ constexpr int kPullPasses = 24;
 constexpr double kPullFractions[] = {1.0, 0.5, 0.25, 0.125};
 // Capsule growth tried for the route, in margins (each capsule grows by this, a pair by twice it).
 constexpr double kGrowths[] = {0.5, 0.25, 0.0};
+// Interpolation step lengths tried for a route (radians; the first is the solver's default).
+constexpr double kRouteSteps[] = {0.05, 0.035, 0.07};
 // Pulled keys keep pinned joints within this of their spots (metres).
 constexpr double kPinHold = 1e-3;
 
@@ -42,9 +44,16 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
   for (rig::Segment& segment : grown.segments) segment.radius += growth;
   const MotionChecker checker(skeleton, grown);
   const VecX qa = pose_of(skeleton, motion.rotation[a]), qb = pose_near(skeleton, motion.rotation[b], qa);
-  InterpolateOptions options;
-  options.pins = pins;
-  const InterpolateResult route = interpolate(skeleton, grown, qa, qb, options);
+  // The walk between two fronts is sensitive to where it starts; a stalled walk is tried again
+  // with other step lengths before the route is given up.
+  InterpolateResult route;
+  for (const double step : kRouteSteps) {
+    InterpolateOptions options;
+    options.pins = pins;
+    options.step = step;
+    route = interpolate(skeleton, grown, qa, qb, options);
+    if (route.success) break;
+  }
   if (!route.success) return out;
   // The same motion the CLI and the editor make of a route: smoothed unless pinned, checked as
   // glTF plays it.

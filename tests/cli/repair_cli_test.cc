@@ -105,10 +105,9 @@ TEST_P(RepairBench, RepairsTheSlerpOfAPairWithLessChangeThanInterpolate) {
   EXPECT_LT(repaired_change, interpolated_change);
 }
 
-// Pairs 3 and 5 are not repaired yet (see RepairCommand.APairItCannotRouteIsRefusedWithItsSpans), and
-// pair 4 is repaired by pushing out with more change than interpolate's motion: the route around
-// is not tried there because a planted foot lifts inside the span.
-INSTANTIATE_TEST_SUITE_P(Pairs, RepairBench, ::testing::Values(0, 1, 2));
+// Pair 5 is not repaired yet (RepairCommand.APairItCannotRouteIsRefusedWithItsSpans): the walk
+// between its fronts stalls from the clip's float-rounded first key, where it meets from the pose file's.
+INSTANTIATE_TEST_SUITE_P(Pairs, RepairBench, ::testing::Range(0, 5));
 
 // Where neither pushing out nor a route around clears a span, repair says which span and writes nothing.
 TEST(RepairCommand, APairItCannotRouteIsRefusedWithItsSpans) {

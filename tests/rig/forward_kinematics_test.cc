@@ -94,6 +94,16 @@ TEST(ForwardKinematics, CoordinatesFromLocalRotationRoundTripAndPreferLimits) {
   EXPECT_LT((coordinates_from_local_rotation(forearm, local_rotation(forearm, bend)) - bend).norm(), 1e-9);
 }
 
+// A pose at a joint limit, stored as 32-bit floats, reads back a hair past it: it must stay the
+// same coordinates, not flip to its Euler twin (a locked axis would read 180 degrees).
+TEST(ForwardKinematics, APoseAtALimitReadBackFromFloatsKeepsItsCoordinates) {
+  const Skeleton s = testing::make_humanoid();
+  const Joint& arm = s.joint(s.find("LeftArm"));
+  const double past_limit = 1e-7;  // what float rounding of a quaternion does to an angle
+  const Vec3 e(0.3, arm.limits[1].lo - past_limit, 0.2);
+  EXPECT_LT((coordinates_from_local_rotation(arm, local_rotation(arm, e)) - e).norm(), 1e-9);
+}
+
 TEST(ForwardKinematics, TurnedAxesAreTheDerivativesOfEveryDescendant) {
   std::mt19937 rng(11);
   const Skeleton s = humanoid_with_random_axes(rng, false);
@@ -163,6 +173,7 @@ TEST(ForwardKinematics, TurnedAxesRoundTripThroughLocalRotations) {
   const Vec3 bend(0.0, -140.0 * kDegToRad, 0.0);
   EXPECT_LT((coordinates_from_local_rotation(forearm, local_rotation(forearm, bend)) - bend).norm(), 1e-9);
 }
+
 
 // Forward kinematics as it was before Joint::axes: the reference the identity case must match.
 void forward_kinematics_without_axes(const Skeleton& skeleton, const VecX& q, JointFrames& out) {
