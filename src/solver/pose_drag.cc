@@ -4,6 +4,30 @@
 #include <cmath>
 
 namespace untangle::solver {
+namespace {
+
+// The clearances a certified step may use: all but `margin` of each pair's (none, inside it).
+std::vector<double> beyond_margin(const std::vector<double>& clearances, double margin) {
+  std::vector<double> usable(clearances);
+  for (double& c : usable) c = std::max(c - margin, 0.0);
+  return usable;
+}
+
+}  // namespace
+
+bool PoseDragger::whole_step_keeps_clear(const VecX& q, const VecX& step, const std::vector<double>& before,
+                                         double margin) const {
+  std::vector<double> after;
+  if (!std::isfinite(energy_.evaluate(q + step, &after).energy)) return false;
+  const std::vector<double> turn = turn_of_step(skeleton_, step);
+  for (int p = 0; p < bound_.pair_count(); ++p) {
+    // Along the step a pair's clearance changes by at most B per unit of the step, so it stays
+    // above (before + after - B) / 2 all the way: a certified no-contact, from the two ends.
+    if (before[p] + after[p] - bound_.pair_bound(p, turn) <= 0.0) return false;
+    if (after[p] < margin && after[p] < before[p]) return false;  // ends closer, inside the margin
+  }
+  return true;
+}
 
 std::vector<int> drag_chain(const rig::Skeleton& skeleton, int joint, int chain_length) {
   std::vector<int> chain;
@@ -58,7 +82,12 @@ DragResult PoseDragger::drag(const VecX& q0, int joint, const Vec3& target, cons
     if (norm > options.max_step) step *= options.max_step / norm;
     step *= limit_fraction(skeleton_, q, step);
     if (options.collision_aware) {
-      const double s = certified_fraction(bound_, skeleton_, clearances, step, options.keep);
+      double s = certified_fraction(bound_, skeleton_, beyond_margin(clearances, options.margin), step,
+                                    options.keep);
+      // Pressed against a limb the certified fraction is about nothing, whichever way the step
+      // goes: the whole step still counts when its two ends show it leaves the margin alone
+      // (pulling away, or sliding along).
+      if (s < 1.0 && whole_step_keeps_clear(q, step, clearances, options.margin)) s = 1.0;
       if (s < 1.0) out.blocked = true;
       step *= s;
     }
@@ -87,7 +116,9 @@ DragResult PoseDragger::turn(const VecX& q0, int k, double radians, const DragOp
         out.blocked = true;
         break;
       }
-      const double s = certified_fraction(bound_, skeleton_, clearances, step, options.keep);
+      double s = certified_fraction(bound_, skeleton_, beyond_margin(clearances, options.margin), step,
+                                    options.keep);
+      if (s < 1.0 && whole_step_keeps_clear(q, step, clearances, options.margin)) s = 1.0;
       if (s < 1.0) out.blocked = true;
       step *= s;
       if (std::abs(step[k]) < 1e-9) break;  // pressed against a limb: the next frame tries again

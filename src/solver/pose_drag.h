@@ -26,6 +26,9 @@ struct DragOptions {
   double max_step = 0.08;   // radians (joint-coordinate norm) per iteration
   int iterations = 12;      // per call: one call per frame while the mouse moves
   double keep = 0.5;        // a step uses at most this fraction of a pair's clearance
+  // Collision-aware, a step uses only the clearance beyond this (metres): pressed against another
+  // limb, the dragged one stops this far from it instead of creeping to contact frame after frame.
+  double margin = 0.003;
   double slide = 0.01;      // radians of energy descent mixed into each collision-aware step
 };
 
@@ -54,6 +57,11 @@ class PoseDragger {
   DragResult turn(const VecX& q, int k, double radians, const DragOptions& options) const;
 
  private:
+  // Whether all of `step` from q may be taken although the certified fraction is less: no pair
+  // can touch along it, and none ends closer than before inside the margin. before: q's clearances.
+  bool whole_step_keeps_clear(const VecX& q, const VecX& step, const std::vector<double>& before,
+                              double margin) const;
+
   const rig::Skeleton& skeleton_;
   const rig::Body& body_;
   RepulsiveEnergy energy_;

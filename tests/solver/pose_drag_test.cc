@@ -57,5 +57,38 @@ TEST(PoseDragger, ADragMovesOnlyTheLimbAndGetsCloser) {
   EXPECT_TRUE(outside_moved);
 }
 
+double min_clearance(const RepulsiveEnergy& energy, const VecX& q) {
+  std::vector<double> c;
+  energy.evaluate(q, &c);
+  return *std::min_element(c.begin(), c.end());
+}
+
+// Held into the chest for many frames, the hand stops at the margin (it used to creep on until
+// the limbs touched), and dragged back out it moves away at once instead of sticking there.
+TEST(PoseDragger, PressedIntoTheChestItStopsAtTheMarginAndPullsBackOut) {
+  const rig::Skeleton s = testing::make_humanoid();
+  const rig::Body body = rig::build_body(s);
+  const PoseDragger dragger(s, body);
+  const RepulsiveEnergy energy(s, body);
+  VecX q = rig::rest_pose(s);
+  const int hand = s.find("LeftHand");
+  const Vec3 start = rig::joint_positions(s, q)[hand];
+  const Vec3 inside_chest = rig::joint_positions(s, q)[s.find("Chest")];
+  const DragOptions options;
+  ASSERT_GT(min_clearance(energy, q), options.margin);
+  bool blocked = false;
+  for (int frame = 0; frame < 300; ++frame) {
+    const DragResult r = dragger.drag(q, hand, inside_chest, {}, options);
+    blocked = blocked || r.blocked;
+    q = r.pose;
+    ASSERT_GE(min_clearance(energy, q), options.margin * (1.0 - 1e-6)) << "frame " << frame;
+  }
+  EXPECT_TRUE(blocked) << "the chest is in the way";
+  const Vec3 pressed = rig::joint_positions(s, q)[hand];
+  const DragResult back = dragger.drag(q, hand, start, {}, options);
+  const Vec3 pulled = rig::joint_positions(s, back.pose)[hand];
+  EXPECT_LT((pulled - start).norm(), (pressed - start).norm() - 0.01) << "one frame pulls the hand 1 cm back out";
+}
+
 }  // namespace
 }  // namespace untangle::solver
