@@ -3,6 +3,8 @@
 find_package(glfw3 3.3 REQUIRED)
 add_library(untangle_app STATIC
   editor_app.cc
+  event_script.cc
+  frame_loop.cc
   headless.cc
   imgui_gl_renderer.cc
   window.cc)

@@ -1,15 +1,40 @@
-// The frame loop on an OSMesa context: no display needed. Input is whatever the caller put into
-// ImGui's IO (nothing, for --headless); display size and delta time are fed here.
-#include <chrono>
+// The headless platform: an OSMesa context, no display, no real input (scripted input and the
+// start-up flags are all there is). The frame loop is frame_loop.cc's, as in the window.
 #include <cstdio>
 
 #include "app/editor_app.h"
+#include "app/frame_loop.h"
 #include "app/run.h"
 #include "render/osmesa_context.h"
-#include "render/png_write.h"
 #include "ui/keys.h"
 
 namespace untangle::app {
+namespace {
+
+class HeadlessPlatform : public Platform {
+ public:
+  HeadlessPlatform(std::unique_ptr<render::OsmesaContext> context, const render::GlApi& gl, int width, int height)
+      : context_(std::move(context)), gl_(gl), width_(width), height_(height) {}
+  const render::GlApi& gl() const override { return gl_; }
+  bool interactive() const override { return false; }
+  void attach(EditorApp&) override { map_keys_like_glfw(); }
+  bool poll(std::vector<std::string>*) override {
+    ImGui::GetIO().DisplaySize = ImVec2(float(width_), float(height_));
+    return false;
+  }
+  void framebuffer_size(int* width, int* height) const override {
+    *width = width_;
+    *height = height_;
+  }
+  std::vector<std::uint8_t> read_rgba(int, int) const override { return context_->read_rgba(); }
+
+ private:
+  std::unique_ptr<render::OsmesaContext> context_;
+  render::GlApi gl_;
+  int width_, height_;
+};
+
+}  // namespace
 
 void map_keys_like_glfw() {
   ImGuiIO& io = ImGui::GetIO();
@@ -49,64 +74,8 @@ int run_headless(const RunOptions& options) {
     std::fprintf(stderr, "untangle: %s\n", loaded.message().c_str());
     return 3;
   }
-  auto app = EditorApp::create(gl, options.state_dir);
-  if (!app.is_ok()) {
-    std::fprintf(stderr, "untangle: %s\n", app.status().message().c_str());
-    return 3;
-  }
-  map_keys_like_glfw();
-  (*app)->panels().asset_dirs = {"assets", options.asset_dir};
-  int code = 0;
-  if (!options.file.empty()) {
-    Status s = (*app)->open(options.file);
-    if (!s.is_ok()) {
-      // The UI shows it too (it stays running with nothing open); the exit code tells scripts.
-      std::fprintf(stderr, "untangle: %s\n", s.message().c_str());
-      code = 2;
-    }
-  }
-  ui::Editor& editor = (*app)->editor();
-  if (options.steps_per_frame > 0) editor.set_steps_per_frame(options.steps_per_frame);
-  for (const std::string& name : options.pins) {
-    const int j = editor.has_character() ? editor.character().skeleton.find(name) : -1;
-    if (j < 0) std::fprintf(stderr, "untangle: no joint '%s' to pin.\n", name.c_str());
-    else editor.toggle_pin(j);
-  }
-  if (!options.select.empty() && editor.has_character()) editor.select(editor.character().skeleton.find(options.select));
-  if (!options.interpolate_to.empty()) {
-    editor.set_mode(ui::SolveMode::kInterpolate);
-    editor.set_slot(0);
-    Status s = editor.set_slot_from_file(1, options.interpolate_to);
-    if (!s.is_ok()) {
-      std::fprintf(stderr, "untangle: %s\n", s.message().c_str());
-      code = 2;
-    }
-  }
-  if (options.play) editor.play();
-  ImGuiIO& io = ImGui::GetIO();
-  io.DisplaySize = ImVec2(float(options.width), float(options.height));
-  auto last = std::chrono::steady_clock::now();
-  const int frames = options.frames > 0 ? options.frames : 1;
-  for (int f = 0; f < frames; ++f) {
-    const auto now = std::chrono::steady_clock::now();
-    double dt = std::chrono::duration<double>(now - last).count();
-    last = now;
-    if (f == 0 || dt <= 0.0) dt = 1.0 / 60.0;
-    io.DeltaTime = float(dt);
-    if (options.mouse_x >= 0.0 && options.mouse_y >= 0.0) {
-      io.MousePos = ImVec2(float(options.mouse_x), float(options.mouse_y));
-    }
-    (*app)->frame(options.width, options.height, dt);
-  }
-  if (!options.screenshot.empty()) {
-    Status s = render::png_write(options.screenshot, options.width, options.height, (*context)->read_rgba());
-    if (!s.is_ok()) {
-      std::fprintf(stderr, "untangle: %s\n", s.message().c_str());
-      return 2;
-    }
-  }
-  app->reset();  // GL objects go while the context is current
-  return code;
+  HeadlessPlatform platform(std::move(*context), gl, options.width, options.height);
+  return run_frame_loop(platform, options);
 }
 
 }  // namespace untangle::app

@@ -1,18 +1,20 @@
-// The frame loop in a GLFW window (GL 3.3 core). ImGui gets its input from Debian's GLFW backend
-// (which needs no GL); drawing goes through our GlApi like headless.
+// The window platform: GLFW (GL 3.3 core) gives the surface and the real events, which Debian's
+// GLFW backend for ImGui (it needs no GL) feeds into ImGui's IO. The frame loop is frame_loop.cc's,
+// as headless; drawing goes through our GlApi.
 // glcorearb.h (through gl_api.h) declares GL; GLFW must not pull in GL/gl.h as well.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "app/editor_app.h"
+#include "app/frame_loop.h"
 #include "app/run.h"
-#include "render/png_write.h"
 
 namespace untangle::app {
 namespace {
@@ -26,6 +28,43 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
 }
 
 void on_error(int, const char* description) { std::fprintf(stderr, "untangle: GLFW: %s\n", description); }
+
+class WindowPlatform : public Platform {
+ public:
+  WindowPlatform(GLFWwindow* window, const render::GlApi& gl) : window_(window), gl_(gl) {}
+  const render::GlApi& gl() const override { return gl_; }
+  bool interactive() const override { return true; }
+  void attach(EditorApp&) override {
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    glfwSetDropCallback(window_, on_drop);
+  }
+  void detach() override { ImGui_ImplGlfw_Shutdown(); }
+  bool poll(std::vector<std::string>* dropped) override {
+    glfwPollEvents();
+    dropped->insert(dropped->end(), g_dropped.begin(), g_dropped.end());
+    g_dropped.clear();
+    ImGui_ImplGlfw_NewFrame();
+    if (!glfwWindowShouldClose(window_)) return false;
+    glfwSetWindowShouldClose(window_, GLFW_FALSE);  // the editor decides (it may ask first)
+    return true;
+  }
+  void framebuffer_size(int* width, int* height) const override { glfwGetFramebufferSize(window_, width, height); }
+  void set_title(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
+  std::vector<std::uint8_t> read_rgba(int width, int height) const override {
+    std::vector<std::uint8_t> rgba(std::size_t(width) * height * 4);
+    gl_.read_pixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    // GL reads bottom-up; callers want the top row first.
+    std::vector<std::uint8_t> flipped(rgba.size());
+    const std::size_t row = std::size_t(width) * 4;
+    for (int y = 0; y < height; ++y) std::copy_n(&rgba[(height - 1 - y) * row], row, &flipped[y * row]);
+    return flipped;
+  }
+  void present() override { glfwSwapBuffers(window_); }
+
+ private:
+  GLFWwindow* window_;
+  render::GlApi gl_;
+};
 
 }  // namespace
 
@@ -56,70 +95,16 @@ int run_window(const RunOptions& options) {
   glfwSwapInterval(1);
   render::GlApi gl;
   Status loaded = render::load_gl_api(&glfw_get_proc, gl);
-  auto app = loaded.is_ok() ? EditorApp::create(gl, options.state_dir) : StatusOr<std::unique_ptr<EditorApp>>(loaded);
-  if (!app.is_ok()) {
-    std::fprintf(stderr, "untangle: %s\n", app.status().message().c_str());
-    glfwDestroyWindow(window);
-    glfwTerminate();
-    return 3;
-  }
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
-  glfwSetDropCallback(window, on_drop);
-  EditorApp& editor_app = **app;
-  editor_app.panels().asset_dirs = {"assets", options.asset_dir};
-  if (!options.file.empty()) editor_app.open(options.file);
-  if (editor_app.editor().autosave_available()) editor_app.panels().offer_autosave();
-  if (options.play) editor_app.editor().play();
-
-  std::string title;
-  double last = glfwGetTime();
-  for (int frame = 0; options.frames <= 0 || frame < options.frames; ++frame) {
-    glfwPollEvents();
-    for (const std::string& path : g_dropped) editor_app.open(path);
-    g_dropped.clear();
-    if (glfwWindowShouldClose(window)) {
-      glfwSetWindowShouldClose(window, GLFW_FALSE);
-      editor_app.panels().request_close(editor_app.editor());
-    }
-    if (editor_app.panels().quit()) break;
-    if (const std::string now_title = editor_app.editor().window_title(); now_title != title) {
-      title = now_title;
-      glfwSetWindowTitle(window, title.c_str());
-    }
-    const double now = glfwGetTime();
-    const double dt = now > last ? now - last : 1.0 / 60.0;
-    last = now;
-    int fb_width = 0, fb_height = 0;
-    glfwGetFramebufferSize(window, &fb_width, &fb_height);
-    ImGui_ImplGlfw_NewFrame();
-    editor_app.frame(fb_width, fb_height, dt);
-    const bool last_frame = options.frames > 0 && frame + 1 == options.frames;
-    if (last_frame && !options.screenshot.empty()) {
-      std::vector<std::uint8_t> rgba(std::size_t(fb_width) * fb_height * 4);
-      gl.read_pixels(0, 0, fb_width, fb_height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-      // GL reads bottom-up; PNG wants the top row first.
-      std::vector<std::uint8_t> flipped(rgba.size());
-      const std::size_t row = std::size_t(fb_width) * 4;
-      for (int y = 0; y < fb_height; ++y) std::copy_n(&rgba[(fb_height - 1 - y) * row], row, &flipped[y * row]);
-      Status s = render::png_write(options.screenshot, fb_width, fb_height, flipped);
-      if (!s.is_ok()) std::fprintf(stderr, "untangle: %s\n", s.message().c_str());
-    }
-    glfwSwapBuffers(window);
-  }
-  // A clean exit (nothing unsaved, or the user discarded it) needs no autosave next time; an
-  // exit with unsaved work (--frames ran out) keeps it for the next start to offer.
-  if (editor_app.panels().autosave_unanswered()) {
-    // Keep the earlier session's autosave: the user has not said what to do with it.
-  } else if (!editor_app.editor().dirty() || editor_app.panels().discarded()) {
-    editor_app.editor().discard_autosave();
+  int code = 3;
+  if (loaded.is_ok()) {
+    WindowPlatform platform(window, gl);
+    code = run_frame_loop(platform, options);
   } else {
-    editor_app.editor().autosave_now();
+    std::fprintf(stderr, "untangle: %s\n", loaded.message().c_str());
   }
-  ImGui_ImplGlfw_Shutdown();
-  app->reset();
   glfwDestroyWindow(window);
   glfwTerminate();
-  return 0;
+  return code;
 }
 
 }  // namespace untangle::app
