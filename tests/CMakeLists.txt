@@ -101,8 +101,14 @@ add_dependencies(asset_cli_tests untangle-cli)
 
 # --- the editor headless: scripted ImGui input, and the frame loop never waiting on the solver ---
 untangle_test_module(app_tests SERIAL
-  SOURCES app/scripted_ui_test.cc
+  SOURCES app/scripted_ui_test.cc app/event_script_test.cc
   LIBS untangle_app)
+# The built editor driven by --events scripts (the issue's done-when flows).
+untangle_test_module(app_flow_tests
+  SOURCES app/scripted_flows_test.cc
+  LIBS untangle_io untangle_solver nlohmann_json::nlohmann_json)
+target_compile_definitions(app_flow_tests PRIVATE UNTANGLE_EDITOR="$<TARGET_FILE:untangle>")
+add_dependencies(app_flow_tests untangle)
 
 
 # --- the module map: includes that would point up or leak heavy headers fail this test ---

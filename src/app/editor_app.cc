@@ -4,7 +4,10 @@
 #include <chrono>
 #include <cstdint>
 
+#include <imgui_internal.h>  // ClosePopupsExceptModals
+
 #include "rig/segment_distance.h"
+#include "ui/keys.h"
 
 namespace untangle::app {
 
@@ -69,10 +72,16 @@ void EditorApp::frame(int fb_width, int fb_height, double dt) {
   upload_mesh();
   update_previews();
   ImGui::NewFrame();
+  // Escape closes an open menu or popup (ImGui leaves that to keyboard navigation, which is off:
+  // the arrow keys turn joints). Modal dialogs answer Escape themselves.
+  if (ImGui::IsKeyPressed(ui::keys::kEscape, false) && ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
+    ImGui::ClosePopupsExceptModals();
+  }
   panels_.draw(editor_, viewport_, fps_);
   const ImGuiIO& io = ImGui::GetIO();
   viewport_.handle_input(editor_, int(io.DisplaySize.x), int(io.DisplaySize.y));
   viewport_.draw_gizmo(editor_, int(io.DisplaySize.x), int(io.DisplaySize.y));
+  viewport_.draw_hints(editor_);
   editor_.update(dt);
   ImGui::Render();
   upload_mesh();  // again: the panels may have opened another file

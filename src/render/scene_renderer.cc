@@ -55,6 +55,15 @@ Mat4 OrbitCamera::view() const {
 Mat4 OrbitCamera::projection(double aspect) const {
   const double f = 1.0 / std::tan(0.5 * fov_y);
   Mat4 m = Mat4::Zero();
+  if (orthographic) {
+    const double half_height = distance / f;
+    m(0, 0) = 1.0 / (half_height * aspect);
+    m(1, 1) = 1.0 / half_height;
+    m(2, 2) = -2.0 / (far_plane - near_plane);
+    m(2, 3) = -(far_plane + near_plane) / (far_plane - near_plane);
+    m(3, 3) = 1.0;
+    return m;
+  }
   m(0, 0) = f / aspect;
   m(1, 1) = f;
   m(2, 2) = (far_plane + near_plane) / (near_plane - far_plane);

@@ -25,6 +25,9 @@ struct OrbitCamera {
   double fov_y = 40.0 * kDegToRad;  // vertical field of view, radians
   double near_plane = 0.05;
   double far_plane = 100.0;
+  // Orthographic (numpad 5): parallel rays; the view at `target` is as tall as the perspective
+  // view's there, so toggling keeps the framing.
+  bool orthographic = false;
 
   Vec3 eye() const;
   Mat4 view() const;

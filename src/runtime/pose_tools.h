@@ -16,6 +16,7 @@ namespace untangle::runtime {
 
 using DragOptions = solver::DragOptions;
 using DragResult = solver::DragResult;
+using solver::drag_chain;  // the joints a drag moves (the editor shows how many)
 
 struct PoseReading {
   double energy = 0.0;

@@ -12,6 +12,7 @@ add_library(untangle_ui STATIC
   timeline.cc
   undo_stack.cc
   viewport.cc
+  modal_transform.cc
   rotate_gizmo.cc
   file_browser.cc
   pose_library.cc)

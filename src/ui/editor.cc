@@ -68,12 +68,13 @@ void Editor::begin_drag() {
   drag_start_ = pose_;
 }
 
-runtime::DragResult Editor::drag_to(const Vec3& target, bool pass_through) {
+runtime::DragResult Editor::drag_to(const Vec3& target, bool pass_through, int chain_length) {
   runtime::DragResult result;
   result.pose = pose_;
   if (!dragging_) return result;
   runtime::DragOptions options;
   options.collision_aware = !pass_through;
+  options.chain_length = chain_length;
   result = doc_->tools->drag(pose_, selected_, target, pins_, options);
   pose_ = result.pose;
   return result;
@@ -98,6 +99,12 @@ void Editor::end_drag() {
     undo_.push({drag_start_, pins_});
     dirty_ = true;
   }
+}
+
+void Editor::cancel_drag() {
+  if (!dragging_) return;
+  dragging_ = false;
+  pose_ = drag_start_;
 }
 
 void Editor::undo() {

@@ -69,8 +69,12 @@ class Editor {
 
   void begin_drag();
   // Moves the selected joint toward target (world); pass_through turns certified stepping off.
-  runtime::DragResult drag_to(const Vec3& target, bool pass_through);
+  // chain_length: the joints that move (runtime::DragOptions::chain_length; the limb by default).
+  runtime::DragResult drag_to(const Vec3& target, bool pass_through,
+                              int chain_length = runtime::DragOptions::kLimbChain);
   void end_drag();
+  // Ends the drag putting the pose back as it was when it began (Escape in a modal G/R): no undo entry.
+  void cancel_drag();
   bool dragging() const { return dragging_; }
 
   void undo();

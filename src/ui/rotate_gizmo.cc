@@ -33,7 +33,9 @@ void RotateGizmo::place(const Vec3& center, const Mat3& axes, const render::Orbi
   // A world length that covers kRadiusPixels at the centre's depth.
   const Vec3 eye = camera.eye();
   const Vec3 forward = (camera.target - eye).normalized();
-  const double depth = std::max((center - eye).dot(forward), camera.near_plane);
+  // Orthographic, a pixel covers the same length at every depth: the target's.
+  const double depth = camera.orthographic ? camera.distance
+                                           : std::max((center - eye).dot(forward), camera.near_plane);
   radius_ = kRadiusPixels * 2.0 * depth * std::tan(0.5 * camera.fov_y) / height_;
 }
 

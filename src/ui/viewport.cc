@@ -104,6 +104,35 @@ void Viewport::draw_gizmo(const Editor& editor, int width, int height) {
   }
 }
 
+void Viewport::change_chain(const Editor& editor, int bones) {
+  const rig::Skeleton& skeleton = editor.character().skeleton;
+  const int longest = int(runtime::drag_chain(skeleton, editor.selected(), 0).size());
+  chain_bones_ = std::clamp(chain_bones_ + bones, 1, std::max(longest, 1));
+}
+
+void Viewport::continue_drag(Editor& editor, int width, int height) {
+  ImGuiIO& io = ImGui::GetIO();
+  const Eigen::Vector2d mouse(io.MousePos.x, io.MousePos.y);
+  if (!io.MouseDown[0]) {
+    editor.end_drag();
+    blocked_ = false;
+    chain_bones_ = 0;
+    return;
+  }
+  // Like Blender's auto-IK: the wheel or PageUp/PageDown while the button is held.
+  int bones = io.MouseWheel > 0.0f ? 1 : io.MouseWheel < 0.0f ? -1 : 0;
+  if (ImGui::IsKeyPressed(keys::kPageUp, true)) ++bones;
+  if (ImGui::IsKeyPressed(keys::kPageDown, true)) --bones;
+  if (bones != 0) change_chain(editor, bones);
+  drag_moved_ = drag_moved_ || (mouse - press_at_).norm() >= kDragThreshold;
+  if (drag_moved_ && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
+    drag_point_ = view_plane_point(camera_ray(camera, width, height, mouse), camera, drag_point_);
+  }
+  // Every frame once the drag has begun, not only on motion: a blocked limb keeps sliding
+  // toward the cursor.
+  if (drag_moved_) blocked_ = editor.drag_to(drag_point_, io.KeyCtrl, chain_bones_).blocked;
+}
+
 void Viewport::handle_input(Editor& editor, int width, int height) {
   ImGuiIO& io = ImGui::GetIO();
   if (width <= 0 || height <= 0) return;
@@ -111,6 +140,7 @@ void Viewport::handle_input(Editor& editor, int width, int height) {
   const Eigen::Vector2d mouse(io.MousePos.x, io.MousePos.y);
   const double dx = io.MouseDelta.x, dy = io.MouseDelta.y;
   const bool mouse_valid = io.MousePos.x > -1e30f;
+  const bool joint_drag = editor.dragging() && chain_bones_ > 0;
 
   // --- camera ---
   if (mouse_free && mouse_valid) {
@@ -128,7 +158,14 @@ void Viewport::handle_input(Editor& editor, int width, int height) {
         camera.pitch = std::clamp(camera.pitch + dy * 0.008, -89.0 * kDegToRad, 89.0 * kDegToRad);
       }
     }
-    if (io.MouseWheel != 0.0f) camera.distance *= std::pow(0.88, io.MouseWheel);
+    // While a joint is dragged the wheel sets the IK chain instead.
+    if (io.MouseWheel != 0.0f && !joint_drag) camera.distance *= std::pow(0.88, io.MouseWheel);
+  }
+
+  // --- modal G / R: it owns the pointer and the keys until confirmed or cancelled ---
+  if (modal_.active()) {
+    modal_.update(editor, camera, width, height);
+    return;
   }
 
   // --- selection and dragging ---
@@ -156,6 +193,9 @@ void Viewport::handle_input(Editor& editor, int width, int height) {
         drag_point_ = frames.position[joint];
         press_at_ = mouse;
         drag_moved_ = false;
+        // The limb by default (hand -> shoulder), as many bones as that.
+        chain_bones_ = std::max<int>(
+            1, int(runtime::drag_chain(editor.character().skeleton, joint, runtime::DragOptions::kLimbChain).size()));
       }
     }
     if (editor.dragging() && turning_ >= 0) {
@@ -174,35 +214,48 @@ void Viewport::handle_input(Editor& editor, int width, int height) {
         blocked_ = false;
       }
     } else if (editor.dragging()) {
-      if (io.MouseDown[0]) {
-        drag_moved_ = drag_moved_ || (mouse - press_at_).norm() >= kDragThreshold;
-        if (drag_moved_ && (dx != 0.0 || dy != 0.0)) {
-          drag_point_ = view_plane_point(camera_ray(camera, width, height, mouse), camera, drag_point_);
-        }
-        // Every frame once the drag has begun, not only on motion: a blocked limb keeps sliding
-        // toward the cursor.
-        if (drag_moved_) blocked_ = editor.drag_to(drag_point_, io.KeyCtrl).blocked;
-      } else {
-        editor.end_drag();
-        blocked_ = false;
-      }
+      continue_drag(editor, width, height);
     }
   }
+  handle_keys(editor);
+}
 
-  // --- shortcuts ---
+void Viewport::handle_keys(Editor& editor) {
+  ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureKeyboard) return;
   auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
   auto repeat = [](int key) { return ImGui::IsKeyPressed(key, true); };
   if (io.KeyCtrl && pressed(keys::kZ)) io.KeyShift ? editor.redo() : editor.undo();
   if (io.KeyCtrl && pressed(keys::kY)) editor.redo();
+  // Blender's numpad: 1 front, 3 right, 7 top; with Ctrl the opposite (back, left, bottom).
+  const double side = io.KeyCtrl ? -1.0 : 1.0;
+  if (pressed(keys::kKp1)) camera.yaw = io.KeyCtrl ? kPi : 0.0, camera.pitch = 0.0;
+  if (pressed(keys::kKp3)) camera.yaw = side * 0.5 * kPi, camera.pitch = 0.0;
+  if (pressed(keys::kKp7)) camera.yaw = 0.0, camera.pitch = side * 89.0 * kDegToRad;
+  if (pressed(keys::kKp5)) camera.orthographic = !camera.orthographic;
   if (io.KeyCtrl) return;
-  if (pressed(keys::k1) || pressed(keys::kKp1)) camera.yaw = 0.0, camera.pitch = 0.0;
-  if (pressed(keys::k3) || pressed(keys::kKp3)) camera.yaw = 0.5 * kPi, camera.pitch = 0.0;
-  if (pressed(keys::k7) || pressed(keys::kKp7)) camera.yaw = 0.0, camera.pitch = 89.0 * kDegToRad;
+  if (pressed(keys::k1)) camera.yaw = 0.0, camera.pitch = 0.0;
+  if (pressed(keys::k3)) camera.yaw = 0.5 * kPi, camera.pitch = 0.0;
+  if (pressed(keys::k7)) camera.yaw = 0.0, camera.pitch = 89.0 * kDegToRad;
   if (pressed(keys::kF)) frame(editor, editor.selected() >= 0);
   if (pressed(keys::kP) && editor.selected() >= 0) editor.toggle_pin(editor.selected());
   if (pressed(keys::kSpace)) editor.running() && editor.snapshot().state == runtime::RunState::kRunning
                                  ? editor.pause() : editor.play();
+  if (editor.dragging()) return;  // PageUp/PageDown set the IK chain then; G and R wait for the drag
+  const ImVec2 at = io.MousePos;
+  const int width = int(io.DisplaySize.x), height = int(io.DisplaySize.y);
+  if (pressed(keys::kG) && !io.KeyAlt) modal_.begin(ModalKind::kGrab, editor, camera, width, height, {at.x, at.y});
+  if (pressed(keys::kR) && !io.KeyAlt) modal_.begin(ModalKind::kRotate, editor, camera, width, height, {at.x, at.y});
+  if (pressed(keys::kR) && io.KeyAlt && editor.has_character() && editor.selected() > 0) {
+    // Alt+R: the joint back to its rest rotation (q = 0), within its limits.
+    const rig::Skeleton& skeleton = editor.character().skeleton;
+    VecX q = editor.pose();
+    for (int c = 0; c < 3; ++c) {
+      const int k = 3 * editor.selected() + c;
+      if (skeleton.is_free(k)) q[k] = std::clamp(0.0, skeleton.lower(k), skeleton.upper(k));
+    }
+    if (q != editor.pose()) editor.set_pose(q);
+  }
   const double turn = 5.0 * kDegToRad;
   if (repeat(keys::kLeft)) editor.rotate_selected(1, -turn);
   if (repeat(keys::kRight)) editor.rotate_selected(1, turn);
@@ -210,6 +263,25 @@ void Viewport::handle_input(Editor& editor, int width, int height) {
   if (repeat(keys::kDown)) editor.rotate_selected(0, turn);
   if (repeat(keys::kPageUp)) editor.rotate_selected(2, turn);
   if (repeat(keys::kPageDown)) editor.rotate_selected(2, -turn);
+}
+
+void Viewport::draw_hints(const Editor& editor) {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  auto label = [&](const ImVec2& at, const std::string& text) {
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
+                        IM_COL32(20, 22, 28, 200), 3.0f);
+    draw->AddText(at, IM_COL32(255, 255, 255, 255), text.c_str());
+  };
+  if (modal_.active() && editor.has_character()) {
+    label(ImVec2(12.0f, io.DisplaySize.y - 60.0f), modal_.status_text(editor));
+  } else if (editor.dragging() && chain_bones_ > 0 && drag_moved_) {
+    char text[80];
+    std::snprintf(text, sizeof(text), "IK chain: %d bone%s (wheel or PgUp/PgDn to change)%s", chain_bones_,
+                  chain_bones_ == 1 ? "" : "s", blocked_ ? "  blocked" : "");
+    label(ImVec2(io.MousePos.x + 18.0f, io.MousePos.y + 14.0f), text);
+  }
 }
 
 }  // namespace untangle::ui

@@ -2,9 +2,13 @@
 // The 3D viewport's interaction, read from ImGui's IO so the window, the headless loop and the
 // tests drive it alike: Blender's camera (middle-drag orbit, shift-middle pan, wheel zoom, 1/3/7
 // front/side/top, F frame; alt-left-drag orbit for laptops), click to select a joint, drag it
-// (collision-aware; hold Ctrl to pass through), shortcuts for undo, pins and play.
+// (collision-aware; hold Ctrl to pass through; the wheel or PageUp/PageDown lengthen or shorten
+// the IK chain meanwhile), Blender's modal G/R keys (modal_transform.h), Alt+R clears the joint's
+// rotation, Ctrl+numpad 1/3/7 the opposite views, numpad 5 orthographic, shortcuts for undo,
+// pins and play.
 #include "render/scene_renderer.h"
 #include "ui/editor.h"
+#include "ui/modal_transform.h"
 #include "ui/rotate_gizmo.h"
 
 namespace untangle::ui {
@@ -32,10 +36,20 @@ class Viewport {
   // Draws it into ImGui's background list (over the scene, under the panels); after handle_input.
   void draw_gizmo(const Editor& editor, int width, int height);
   const RotateGizmo& gizmo() const { return gizmo_; }
+  // Words on the viewport: the IK chain's length while a joint is dragged, the modal G/R header.
+  void draw_hints(const Editor& editor);
+  const ModalTransform& modal() const { return modal_; }
+  // Bones the drag IK moves in the drag under way (the wheel or PageUp/PageDown change it).
+  int chain_bones() const { return chain_bones_; }
   int hovered_ring() const { return hovered_ring_; }
   int turning_ring() const { return turning_; }  // -1 unless a ring is being dragged
 
  private:
+  // The drag of a joint under way (button held), after the press that selected it.
+  void continue_drag(Editor& editor, int width, int height);
+  // The wheel or PageUp/PageDown while dragging: one bone more or less in the IK chain.
+  void change_chain(const Editor& editor, int bones);
+  void handle_keys(Editor& editor);
   // Places the gizmo on the selected joint of the edit pose; false when there is none to show.
   bool place_gizmo(const Editor& editor, int width, int height);
 
@@ -52,6 +66,8 @@ class Viewport {
   bool drag_moved_ = false;
   bool blocked_ = false;
   bool orbiting_ = false;
+  ModalTransform modal_;
+  int chain_bones_ = 0;  // 0: no joint drag under way
 };
 
 }  // namespace untangle::ui
