@@ -9,6 +9,7 @@
 #include "io/atomic_file.h"
 #include "render/png_write.h"
 #include "rig/forward_kinematics.h"
+#include "ui/keys.h"
 
 namespace untangle::app {
 namespace {
@@ -41,6 +42,18 @@ bool apply_start_flags(EditorApp& app, const RunOptions& options) {
   return ok;
 }
 
+// The character a key types as a keyboard would send it with the key (text input), 0 for none.
+ImWchar typed_character(int key, bool shift) {
+  namespace k = ui::keys;
+  if (key >= k::kA && key <= k::kZ) return ImWchar((shift ? 'A' : 'a') + (key - k::kA));
+  if (key >= k::k0 && key <= k::k9) return ImWchar('0' + (key - k::k0));
+  if (key >= k::kKp0 && key <= k::kKp9) return ImWchar('0' + (key - k::kKp0));
+  if (key == k::kMinus || key == k::kKpSubtract) return '-';
+  if (key == k::kPeriod || key == k::kKpDecimal) return '.';
+  if (key == k::kSpace) return ' ';
+  return 0;
+}
+
 // The script's input for this frame, over whatever the platform fed in.
 void apply_scripted_input(const ScriptedInput& in, ImGuiIO& io) {
   if (in.pointer_set) io.MousePos = ImVec2(float(in.x), float(in.y));
@@ -49,7 +62,11 @@ void apply_scripted_input(const ScriptedInput& in, ImGuiIO& io) {
   io.KeyShift = in.mods.shift;
   io.KeyAlt = in.mods.alt;
   io.KeySuper = in.mods.super;
-  if (in.key_down >= 0) io.KeysDown[in.key_down] = true;
+  if (in.key_down >= 0) {
+    io.KeysDown[in.key_down] = true;
+    const bool command = in.mods.ctrl || in.mods.alt || in.mods.super;  // shortcuts type nothing
+    if (const ImWchar c = typed_character(in.key_down, in.mods.shift); c != 0 && !command) io.AddInputCharacter(c);
+  }
   if (in.key_up >= 0) io.KeysDown[in.key_up] = false;
   io.MouseWheel += float(in.wheel);
 }

@@ -29,18 +29,48 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
 
 void on_error(int, const char* description) { std::fprintf(stderr, "untangle: GLFW: %s\n", description); }
 
+// ImGui 1.86 reads keys as held or not once a frame, so a tap pressed and released between two
+// frames (a quick typist, xdotool) would never be seen. Taps seen by this callback (which the
+// backend chains to) are held down for one frame.
+std::vector<int> g_pressed;       // keys pressed during this glfwPollEvents
+std::vector<int> g_release_next;  // taps held down for the frame just drawn
+
+void on_key(GLFWwindow*, int key, int, int action, int) {
+  if (action == GLFW_PRESS && key >= 0) g_pressed.push_back(key);
+}
+
+void hold_taps_for_a_frame() {
+  ImGuiIO& io = ImGui::GetIO();
+  for (const int key : g_pressed) {
+    if (key < IM_ARRAYSIZE(io.KeysDown) && !io.KeysDown[key]) {
+      io.KeysDown[key] = true;
+      g_release_next.push_back(key);
+    }
+  }
+  g_pressed.clear();
+}
+
+void release_held_taps() {
+  ImGuiIO& io = ImGui::GetIO();
+  for (const int key : g_release_next) io.KeysDown[key] = false;
+  g_release_next.clear();
+}
+
 class WindowPlatform : public Platform {
  public:
   WindowPlatform(GLFWwindow* window, const render::GlApi& gl) : window_(window), gl_(gl) {}
   const render::GlApi& gl() const override { return gl_; }
   bool interactive() const override { return true; }
   void attach(EditorApp&) override {
+    glfwSetKeyCallback(window_, on_key);  // first, so that the backend's own callback chains to it
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     glfwSetDropCallback(window_, on_drop);
   }
   void detach() override { ImGui_ImplGlfw_Shutdown(); }
   bool poll(std::vector<std::string>* dropped) override {
+    release_held_taps();
     glfwPollEvents();
+    hold_taps_for_a_frame();
     dropped->insert(dropped->end(), g_dropped.begin(), g_dropped.end());
     g_dropped.clear();
     ImGui_ImplGlfw_NewFrame();

@@ -16,14 +16,6 @@ namespace {
 
 bool pressed(int key) { return ImGui::IsKeyPressed(key, false); }
 
-// The digit a key types (top row or numpad), -1 for other keys.
-int digit_pressed() {
-  for (int d = 0; d <= 9; ++d) {
-    if (pressed(keys::k0 + d) || pressed(keys::kKp0 + d)) return d;
-  }
-  return -1;
-}
-
 // Angle of the pointer around `center` on screen, counter-clockwise as seen (pixel y points down).
 double screen_angle(const Eigen::Vector2d& center, const Eigen::Vector2d& at) {
   return std::atan2(-(at.y() - center.y()), at.x() - center.x());
@@ -54,13 +46,15 @@ void ModalTransform::read_keys() {
     // A second press of the same axis frees the transform again.
     if (pressed(keys::kX + a)) axis_ = axis_ == a ? -1 : a;
   }
-  if (const int d = digit_pressed(); d >= 0) typed_ += char('0' + d);
-  if ((pressed(keys::kPeriod) || pressed(keys::kKpDecimal)) && typed_.find('.') == std::string::npos) typed_ += '.';
-  if (pressed(keys::kMinus) || pressed(keys::kKpSubtract)) {
-    typed_ = !typed_.empty() && typed_[0] == '-' ? typed_.substr(1) : "-" + typed_;
+  // The value from the characters typed this frame, in the order typed (keys held down are
+  // seen once a frame, so "25" typed fast could come as both keys in one frame).
+  const ImGuiIO& io = ImGui::GetIO();
+  for (const ImWchar c : io.InputQueueCharacters) {
+    if (c >= '0' && c <= '9') typed_ += char(c);
+    if (c == '.' && typed_.find('.') == std::string::npos) typed_ += '.';
+    if (c == '-') typed_ = !typed_.empty() && typed_[0] == '-' ? typed_.substr(1) : "-" + typed_;
   }
   if (pressed(keys::kBackspace) && !typed_.empty()) typed_.pop_back();
-  const ImGuiIO& io = ImGui::GetIO();
   if (pressed(keys::kEnter) || pressed(keys::kKpEnter) || io.MouseClicked[0]) confirm_ = true;
   if (pressed(keys::kEscape) || io.MouseClicked[1]) cancel_ = true;
 }
@@ -155,7 +149,7 @@ std::string ModalTransform::status_text(const Editor& editor) const {
   if (!typed_.empty()) text += "  " + typed_ + (kind_ == ModalKind::kGrab ? " m" : " deg");
   char joint[96];
   std::snprintf(joint, sizeof(joint), "  %s", editor.character().skeleton.joint(editor.selected()).name.c_str());
-  return text + joint + "   (X/Y/Z: axis, type a value, Enter/click: confirm, Esc/right-click: cancel)";
+  return text + joint + "   (X/Y/Z axis, type a value, Enter confirm, Esc cancel)";
 }
 
 }  // namespace untangle::ui

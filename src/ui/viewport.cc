@@ -275,7 +275,8 @@ void Viewport::draw_hints(const Editor& editor) {
     draw->AddText(at, IM_COL32(255, 255, 255, 255), text.c_str());
   };
   if (modal_.active() && editor.has_character()) {
-    label(ImVec2(12.0f, io.DisplaySize.y - 60.0f), modal_.status_text(editor));
+    // Along the top of the viewport, right of the Pose panel, as Blender's header shows it.
+    label(ImVec2(330.0f, 28.0f), modal_.status_text(editor));
   } else if (editor.dragging() && chain_bones_ > 0 && drag_moved_) {
     char text[80];
     std::snprintf(text, sizeof(text), "IK chain: %d bone%s (wheel or PgUp/PgDn to change)%s", chain_bones_,

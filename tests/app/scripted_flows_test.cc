@@ -178,6 +178,48 @@ TEST_F(ScriptedFlowsTest, GThenEscapePutsThePoseBackAndAltRClearsTheRotation) {
   }
 }
 
+// The same flows in a real window (GLFW on Xvfb) with real X input from xdotool
+// (real_window_flow.sh); skipped where either is missing.
+class RealWindowFlowsTest : public ScriptedFlowsTest {
+ protected:
+  void SetUp() override {
+    if (std::system("command -v xvfb-run > /dev/null && command -v xdotool > /dev/null") != 0)
+      GTEST_SKIP() << "xvfb-run or xdotool is not installed";
+    ScriptedFlowsTest::SetUp();
+  }
+  // Runs one flow of real_window_flow.sh; the pose the window saved.
+  VecX flow(const std::string& name) {
+    const std::string command = "xvfb-run -a -s '-screen 0 1280x900x24' bash " UNTANGLE_SOURCE_DIR
+                                "/tests/app/real_window_flow.sh " + std::string(UNTANGLE_EDITOR) + " " + kPose +
+                                " " + dir_.string() + " " + name + " > " + path("flow.log") + " 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << read_text(dir_ / "flow.log");
+    auto saved = io::load_character(path("out.glb"));
+    EXPECT_TRUE(saved.is_ok()) << saved.status().message() << "\n" << read_text(dir_ / "flow.log");
+    return saved.is_ok() ? saved->pose : VecX();
+  }
+};
+
+TEST_F(RealWindowFlowsTest, AClickSelectsAndA120PixelDragMovesOnlyTheArm) {
+  const VecX q = flow("arm");
+  ASSERT_EQ(q.size(), reference_.pose.size());
+  EXPECT_EQ(read_text(dir_ / "title.click").find('*'), std::string::npos) << "the click left nothing unsaved";
+  EXPECT_NE(read_text(dir_ / "title.drag").find("pose_000.glb*"), std::string::npos) << read_text(dir_ / "title.drag");
+  EXPECT_GT((position(q, "RightHand") - position(reference_.pose, "RightHand")).norm(), 0.10);
+  const std::vector<int> arm = arm_of("RightHand");
+  for (int j = 0; j < reference_.skeleton.joint_count(); ++j) {
+    if (std::find(arm.begin(), arm.end(), j) != arm.end()) continue;
+    EXPECT_LT(turned_degrees(q, reference_.pose, j), kStillDegrees) << reference_.skeleton.joint(j).name;
+  }
+}
+
+TEST_F(RealWindowFlowsTest, ADragOfTheHandIntoTheChestEndsClear) {
+  const VecX q = flow("chest");
+  ASSERT_EQ(q.size(), reference_.pose.size());
+  const Vec3 chest = position(reference_.pose, "Chest");
+  EXPECT_LT((position(q, "RightHand") - chest).norm(), (position(reference_.pose, "RightHand") - chest).norm() - 0.03);
+  EXPECT_GT(min_clearance(q), 0.001);
+}
+
 TEST_F(ScriptedFlowsTest, ABadScriptLineExitsTwoNamingFileAndLine) {
   std::ofstream(dir_ / "events.txt") << "move 10 10\n# fine\ndrag 1 2 3 four 5\n";
   EXPECT_EQ(run("--events " + path("events.txt") + " --save-pose " + path("out.glb")), 2);

@@ -64,6 +64,15 @@ class ScriptedUiTest : public ::testing::Test {
     mouse(x, y, true);
     mouse(x, y, false);
   }
+  void press(int key, bool ctrl = false) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.KeyCtrl = ctrl;
+    io.KeysDown[key] = true;
+    frame();
+    io.KeysDown[key] = false;
+    io.KeyCtrl = false;
+    frame();
+  }
   Vec3 joint_position(int j) {
     const ui::Editor& e = app_->editor();
     return rig::joint_positions(e.character().skeleton, e.pose())[j];
@@ -226,6 +235,47 @@ TEST_F(ScriptedUiTest, HoveringARingHighlightsItAndDraggingItTurnsThatCoordinate
     return;
   }
   FAIL() << "no ring of LeftArm could be grabbed";
+}
+
+// Blender's numpad: 1/3/7 front, right, top; with Ctrl back, left, bottom; 5 orthographic, where
+// picking still finds the joint under the pointer.
+TEST_F(ScriptedUiTest, CtrlNumpadGivesTheOppositeViewsAndNumpadFiveOrthographic) {
+  render::OrbitCamera& camera = app_->viewport().camera;
+  mouse(5, kHeight / 2, false);
+  press(ui::keys::kKp1);
+  EXPECT_EQ(camera.yaw, 0.0);
+  press(ui::keys::kKp1, true);
+  EXPECT_NEAR(camera.yaw, kPi, 1e-12) << "Ctrl+1: from the back";
+  press(ui::keys::kKp3);
+  EXPECT_NEAR(camera.yaw, 0.5 * kPi, 1e-12);
+  press(ui::keys::kKp3, true);
+  EXPECT_NEAR(camera.yaw, -0.5 * kPi, 1e-12) << "Ctrl+3: from the left";
+  press(ui::keys::kKp7, true);
+  EXPECT_LT(camera.pitch, -80.0 * kDegToRad) << "Ctrl+7: from below";
+  press(ui::keys::kKp7);
+  EXPECT_GT(camera.pitch, 80.0 * kDegToRad);
+  press(ui::keys::kKp1);
+  EXPECT_FALSE(camera.orthographic);
+  press(ui::keys::kKp5);
+  ASSERT_TRUE(camera.orthographic);
+  // Parallel rays: a joint further back is no smaller, and a click on its dot still selects it.
+  ui::Editor& editor = app_->editor();
+  const int hand = editor.character().skeleton.find("RightHand");
+  const Eigen::Vector2d at = pixel_of(hand);
+  mouse(at.x(), at.y(), false);
+  mouse(at.x(), at.y(), true);
+  mouse(at.x(), at.y(), false);
+  EXPECT_EQ(editor.selected(), hand);
+  press(ui::keys::kKp5);
+  EXPECT_FALSE(camera.orthographic);
+}
+
+TEST_F(ScriptedUiTest, EscapeClosesAnOpenMenu) {
+  click(22, 9);  // "File" in the menu bar
+  frame();
+  ASSERT_TRUE(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) << "the File menu opened";
+  press(ui::keys::kEscape);
+  EXPECT_FALSE(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId));
 }
 
 TEST_F(ScriptedUiTest, CtrlOBrowsesTheCurrentFilesFolderAndATypedNameOpensThere) {
