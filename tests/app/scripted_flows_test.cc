@@ -183,8 +183,11 @@ TEST_F(ScriptedFlowsTest, GThenEscapePutsThePoseBackAndAltRClearsTheRotation) {
 class RealWindowFlowsTest : public ScriptedFlowsTest {
  protected:
   void SetUp() override {
-    if (std::system("command -v xvfb-run > /dev/null && command -v xdotool > /dev/null") != 0)
+    if (std::system("command -v xvfb-run > /dev/null && command -v xdotool > /dev/null") != 0) {
+      // On CI they must be there (install-deps.sh installs them): a skip would hide a broken window.
+      if (std::getenv("CI")) FAIL() << "xvfb-run or xdotool is missing on CI";
       GTEST_SKIP() << "xvfb-run or xdotool is not installed";
+    }
     ScriptedFlowsTest::SetUp();
   }
   // Runs one flow of real_window_flow.sh; the pose the window saved.
