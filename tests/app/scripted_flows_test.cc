@@ -150,6 +150,12 @@ TEST_F(ScriptedFlowsTest, TheWheelMidDragShortensTheIkChain) {
   ASSERT_EQ(q.size(), reference_.pose.size());
   EXPECT_LT(turned_degrees(q, reference_.pose, joint("RightArm")), 1e-6);
   EXPECT_GT(turned_degrees(q, reference_.pose, joint("RightForeArm")), 2.0);
+  // PageUp while held: one bone more than the limb, so the chest leans in too.
+  const VecX longer = play("move " + at("RightHand") + "\ndown left\nkey pageup\ndrag " + at("RightHand") + " " +
+                           at("RightHand", -60.0, 40.0) + " 20\nup left\n");
+  ASSERT_EQ(longer.size(), reference_.pose.size());
+  EXPECT_GT(turned_degrees(longer, reference_.pose, joint("Chest")), 0.1);
+  EXPECT_LT(turned_degrees(longer, reference_.pose, joint("Spine")), 1e-6) << "but no further";
 }
 
 TEST_F(ScriptedFlowsTest, RXThirtyEnterTurnsTheJointsXByThirtyDegrees) {
@@ -165,11 +171,19 @@ TEST_F(ScriptedFlowsTest, RXThirtyEnterTurnsTheJointsXByThirtyDegrees) {
   EXPECT_LT(delta.cwiseAbs().maxCoeff(), 1e-5) << "nothing else turns";
 }
 
-TEST_F(ScriptedFlowsTest, GThenEscapePutsThePoseBackAndAltRClearsTheRotation) {
+TEST_F(ScriptedFlowsTest, GCancelsWithEscapeOrARightClickConfirmsWithAClickAndAltRClears) {
   const VecX cancelled = play("move " + at("RightHand") + "\nkey g\ndrag " + at("RightHand") + " " +
                               at("RightHand", -80.0) + " 10\nkey escape\nwait 2\n", "--select RightHand");
   const VecX untouched = play("wait 2\n");
   EXPECT_EQ(cancelled, untouched);
+  const VecX right_clicked = play("move " + at("RightHand") + "\nkey g\ndrag " + at("RightHand") + " " +
+                                  at("RightHand", -80.0) + " 10\ndown right\nup right\nwait 2\n",
+                                  "--select RightHand");
+  EXPECT_EQ(right_clicked, untouched) << "a right-click cancels too";
+  const VecX confirmed = play("move " + at("RightHand") + "\nkey g\ndrag " + at("RightHand") + " " +
+                              at("RightHand", -80.0) + " 10\ndown left\nup left\nwait 2\n", "--select RightHand");
+  EXPECT_GT((position(confirmed, "RightHand") - position(untouched, "RightHand")).norm(), 0.05)
+      << "a left click confirms the grab where the pointer took the hand";
   const int j = joint("RightForeArm");
   const VecX cleared = play("key r alt\nwait 2\n", "--select RightForeArm");
   for (int c = 0; c < 3; ++c) {
