@@ -142,6 +142,40 @@ std::string joints_json(EditorApp& app, int width, int height) {
   return out.str();
 }
 
+namespace {
+
+// A failed output or input of the run: said on stderr, and the run ends with exit code 2.
+void note_failure(const Status& s, int* code) {
+  if (s.is_ok()) return;
+  report(s);
+  *code = 2;
+}
+
+// The file and the start-up flags; 2 when one of them named something unreadable.
+int start(Platform& platform, EditorApp& app, const RunOptions& options) {
+  int code = 0;
+  app.panels().asset_dirs = {"assets", options.asset_dir};
+  // On failure the UI shows it too (it stays running with nothing open); the exit code tells scripts.
+  if (!options.file.empty()) note_failure(app.open(options.file), &code);
+  if (platform.interactive() && app.editor().autosave_available()) app.panels().offer_autosave();
+  if (!apply_start_flags(app, options)) code = 2;
+  return code;
+}
+
+// The script, with --mouse as a first `move`.
+EventPlayer script_of(const RunOptions& options) {
+  std::vector<ScriptEvent> events = options.events;
+  if (options.mouse_x >= 0.0 && options.mouse_y >= 0.0) {
+    ScriptEvent rest;
+    rest.kind = EventKind::kMove;
+    rest.x1 = options.mouse_x, rest.y1 = options.mouse_y;
+    events.insert(events.begin(), rest);
+  }
+  return EventPlayer(std::move(events));
+}
+
+}  // namespace
+
 int run_frame_loop(Platform& platform, const RunOptions& options) {
   auto created = EditorApp::create(platform.gl(), options.state_dir);
   if (!created.is_ok()) {
@@ -150,27 +184,8 @@ int run_frame_loop(Platform& platform, const RunOptions& options) {
   }
   EditorApp& app = **created;
   platform.attach(app);
-  app.panels().asset_dirs = {"assets", options.asset_dir};
-  int code = 0;
-  if (!options.file.empty()) {
-    Status opened = app.open(options.file);
-    if (!opened.is_ok()) {
-      // The UI shows it too (it stays running with nothing open); the exit code tells scripts.
-      report(opened);
-      code = 2;
-    }
-  }
-  if (platform.interactive() && app.editor().autosave_available()) app.panels().offer_autosave();
-  if (!apply_start_flags(app, options)) code = 2;
-
-  std::vector<ScriptEvent> events = options.events;
-  if (options.mouse_x >= 0.0 && options.mouse_y >= 0.0) {
-    ScriptEvent rest;  // --mouse: where the pointer starts
-    rest.kind = EventKind::kMove;
-    rest.x1 = options.mouse_x, rest.y1 = options.mouse_y;
-    events.insert(events.begin(), rest);
-  }
-  EventPlayer player(std::move(events));
+  int code = start(platform, app, options);
+  EventPlayer player = script_of(options);
   const int frames = planned_frames(options);
   std::string title;
   std::vector<std::string> dropped;
@@ -196,19 +211,12 @@ int run_frame_loop(Platform& platform, const RunOptions& options) {
     platform.framebuffer_size(&fb_width, &fb_height);
     app.frame(fb_width, fb_height, dt);
     if (f == 0 && !options.joints_json.empty()) {
-      Status s = io::write_file_atomically(options.joints_json,
-                                           joints_json(app, int(io.DisplaySize.x), int(io.DisplaySize.y)));
-      if (!s.is_ok()) {
-        report(s);
-        code = 2;
-      }
+      const std::string json = joints_json(app, int(io.DisplaySize.x), int(io.DisplaySize.y));
+      note_failure(io::write_file_atomically(options.joints_json, json), &code);
     }
     if (f + 1 == frames && !options.screenshot.empty()) {
-      Status s = render::png_write(options.screenshot, fb_width, fb_height, platform.read_rgba(fb_width, fb_height));
-      if (!s.is_ok()) {
-        report(s);
-        code = 2;
-      }
+      note_failure(render::png_write(options.screenshot, fb_width, fb_height, platform.read_rgba(fb_width, fb_height)),
+                   &code);
     }
     platform.present();
   }

@@ -244,6 +244,10 @@ TEST_F(ScriptedFlowsTest, ABadScriptLineExitsTwoNamingFileAndLine) {
   EXPECT_FALSE(fs::exists(dir_ / "out.glb")) << "nothing runs, nothing is written";
   EXPECT_EQ(run("--frames 3x"), 2);
   EXPECT_NE(err_.find("--frames"), std::string::npos) << err_;
+  EXPECT_EQ(run("--size 960x"), 2);
+  // An output that cannot be written is exit 2 naming it, in the window and headless alike.
+  EXPECT_EQ(run("--save-pose " + path("no/such/dir/out.glb")), 2);
+  EXPECT_NE(err_.find("no/such/dir/out.glb"), std::string::npos) << err_;
 }
 
 }  // namespace
