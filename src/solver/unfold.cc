@@ -1,6 +1,7 @@
 #include "solver/unfold.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace untangle::solver {
 
@@ -12,8 +13,35 @@ const char* stop_reason_name(StopReason reason) {
     case StopReason::kStuck: return "stuck";
     case StopReason::kIterationCap: return "iteration cap";
     case StopReason::kTouching: return "start pose intersects";
+    case StopReason::kClear: return "clear";
   }
   return "unknown";
+}
+
+std::string stop_reason_sentence(StopReason reason, const UnfoldOptions& options) {
+  std::ostringstream m;
+  switch (reason) {
+    case StopReason::kRunning: return "running";
+    case StopReason::kClear:
+      m << "stopped: every pair is clear by at least " << std::lround(1000.0 * options.until_clear)
+        << " mm (Untangle's margin)";
+      return m.str();
+    case StopReason::kConverged: return "stopped: the energy reached its minimum; no step lowers it further";
+    case StopReason::kLimitsReached:
+      return "stopped: every joint has reached a limit or a pin; energy no longer falls";
+    case StopReason::kStuck: return "stopped: no step could lower the energy without limbs touching";
+    case StopReason::kIterationCap:
+      m << "stopped at the step limit (" << options.max_steps << " steps) while the energy was still falling";
+      return m.str();
+    case StopReason::kTouching: return "cannot start: limbs already touch; separate them first";
+  }
+  return "stopped";
+}
+
+bool Unfolder::clear_enough() {
+  if (options_.until_clear <= 0.0 || sample_.min_clearance < options_.until_clear) return false;
+  reason_ = StopReason::kClear;
+  return true;
 }
 
 Unfolder::Unfolder(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& start, UnfoldOptions options)
@@ -25,6 +53,7 @@ Unfolder::Unfolder(const rig::Skeleton& skeleton, const rig::Body& body, const V
       step_length_(options_.step) {
   sample_ = energy_.evaluate_with_gradient(q_, gradient_, &clearances_);
   if (!std::isfinite(sample_.energy)) reason_ = StopReason::kTouching;
+  else clear_enough();
   history_.push_back(sample_.energy);
 }
 
@@ -68,6 +97,7 @@ bool Unfolder::step() {
   }
   ++steps_;
   history_.push_back(sample_.energy);
+  if (clear_enough()) return true;  // this step counts; the next call reports the stop
   const int w = options_.settle_window;
   if (static_cast<int>(history_.size()) > w) {
     const double before = history_[history_.size() - 1 - w];

@@ -23,6 +23,9 @@ struct UnfoldOptions {
   double settle_tolerance = 1e-5;  // relative energy drop per step under which the walk has settled
   int settle_window = 30;          // ... over this many steps
   double keep_clearance = 0.5;     // a step may use at most half of the current clearance
+  // "Untangle" rather than "unfold fully": stop as soon as every pair is clear by at least this
+  // much (metres). 0 walks on until the energy settles (the paper's behaviour).
+  double until_clear = 0.0;
   std::vector<Pin> pins;
   ProjectionOptions projection;
 };
@@ -34,9 +37,14 @@ enum class StopReason {
   kStuck,          // no admissible step could lower the energy
   kIterationCap,   // max_steps reached while still descending
   kTouching,       // the start pose already touches or intersects
+  kClear,          // every pair is clear by UnfoldOptions::until_clear
 };
 
+// A short name for logs and JSON ("limits reached").
 const char* stop_reason_name(StopReason reason);
+// The stop in plain words for the person who pressed the button, with what it means
+// ("stopped: every pair is clear by at least 20 mm").
+std::string stop_reason_sentence(StopReason reason, const UnfoldOptions& options);
 
 class Unfolder {
  public:
@@ -52,8 +60,12 @@ class Unfolder {
   int steps() const { return steps_; }
   StopReason reason() const { return reason_; }
   int active_limits() const { return active_limits_; }
+  const UnfoldOptions& options() const { return options_; }
 
  private:
+  // Sets reason_ to kClear when until_clear is set and every pair is clear by it.
+  bool clear_enough();
+
   const rig::Skeleton& skeleton_;
   RepulsiveEnergy energy_;
   ClearanceBound bound_;

@@ -80,5 +80,56 @@ TEST_F(UnfoldTest, AnIntersectingStartIsReportedNotWalked) {
   EXPECT_EQ(r.path.size(), 1u);
 }
 
+TEST_F(UnfoldTest, UntangleStopsAsSoonAsEveryPairIsClearByTheMargin) {
+  const VecX start = folded();
+  const double start_clearance = RepulsiveEnergy(skeleton_, body_).evaluate(start).min_clearance;
+  const UnfoldResult full = unfold(skeleton_, body_, start);
+  const double reachable = full.clearance.back();
+  ASSERT_GT(reachable, start_clearance);
+  UnfoldOptions options;
+  options.until_clear = 0.5 * (start_clearance + reachable);
+  const UnfoldResult r = unfold(skeleton_, body_, start, options);
+  EXPECT_EQ(r.reason, StopReason::kClear);
+  EXPECT_GE(r.clearance.back(), options.until_clear);
+  // The first state clear by the margin ends the walk: every earlier one was not.
+  for (size_t k = 0; k + 1 < r.clearance.size(); ++k) EXPECT_LT(r.clearance[k], options.until_clear) << k;
+  EXPECT_LT(r.path.size(), full.path.size());
+  EXPECT_NE(stop_reason_sentence(r.reason, options).find("clear by at least"), std::string::npos);
+}
+
+TEST_F(UnfoldTest, AStartAlreadyClearByTheMarginDoesNotMove) {
+  UnfoldOptions options;
+  options.until_clear = 0.001;
+  const VecX start = rig::rest_pose(skeleton_);
+  ASSERT_GT(RepulsiveEnergy(skeleton_, body_).evaluate(start).min_clearance, options.until_clear);
+  const UnfoldResult r = unfold(skeleton_, body_, start, options);
+  EXPECT_EQ(r.reason, StopReason::kClear);
+  EXPECT_EQ(r.path.size(), 1u);
+}
+
+TEST_F(UnfoldTest, OnlyTheMovableCoordinatesMove) {
+  // "Untangle the selection only": the left leg unfolds, everything else holds still.
+  const VecX start = folded();
+  UnfoldOptions options;
+  options.projection.movable.assign(skeleton_.coordinate_count(), false);
+  for (const char* name : {"LeftUpLeg", "LeftLeg"})
+    for (int a = 0; a < 3; ++a) options.projection.movable[3 * skeleton_.find(name) + a] = true;
+  const UnfoldResult r = unfold(skeleton_, body_, start, options);
+  ASSERT_GT(r.path.size(), 2u);
+  const VecX& end = r.path.back();
+  for (int k = 0; k < end.size(); ++k)
+    if (!options.projection.movable[k]) EXPECT_NEAR(end[k], start[k], 1e-12) << k;
+  EXPECT_GT((end - start).norm(), 0.01);
+}
+
+TEST_F(UnfoldTest, EveryStopReasonHasASentence) {
+  for (StopReason reason : {StopReason::kConverged, StopReason::kLimitsReached, StopReason::kStuck,
+                            StopReason::kIterationCap, StopReason::kTouching, StopReason::kClear}) {
+    const std::string sentence = stop_reason_sentence(reason, UnfoldOptions{});
+    EXPECT_GT(sentence.size(), 20u) << stop_reason_name(reason);
+  }
+  EXPECT_NE(stop_reason_sentence(StopReason::kLimitsReached, {}).find("limit or a pin"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace untangle::solver
