@@ -17,6 +17,9 @@ constexpr double kMinFps = 1.0;
 constexpr double kMaxFps = 240.0;
 constexpr double kMinSpeed = 0.01;  // rad/s
 constexpr double kMaxSpeed = 100.0;
+// --until-clear: a tenth of a millimetre up to a metre; beyond that no body gets there.
+constexpr double kMinUntilClearMm = 0.1;
+constexpr double kMaxUntilClearMm = 1000.0;
 constexpr long long kMinMaxSteps = 1;
 constexpr long long kMaxMaxSteps = 1000000;
 
@@ -89,6 +92,8 @@ const char* usage() {
          "  --no-smooth         write the raw solver path instead of the smoothed one\n"
          "  --pin JOINT         keep JOINT's world position fixed (repeatable)\n"
          "  --max-steps N       solver step limit, an integer from 1 to 1000000\n"
+         "  --until-clear MM    unfold: stop as soon as every pair is clear by MM millimetres (0.1 to 1000)\n"
+         "                      instead of unfolding fully\n"
          "  --limits FILE.json  joint limits that win over the file's and the human defaults:\n"
          "                      {\"JointName\": [[xlo, xhi], [ylo, yhi], [zlo, zhi]], ...} in degrees (rest . Rz . Ry . Rx)\n"
          "exit: 0 done, 1 verify found a penetration, 2 bad input, 3 the solver did not reach its goal\n";
@@ -135,6 +140,8 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
       if (!real_in(o.fps, kMinFps, kMaxFps, "(frames per second)")) return std::nullopt;
     } else if (word == "--speed") {
       if (!real_in(o.speed, kMinSpeed, kMaxSpeed, "(rad/s)")) return std::nullopt;
+    } else if (word == "--until-clear") {
+      if (!real_in(o.until_clear_mm, kMinUntilClearMm, kMaxUntilClearMm, "(millimetres)")) return std::nullopt;
     } else if (word == "--max-steps") {
       const std::string range = "an integer in [" + std::to_string(kMinMaxSteps) + ", " + std::to_string(kMaxMaxSteps) + "]";
       const auto v = value(range.c_str());

@@ -15,6 +15,7 @@ struct Options {
   double fps = 30.0;                // --fps
   double speed = 1.5;               // --speed, radians per second of joint-space motion
   int max_steps = 0;                // --max-steps, 0 = the solver's default
+  double until_clear_mm = 0.0;      // --until-clear MM: unfold stops once every pair is this clear (0: fully)
   std::vector<std::string> pins;    // --pin JOINT (repeatable): hold that joint where it starts
   std::string limits_file;          // --limits FILE.json: per-joint limits that win over the file's
 };

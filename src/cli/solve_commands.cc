@@ -43,6 +43,7 @@ int run_unfold(const Options& options) {
 
   solver::UnfoldOptions unfold_options;
   if (options.max_steps > 0) unfold_options.max_steps = options.max_steps;
+  unfold_options.until_clear = options.until_clear_mm / 1000.0;
   StatusOr<std::vector<solver::Pin>> pins = pins_from_names(*loaded, options.pins, character.pose);
   if (!pins.is_ok()) return report_error(pins.status(), options.json);
   unfold_options.pins = *pins;
@@ -55,6 +56,8 @@ int run_unfold(const Options& options) {
   s.set("energy_first", result.energy.front());
   s.set("energy_last", result.energy.back());
   s.set("stop_reason", std::string(solver::stop_reason_name(result.reason)));
+  s.set("stop", solver::stop_reason_sentence(result.reason, unfold_options));
+  s.set("min_clearance_last", result.clearance.back());
   s.set("route", std::string("unfold"));
   if (result.reason == solver::StopReason::kStuck || result.reason == solver::StopReason::kIterationCap) {
     s.set("ok", false);
