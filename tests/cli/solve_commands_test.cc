@@ -49,12 +49,13 @@ TEST(UntangleCli, UntilClearStopsEarlierThanUnfoldingFullyWithEveryPairClearByTh
   const std::string dir = make_temp_dir("until_clear");
   const CliRun full = run_cli("unfold " + input + " -o " + dir + "/full.glb --json");
   ASSERT_EQ(full.exit_code, 0) << full.err;
-  const CliRun clear = run_cli("unfold " + input + " -o " + dir + "/clear.glb --until-clear 15 --json");
+  const CliRun clear = run_cli("unfold " + input + " -o " + dir + "/clear.glb --until-clear 25 --json");
   ASSERT_EQ(clear.exit_code, 0) << clear.err;
   EXPECT_EQ(clear.summary["stop_reason"].get<std::string>(), "clear");
-  EXPECT_GE(clear.summary["min_clearance_last"].get<double>(), 0.015);
+  EXPECT_GE(clear.summary["min_clearance_last"].get<double>(), 0.025);
+  EXPECT_GT(clear.summary["steps"].get<int>(), 0) << "the start is not yet 25 mm clear";
   EXPECT_LT(clear.summary["steps"].get<int>(), full.summary["steps"].get<int>());
-  EXPECT_NE(clear.summary["stop"].get<std::string>().find("15 mm"), std::string::npos);
+  EXPECT_NE(clear.summary["stop"].get<std::string>().find("25 mm"), std::string::npos);
   const CliRun bad = run_cli("unfold " + input + " -o " + dir + "/bad.glb --until-clear -1");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--until-clear"), std::string::npos) << bad.err;
