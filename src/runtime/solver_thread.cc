@@ -26,6 +26,7 @@ struct SolverThread::Command {
   std::vector<solver::Pin> pins;
   bool paused = false;
   int steps = 0;
+  UnfoldGoal goal;
 };
 
 // Everything the solver thread alone touches.
@@ -73,8 +74,9 @@ void SolverThread::post(Command command) {
   wake_.notify_all();
 }
 
-void SolverThread::start_unfold(const VecX& pose, const std::vector<solver::Pin>& pins, bool paused) {
-  Command c{Command::kUnfold, pose, {}, pins, paused, 0};
+void SolverThread::start_unfold(const VecX& pose, const std::vector<solver::Pin>& pins, bool paused,
+                                const UnfoldGoal& goal) {
+  Command c{Command::kUnfold, pose, {}, pins, paused, 0, goal};
   post(std::move(c));
 }
 void SolverThread::start_interpolate(const VecX& a, const VecX& b, const std::vector<solver::Pin>& pins, bool paused) {
@@ -110,6 +112,13 @@ LockTimes SolverThread::lock_times() const {
   return lock_times_;
 }
 
+std::string SolverThread::touching_pair(const VecX& q) const {
+  const solver::EnergySample s = solver::RepulsiveEnergy(skeleton_, body_).evaluate(q);
+  if (s.closest_pair < 0) return "no pair";
+  const rig::SegmentPair& p = body_.pairs[s.closest_pair];
+  return body_.segments[p.a].name + " and " + body_.segments[p.b].name + " touch";
+}
+
 // Applies one command to the run (on the solver thread, outside the lock).
 void SolverThread::apply(const Command& command, Run& run) {
   using Kind = Command;
@@ -119,6 +128,8 @@ void SolverThread::apply(const Command& command, Run& run) {
     case Kind::kUnfold: {
       solver::UnfoldOptions options;
       options.pins = command.pins;
+      options.until_clear = command.goal.until_clear;
+      options.projection.movable = command.goal.movable;
       run = {};
       run.mode = Mode::kUnfold;
       run.unfolder = std::make_unique<solver::Unfolder>(skeleton, body, command.a, options);
@@ -127,7 +138,8 @@ void SolverThread::apply(const Command& command, Run& run) {
       run.state = command.paused ? RunState::kPaused : RunState::kRunning;
       if (run.unfolder->reason() == solver::StopReason::kTouching) {
         run.state = RunState::kFailed;
-        run.status = "the pose already intersects: untangling starts from an intersection-free pose";
+        run.status = "the pose already intersects (" + touching_pair(command.a) +
+                     "): untangling starts from an intersection-free pose";
       }
       break;
     }
@@ -142,7 +154,9 @@ void SolverThread::apply(const Command& command, Run& run) {
       run.state = command.paused ? RunState::kPaused : RunState::kRunning;
       if (run.interpolator->stuck()) {
         run.state = RunState::kFailed;
-        run.status = "pose A or B already intersects";
+        const bool a_touches = solver::RepulsiveEnergy(skeleton_, body_).evaluate(command.a).min_clearance <= 0.0;
+        run.status = std::string("pose ") + (a_touches ? "A" : "B") + " already intersects (" +
+                     touching_pair(a_touches ? command.a : command.b) + ")";
       }
       break;
     }
@@ -194,7 +208,7 @@ void SolverThread::loop() {
           if (run.mode == Mode::kUnfold) {
             if (!run.unfolder->step()) {
               run.state = RunState::kFinished;
-              run.status = std::string("unfold: ") + solver::stop_reason_name(run.unfolder->reason());
+              run.status = solver::stop_reason_sentence(run.unfolder->reason(), run.unfolder->options());
             } else {
               run.path.push_back(run.unfolder->pose());
             }

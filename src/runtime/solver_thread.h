@@ -54,6 +54,14 @@ struct Sample {
   double min_clearance = 0.0;
 };
 
+// How far an unfold goes: to a clearance margin ("Untangle", until_clear > 0, metres) or until the
+// energy settles ("Unfold fully", 0); movable (#coordinates, empty: all) holds the rest still
+// ("Untangle the selection only").
+struct UnfoldGoal {
+  double until_clear = 0.0;
+  std::vector<bool> movable;
+};
+
 struct LockTimes {
   double max_publish_ms = 0.0;  // longest the solver held the lock
   double max_fetch_ms = 0.0;    // longest the UI held it
@@ -68,7 +76,8 @@ class SolverThread {
   SolverThread& operator=(const SolverThread&) = delete;
 
   // Commands (never block on the solver's work): each cancels the run in progress.
-  void start_unfold(const VecX& pose, const std::vector<solver::Pin>& pins, bool paused = false);
+  void start_unfold(const VecX& pose, const std::vector<solver::Pin>& pins, bool paused = false,
+                    const UnfoldGoal& goal = {});
   void start_interpolate(const VecX& a, const VecX& b, const std::vector<solver::Pin>& pins, bool paused = false);
   void reset();  // back to idle; the UI keeps its own pose
   void pause();
@@ -88,6 +97,7 @@ class SolverThread {
   void apply(const Command& command, Run& run);
   void post(Command command);
   void publish(const Run& run, std::vector<Sample>& pending);
+  std::string touching_pair(const VecX& q) const;  // "A and B touch": q's closest pair
 
   rig::Skeleton skeleton_;
   rig::Body body_;

@@ -49,7 +49,7 @@ TEST_F(SolverThreadTest, UnfoldStreamsDescendingEnergyAndFinishesWithThePath) {
   ASSERT_TRUE(snapshot_.path && !snapshot_.path->empty());
   EXPECT_TRUE((snapshot_.path->front().array() == start.array()).all());
   EXPECT_TRUE((snapshot_.path->back().array() == snapshot_.pose.array()).all());
-  EXPECT_NE(snapshot_.status.find("unfold"), std::string::npos);
+  EXPECT_NE(snapshot_.status.find("stopped: "), std::string::npos) << snapshot_.status;
   // The motion to play: smoothed, starting and ending where the path does.
   ASSERT_TRUE(snapshot_.motion);
   ASSERT_GE(snapshot_.motion->frames.size(), 2u);
@@ -110,6 +110,30 @@ TEST_F(SolverThreadTest, IntersectingStartBecomesAStatusNotACrash) {
   thread.start_unfold(q, {});
   ASSERT_TRUE(pump(thread, [](const Snapshot& s) { return s.state == RunState::kFailed; }));
   EXPECT_NE(snapshot_.status.find("intersects"), std::string::npos);
+  // It names the pair, in the segment names info and the panels use.
+  EXPECT_NE(snapshot_.status.find("->"), std::string::npos) << snapshot_.status;
+  EXPECT_NE(snapshot_.status.find(" touch"), std::string::npos) << snapshot_.status;
+}
+
+TEST_F(SolverThreadTest, AnUntangleRunStopsAtItsMarginAndHoldsWhatIsNotMovable) {
+  const VecX start = testing::random_clear_pose(skeleton_, body_, rng_);
+  const double start_clearance = solver::RepulsiveEnergy(skeleton_, body_).evaluate(start).min_clearance;
+  UnfoldGoal goal;
+  goal.until_clear = start_clearance + 0.002;
+  goal.movable.assign(skeleton_.coordinate_count(), true);
+  const int held = 3 * skeleton_.find("RightArm");
+  for (int a = 0; a < 3; ++a) goal.movable[held + a] = false;
+  SolverThread thread(skeleton_, body_);
+  thread.set_steps_per_batch(20);
+  thread.start_unfold(start, {}, false, goal);
+  ASSERT_TRUE(pump(thread, [](const Snapshot& s) { return s.state == RunState::kFinished; })) << snapshot_.status;
+  if (snapshot_.status.find("clear by at least") != std::string::npos) {
+    EXPECT_GE(snapshot_.min_clearance, goal.until_clear);
+  } else {
+    // This pose cannot get that clear: the run says why in words instead.
+    EXPECT_NE(snapshot_.status.find("stopped: "), std::string::npos) << snapshot_.status;
+  }
+  for (int a = 0; a < 3; ++a) EXPECT_EQ(snapshot_.pose[held + a], start[held + a]);
 }
 
 // The frame loop must never wait on the solver: with big batches running flat out, fetching holds
