@@ -70,7 +70,7 @@ untangle_test_module(render_tests
 
 # --- runtime tests (also run under the thread sanitizer: cmake --preset tsan) ---
 untangle_test_module(runtime_tests SERIAL
-  SOURCES runtime/solver_thread_test.cc
+  SOURCES runtime/solver_thread_test.cc runtime/pose_tools_test.cc
   LIBS untangle_runtime untangle_test_support)
 
 # --- editor logic (src/ui), no window ---

@@ -3,6 +3,7 @@
 // thread: the drag IK and coordinate turns of a pose being edited (solver/pose_drag.h, the same
 // certified steps the solver runs), and readings of a pose's energy and clearances. The editor (ui)
 // goes through this and the solver thread, never to the solver itself.
+#include <string>
 #include <vector>
 
 #include "core/types.h"
@@ -21,7 +22,16 @@ struct PoseReading {
   double energy = 0.0;
   double min_clearance = 0.0;  // metres, of the closest pair
   int closest_pair = -1;       // index into Body::pairs
+  // The closest pair that a limb can change (index, clearance in metres; -1 and +inf if none).
+  // Pairs only the spine can move (a hip capsule and the chest, next-but-one spine segments)
+  // sit a fixed few centimetres apart and would hold min_clearance there whatever the limbs do.
+  int closest_limb_pair = -1;
+  double limb_clearance = 0.0;
 };
+
+// A pair at or below this clearance is touching: the solver refuses it (infinite energy) and a
+// collision-aware drag cannot move the limbs involved apart.
+constexpr double kTouching = 0.0;
 
 class PoseTools {
  public:
@@ -37,8 +47,16 @@ class PoseTools {
   PoseReading read(const VecX& q) const;
   // #pairs clearances of q (metres).
   std::vector<double> clearances(const VecX& q) const;
+  // The pairs of q at or below `margin` (metres), closest first.
+  std::vector<int> touching_pairs(const VecX& q, double margin = kTouching) const;
+  // "LeftForeArm->LeftHand and Spine->Chest": a pair in the segment names info prints.
+  std::string pair_name(int pair) const;
+  // Whether a limb can change the pair's clearance (see PoseReading::closest_limb_pair).
+  bool limb_pair(int pair) const { return limb_pair_[pair]; }
 
  private:
+  const rig::Body& body_;
+  std::vector<bool> limb_pair_;  // #pairs
   solver::PoseDragger dragger_;
   solver::RepulsiveEnergy energy_;
 };
