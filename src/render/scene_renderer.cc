@@ -205,10 +205,15 @@ void SceneRenderer::begin_frame(const OrbitCamera& camera, const SceneStyle& sty
   set_vec3(gl_, at("u_floor_color"), style.floor_color);
   set_vec3(gl_, at("u_line_color"), style.grid_color);
   set_vec3(gl_, at("u_background"), background);
+  // Seen from below, the floor is only a reference: it writes no depth, so the body drawn after it
+  // shows through instead of being hidden by the grid.
+  const bool from_below = camera.eye().y() < style.floor_height;
+  if (from_below) gl_.depth_mask(GL_FALSE);
   gl_.bind_vertex_array(floor_vao_);
   gl_.draw_arrays(GL_TRIANGLES, 0, 6);
   gl_.bind_vertex_array(0);
   gl_.use_program(0);
+  if (from_below) gl_.depth_mask(GL_TRUE);
 }
 
 void SceneRenderer::draw_capsules(const rig::Body& body, const rig::JointFrames& frames, const OrbitCamera& camera,

@@ -92,6 +92,27 @@ TEST_F(SceneRendererTest, CornerIsClearColourAndCentreIsBody) {
   EXPECT_LT(head.y(), kSize / 2);
 }
 
+TEST_F(SceneRendererTest, TheBodyShowsThroughTheFloorFromBelow) {
+  // Look up from under the floor: the pixels the body covers from there differ from the floor-only
+  // picture of the same camera (the floor must not hide the body).
+  camera_.pitch = -30.0 * kDegToRad;
+  ASSERT_LT(camera_.eye().y(), style_.floor_height);
+  const std::vector<std::uint8_t> with_body = render(character_.pose);
+  rig::Body empty;
+  rig::JointFrames frames;
+  rig::forward_kinematics(character_.skeleton, character_.pose, frames);
+  ASSERT_TRUE(renderer_->draw(empty, frames, camera_, style_, kSize, kSize).is_ok());
+  const std::vector<std::uint8_t> floor_only = context_->read_rgba();
+  const Eigen::Vector2d hips = project_to_pixel(camera_, kSize, kSize, frames.position[0]);
+  ASSERT_GE(hips.x(), 0);
+  ASSERT_LT(hips.x(), kSize);
+  ASSERT_GE(hips.y(), 0);
+  ASSERT_LT(hips.y(), kSize);
+  const std::uint8_t* a = pixel(with_body, int(hips.x()), int(hips.y()));
+  const std::uint8_t* b = pixel(floor_only, int(hips.x()), int(hips.y()));
+  EXPECT_TRUE(a[0] != b[0] || a[1] != b[1] || a[2] != b[2]) << "the hips are hidden by the floor";
+}
+
 TEST_F(SceneRendererTest, RenderIsDeterministic) {
   const std::vector<std::uint8_t> first = render(character_.pose);
   const std::vector<std::uint8_t> second = render(character_.pose);
