@@ -75,8 +75,9 @@ untangle_test_module(runtime_tests SERIAL
 
 # --- editor logic (src/ui), no window ---
 untangle_test_module(ui_tests
-  SOURCES ui/editor_test.cc ui/rotate_gizmo_test.cc ui/file_browser_test.cc
-  LIBS untangle_ui)
+  SOURCES ui/editor_test.cc ui/rotate_gizmo_test.cc ui/file_browser_test.cc ui/plot_axes_test.cc
+          ui/timeline_test.cc ui/editor_checks_test.cc
+  LIBS untangle_ui untangle_test_support)
 
 # --- editor rendering: the skinned mesh against tests/golden (OSMesa) ---
 untangle_test_module(render_skin_tests

@@ -53,7 +53,8 @@ void Editor::toggle_pin(int joint) {
 }
 
 void Editor::rotate_selected(int axis, double radians) {
-  if (!has_character() || selected_ <= 0) return;
+  // While a motion is shown the arrow keys step its frames (the panels): they never edit.
+  if (!has_character() || selected_ <= 0 || view_ == View::kMotion) return;
   const int k = 3 * selected_ + axis;
   if (!character().skeleton.is_free(k)) return;
   VecX q = pose_;
@@ -74,8 +75,10 @@ runtime::DragResult Editor::drag_to(const Vec3& target, bool pass_through) {
   if (!dragging_) return result;
   runtime::DragOptions options;
   options.collision_aware = !pass_through;
+  const VecX before = pose_;
   result = doc_->tools->drag(pose_, selected_, target, pins_, options);
   pose_ = result.pose;
+  note_drag(result, before);
   return result;
 }
 
@@ -85,14 +88,17 @@ runtime::DragResult Editor::turn_selected(int axis, double radians, bool pass_th
   if (!dragging_ || axis < 0 || axis > 2) return result;
   runtime::DragOptions options;
   options.collision_aware = !pass_through;
+  const VecX before = pose_;
   result = doc_->tools->turn(pose_, 3 * selected_ + axis, radians, options);
   pose_ = result.pose;
+  note_drag(result, before);
   return result;
 }
 
 void Editor::end_drag() {
   if (!dragging_) return;
   dragging_ = false;
+  drag_note_.clear();
   // One undo entry per drag, holding the pose from before it.
   if ((pose_ - drag_start_).norm() > 0.0) {
     undo_.push({drag_start_, pins_});
@@ -106,84 +112,6 @@ void Editor::undo() {
 
 void Editor::redo() {
   if (auto s = undo_.redo(edit_state())) restore(*s);
-}
-
-void Editor::set_mode(SolveMode mode) {
-  if (mode == mode_) return;
-  cancel_run();
-  mode_ = mode;
-}
-
-bool Editor::running() const {
-  return view_ == View::kSolving &&
-         (snapshot_.state == runtime::RunState::kRunning || snapshot_.state == runtime::RunState::kPaused);
-}
-
-void Editor::play() {
-  if (!solver_) return;
-  if (view_ == View::kSolving && snapshot_.state == runtime::RunState::kPaused) {
-    solver_->resume();
-    return;
-  }
-  if (view_ == View::kSolving && snapshot_.state == runtime::RunState::kRunning) return;
-  if (mode_ == SolveMode::kInterpolate && (!has_slot(0) || !has_slot(1))) {
-    messages_.push_back("Interpolate needs two poses: set A and B from the current pose first.");
-    return;
-  }
-  start_run(/*paused=*/false);
-  rate_clock_ = 0.0;
-  rate_step_ = 0;
-}
-
-void Editor::start_run(bool paused) {
-  samples_.clear();
-  // Keep the version: fetch only copies what the thread publishes from now on.
-  const std::uint64_t version = snapshot_.version;
-  snapshot_ = {};
-  snapshot_.version = version;
-  snapshot_.state = paused ? runtime::RunState::kPaused : runtime::RunState::kRunning;
-  motion_taken_ = false;
-  timeline_.clear();
-  solver_->set_steps_per_batch(steps_per_frame_);
-  if (mode_ == SolveMode::kUnfold) {
-    solver_->start_unfold(pose_, pins_, paused);
-  } else {
-    solver_->start_interpolate(slots_[0], slots_[1], pins_, paused);
-  }
-  view_ = View::kSolving;
-}
-
-void Editor::pause() {
-  if (solver_ && running()) solver_->pause();
-}
-
-void Editor::step() {
-  if (!solver_) return;
-  if (view_ != View::kSolving || snapshot_.state == runtime::RunState::kFinished ||
-      snapshot_.state == runtime::RunState::kFailed) {
-    if (mode_ == SolveMode::kInterpolate && (!has_slot(0) || !has_slot(1))) return;
-    start_run(/*paused=*/true);
-  }
-  solver_->step_once();
-}
-
-void Editor::cancel_run() {
-  if (solver_ && view_ != View::kEdit) solver_->reset();
-  view_ = View::kEdit;
-  timeline_.clear();
-  steps_per_second_ = 0.0;
-}
-
-void Editor::reset() { cancel_run(); }
-
-void Editor::set_steps_per_frame(int steps) {
-  steps_per_frame_ = std::clamp(steps, 1, 200);
-  if (solver_) solver_->set_steps_per_batch(steps_per_frame_);
-}
-
-void Editor::set_slot(int slot) {
-  if (!has_character() || slot < 0 || slot > 1) return;
-  slots_[slot] = pose_;
 }
 
 void Editor::adopt_shown_pose() {
@@ -222,10 +150,14 @@ void Editor::update(double dt) {
       rate_step_ = 0;
     }
     if (snapshot_.state == runtime::RunState::kFinished && !motion_taken_ && snapshot_.path && snapshot_.path->size() > 1) {
-      timeline_.set_motion(snapshot_.motion && !snapshot_.motion->frames.empty() ? *snapshot_.motion
-                                                                                 : rig::Motion{30.0, *snapshot_.path});
+      timeline_.drop_computed();
+      timeline_.add_clip({mode_ == SolveMode::kUnfold ? "computed: unfold" : "computed: interpolate",
+                          snapshot_.motion && !snapshot_.motion->frames.empty() ? *snapshot_.motion
+                                                                                : rig::Motion{30.0, *snapshot_.path},
+                          true});
       timeline_.playing = true;
       motion_taken_ = true;
+      motion_exported_ = false;
       view_ = View::kMotion;
       steps_per_second_ = 0.0;
     }
@@ -235,12 +167,44 @@ void Editor::update(double dt) {
   if (dirty_ && since_autosave_ > 20.0) autosave_now();
 }
 
+void Editor::show_clip(int index) {
+  if (index < 0 || index >= int(timeline_.clips().size())) return;
+  if (view_ == View::kSolving) cancel_run();
+  timeline_.select(index);
+  view_ = View::kMotion;
+}
+
+void Editor::step_frames(int frames) {
+  if (timeline_.empty()) return;
+  if (view_ == View::kSolving) cancel_run();
+  if (view_ == View::kEdit) {
+    view_ = View::kMotion;
+    timeline_.playing = false;
+    return;
+  }
+  timeline_.step(frames);
+}
+
+void Editor::scrub(double t) {
+  if (timeline_.empty()) return;
+  if (view_ == View::kSolving) cancel_run();
+  view_ = View::kMotion;
+  timeline_.playing = false;
+  timeline_.set_time(t);
+}
+
 double Editor::energy_of(const VecX& q, double* min_clearance) const {
   if (!has_character()) return 0.0;
   const runtime::PoseReading s = doc_->tools->read(q);
   if (min_clearance) *min_clearance = s.min_clearance;
   return s.energy;
 }
+
+runtime::PoseReading Editor::reading_of(const VecX& q) const {
+  return has_character() ? doc_->tools->read(q) : runtime::PoseReading{};
+}
+
+std::string Editor::pair_name(int pair) const { return has_character() ? doc_->tools->pair_name(pair) : "no pair"; }
 
 std::vector<double> Editor::clearances_of(const VecX& q) const {
   return has_character() ? doc_->tools->clearances(q) : std::vector<double>{};

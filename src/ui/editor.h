@@ -21,6 +21,18 @@
 namespace untangle::ui {
 
 enum class SolveMode { kUnfold, kInterpolate };
+// How far Play's unfold goes: to a clearance margin (the pose untangled, and little more), or
+// until the energy settles (the paper's behaviour: limbs spread as far as the limits allow).
+enum class Reach { kUntangle, kUnfoldFully };
+// What the user asked for that may throw work away (needs_confirmation).
+enum class Action { kOpen, kReset, kSwitchMode, kQuit };
+
+// A pair of capsules touching or overlapping in the edit pose.
+struct TouchingPair {
+  int pair = -1;          // index into Body::pairs
+  std::string names;      // "LeftForeArm->LeftHand and Spine->Chest"
+  double clearance = 0.0; // metres, <= 0
+};
 // What the viewport shows: the pose being edited, the solver's newest state, or the solved motion.
 enum class View { kEdit, kSolving, kMotion };
 
@@ -33,11 +45,19 @@ class Editor {
   // --- files (editor_files.cc) ---
   // On failure nothing changes (what was open stays open) and the status names file and problem.
   Status open(const std::string& path);
+  // Saves the edit pose and makes `path` the document (title, Save and the recent list follow it).
   Status save_pose(const std::string& path);
   Status export_motion(const std::string& path);
+  // Where a save without a dialog (Save and quit, Save in the "lose work?" question) writes: the
+  // document itself once it was saved here this session, else NAME_pose.glb beside it (the file
+  // opened is never overwritten unasked). Likewise NAME_motion.glb for the motion.
+  std::string quick_save_path() const;
+  std::string quick_export_path() const;
   const std::vector<std::string>& recent_files() const { return recent_; }
   std::string autosave_path() const;
   bool autosave_available() const;  // an autosave from an earlier session exists
+  // Opens the autosave as the document it was made from: path() and the title are the original
+  // file's (saving goes there, not into the state folder), marked unsaved.
   Status restore_autosave();
   void discard_autosave();
   void autosave_now();
@@ -67,6 +87,21 @@ class Editor {
   // stopping short of other limbs (certified steps).
   runtime::DragResult turn_selected(int axis, double radians, bool pass_through);
 
+  // --- touching pairs (editor_checks.cc) ---
+  // The edit pose's touching pairs, closest first (empty when every pair is clear).
+  std::vector<TouchingPair> touching() const;
+  // One sentence for the panels: which pair touches and how to get out; "" when none does.
+  std::string touching_warning() const;
+  // Why the last drag step could not move (blocked by a limb, or starting from a touching pose);
+  // "" while it moves freely.
+  const std::string& drag_note() const { return drag_note_; }
+
+  // --- work that an action would throw away (editor_checks.cc) ---
+  // "" when `action` loses nothing; else what it would lose, as a sentence for the question.
+  std::string needs_confirmation(Action action) const;
+  // A computed motion is on the timeline and was not exported since it was made.
+  bool motion_unexported() const;
+
   void begin_drag();
   // Moves the selected joint toward target (world); pass_through turns certified stepping off.
   runtime::DragResult drag_to(const Vec3& target, bool pass_through);
@@ -78,17 +113,34 @@ class Editor {
   bool can_undo() const { return undo_.can_undo(); }
   bool can_redo() const { return undo_.can_redo(); }
 
-  // --- solving ---
+  // --- solving (editor_solve.cc) ---
   SolveMode mode() const { return mode_; }
+  // Drops a computed motion, the plots and the stop reason (ask first: needs_confirmation).
   void set_mode(SolveMode mode);
-  void play();   // starts a run from the edit pose (or resumes a paused one)
+  // Space: plays or pauses the shown motion on the timeline; otherwise as solve().
+  void play();
+  // Starts a run from the edit pose (or resumes a paused one). Refused, with a message naming
+  // the pair, when the pose to start from touches.
+  void solve();
   void pause();
   void step();   // one batch, paused
-  void reset();  // cancels the run and shows the edit pose again
+  // Cancels the run, drops a computed motion, the plots and the stop reason, and shows the edit
+  // pose again (ask first: needs_confirmation).
+  void reset();
+  Reach reach() const { return reach_; }
+  void set_reach(Reach reach) { reach_ = reach; }
+  double untangle_margin_mm() const { return untangle_margin_mm_; }
+  void set_untangle_margin_mm(double mm);
+  // Unfold only the selected joint and what hangs below it; the rest of the body holds still.
+  bool selection_only() const { return selection_only_; }
+  void set_selection_only(bool on) { selection_only_ = on; }
   int steps_per_frame() const { return steps_per_frame_; }
   void set_steps_per_frame(int steps);
-  void set_slot(int slot);  // 0: A, 1: B, from the edit pose
+  // 0: A, 1: B, from the edit pose. Refused (false, with a message naming the pair) when it touches.
+  bool set_slot(int slot);
   // The pose of another file of the same character (joints matched by name) into a slot.
+  // Refused like set_slot when that pose touches. The slots survive opening another file of the
+  // same character.
   Status set_slot_from_file(int slot, const std::string& path);
   bool has_slot(int slot) const { return slots_[slot].size() > 0; }
   const VecX& slot(int slot) const { return slots_[slot]; }
@@ -109,9 +161,19 @@ class Editor {
   runtime::LockTimes lock_times() const { return solver_ ? solver_->lock_times() : runtime::LockTimes{}; }
   Timeline& timeline() { return timeline_; }
   const Timeline& timeline() const { return timeline_; }
+  // Shows clip `index` of the timeline (the file's animations, then a computed motion).
+  void show_clip(int index);
+  // Left/Right: the motion shown steps `frames` frames (paused); a motion on the timeline but not
+  // shown is shown first.
+  void step_frames(int frames);
+  // Scrubbing: shows the timeline's motion at time t, paused.
+  void scrub(double t);
 
   // Energy and minimum clearance of a pose (the status bar, and the scripted tests).
   double energy_of(const VecX& q, double* min_clearance = nullptr) const;
+  // The whole reading: the closest pair and the closest pair a limb can change, with names.
+  runtime::PoseReading reading_of(const VecX& q) const;
+  std::string pair_name(int pair) const;
   // Per pair clearance of a pose (the closest-pair lines).
   std::vector<double> clearances_of(const VecX& q) const;
 
@@ -127,6 +189,15 @@ class Editor {
   void start_run(bool paused);
   void remember_recent(const std::string& path);
   void install(std::unique_ptr<Document> doc, const std::string& path);
+  // Puts the character's own animations on the timeline (and shows the first) when it has any.
+  void take_file_clips();
+  // Cancels the run and forgets its motion, plots and status.
+  void drop_run();
+  // Refuses (with a message) to use pose q as `what` when it touches; true when it may be used.
+  bool clear_for(const VecX& q, const std::string& what);
+  runtime::UnfoldGoal unfold_goal() const;
+  // Sets drag_note_ after a drag or turn step from `before` (editor_checks.cc).
+  void note_drag(const runtime::DragResult& result, const VecX& before);
 
   std::string state_dir_;
   std::unique_ptr<Document> doc_;
@@ -147,6 +218,12 @@ class Editor {
   runtime::Snapshot snapshot_;
   std::vector<runtime::Sample> samples_;
   bool motion_taken_ = false;  // the finished run's path is already on the timeline
+  bool motion_exported_ = false;  // ... and was exported since
+  Reach reach_ = Reach::kUnfoldFully;
+  double untangle_margin_mm_ = 20.0;
+  bool selection_only_ = false;
+  std::string drag_note_;
+  bool saved_here_ = false;  // path_ is a file save_pose wrote this session
   double steps_per_second_ = 0.0, rate_clock_ = 0.0, last_fetch_ms_ = 0.0;
   int rate_step_ = 0;
   Timeline timeline_;

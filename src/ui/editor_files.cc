@@ -9,7 +9,25 @@
 namespace untangle::ui {
 namespace fs = std::filesystem;
 
+namespace {
+
+// The autosave's note of the file it was made from (one line), beside autosave.glb.
+constexpr const char* kAutosaveSource = "autosave_source.txt";
+
+// A pose of `from` means the same on `to`: one character, joints in the same order.
+bool same_coordinates(const io::Character& from, const io::Character& to) {
+  if (!io::check_same_character(from, to).is_ok()) return false;
+  if (from.skeleton.joint_count() != to.skeleton.joint_count()) return false;
+  for (int j = 0; j < from.skeleton.joint_count(); ++j)
+    if (from.skeleton.joint(j).name != to.skeleton.joint(j).name) return false;
+  return true;
+}
+
+}  // namespace
+
 void Editor::install(std::unique_ptr<Document> doc, const std::string& path) {
+  // A and B survive a file of the same character: poses from several files can be interpolated.
+  const bool keep_slots = doc_ && same_coordinates(doc_->character, doc->character);
   // The old solver thread refers to nothing of the old document (it keeps copies), but stop it
   // first anyway: its snapshots belong to the old skeleton.
   solver_.reset();
@@ -25,12 +43,27 @@ void Editor::install(std::unique_ptr<Document> doc, const std::string& path) {
   selected_ = -1;
   dragging_ = false;
   undo_.clear();
-  slots_[0] = slots_[1] = VecX();
+  if (!keep_slots) slots_[0] = slots_[1] = VecX();
   view_ = View::kEdit;
   snapshot_ = {};
   samples_.clear();
   timeline_.clear();
+  motion_taken_ = motion_exported_ = false;
+  drag_note_.clear();
   dirty_ = false;
+  saved_here_ = false;
+  take_file_clips();
+}
+
+void Editor::take_file_clips() {
+  std::vector<Clip> clips;
+  for (const io::NamedAnimation& a : doc_->character.animations) {
+    rig::Motion m = sample_keys(doc_->character.skeleton, a.keys, rig::Motion{}.fps);
+    if (!m.frames.empty()) clips.push_back({a.name.empty() ? "animation" : a.name, std::move(m), false});
+  }
+  if (clips.empty()) return;
+  timeline_.set_clips(std::move(clips));
+  view_ = View::kMotion;  // a motion file opens on its first clip, paused at frame 0
 }
 
 Status Editor::open(const std::string& path) {
@@ -48,6 +81,8 @@ Status Editor::save_pose(const std::string& path) {
   if (!has_character()) return invalid_input("Nothing is open to save.");
   Status s = io::save_pose(character(), pose_, path);
   if (s.is_ok()) {
+    path_ = path;  // Save As: the saved file is the document now
+    saved_here_ = true;
     dirty_ = false;
     remember_recent(path);
   }
@@ -57,8 +92,10 @@ Status Editor::save_pose(const std::string& path) {
 Status Editor::export_motion(const std::string& path) {
   if (!has_character()) return invalid_input("Nothing is open to export.");
   if (timeline_.empty()) return invalid_input("There is no motion to export yet: press Play and let the run finish.");
-  return io::save_motion(character(), timeline_.motion(),
-                         mode_ == SolveMode::kUnfold ? "unfold" : "interpolate", path);
+  Status s = io::save_motion(character(), timeline_.motion(),
+                             mode_ == SolveMode::kUnfold ? "unfold" : "interpolate", path);
+  if (s.is_ok() && timeline_.computed()) motion_exported_ = true;
+  return s;
 }
 
 Status Editor::set_slot_from_file(int slot, const std::string& path) {
@@ -67,9 +104,24 @@ Status Editor::set_slot_from_file(int slot, const std::string& path) {
   if (!other.is_ok()) return other.status();
   StatusOr<VecX> q = io::match_pose(character(), *other);
   if (!q.is_ok()) return q.status();
+  const std::vector<int> touching = doc_->tools->touching_pairs(*q);
+  if (!touching.empty())
+    return invalid_input(path + ": " + doc_->tools->pair_name(touching.front()) +
+                         " touch in this pose; " + (slot ? "B" : "A") + " needs a pose whose limbs are clear.");
   slots_[slot] = *q;
   return Status::ok();
 }
+
+namespace {
+// "dir/name.glb" with its extension replaced by `suffix` ("dir/name_pose.glb").
+std::string with_suffix(const std::string& path, const char* suffix) {
+  const fs::path p(path);
+  return (p.parent_path() / (p.stem().string() + suffix)).string();
+}
+}  // namespace
+
+std::string Editor::quick_save_path() const { return saved_here_ ? path_ : with_suffix(path_, "_pose.glb"); }
+std::string Editor::quick_export_path() const { return with_suffix(path_, "_motion.glb"); }
 
 std::string Editor::autosave_path() const {
   return state_dir_.empty() ? std::string() : (fs::path(state_dir_) / "autosave.glb").string();
@@ -87,20 +139,29 @@ void Editor::autosave_now() {
   fs::create_directories(state_dir_, ec);
   // save_pose is atomic (written beside, then renamed): a crash mid-save keeps the last autosave.
   Status s = io::save_pose(character(), pose_, autosave_path());
-  if (!s.is_ok()) messages_.push_back("Autosave failed: " + s.message());
+  if (!s.is_ok()) {
+    messages_.push_back("Autosave failed: " + s.message());
+    return;
+  }
+  // Which file the work belongs to, so a restore can give it back its name.
+  std::ofstream(fs::path(state_dir_) / kAutosaveSource) << fs::absolute(path_).lexically_normal().string() << "\n";
 }
 
 Status Editor::restore_autosave() {
-  const std::string original = path_;
+  std::string original;
+  std::getline(std::ifstream(fs::path(state_dir_) / kAutosaveSource), original);
   Status s = open(autosave_path());
   if (!s.is_ok()) return s;
+  if (!original.empty()) path_ = original;
   dirty_ = true;  // the restored work is not saved anywhere the user chose
   return s;
 }
 
 void Editor::discard_autosave() {
   std::error_code ec;
-  if (!state_dir_.empty()) fs::remove(autosave_path(), ec);
+  if (state_dir_.empty()) return;
+  fs::remove(autosave_path(), ec);
+  fs::remove(fs::path(state_dir_) / kAutosaveSource, ec);
 }
 
 void Editor::remember_recent(const std::string& path) {

@@ -2,6 +2,8 @@
 // undo/redo, a live unfold run to the end, the motion export, and a bad file keeping what was open.
 #include "ui/editor.h"
 
+#include "ui/editor_fixture.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -15,37 +17,9 @@ namespace untangle::ui {
 namespace {
 
 namespace fs = std::filesystem;
-const char* kPose = UNTANGLE_BENCH_DIR "/unfold/pose_000.glb";
+const char* const kPose = testing::kBenchPose;
 
-class EditorTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("untangle_editor_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-    editor_ = std::make_unique<Editor>(dir_.string());
-    Status s = editor_->open(kPose);
-    ASSERT_TRUE(s.is_ok()) << s.message();
-  }
-  void TearDown() override {
-    editor_.reset();
-    fs::remove_all(dir_);
-  }
-  Vec3 position(int joint) const {
-    return rig::joint_positions(editor_->character().skeleton, editor_->pose())[joint];
-  }
-  int joint(const char* name) const { return editor_->character().skeleton.find(name); }
-  // Runs frames until the run has finished (or the deadline passes), like the UI does.
-  void run_until_done(double seconds) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (editor_->view() == View::kSolving && std::chrono::steady_clock::now() < deadline) {
-      editor_->update(1.0 / 60.0);
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-  }
-
-  fs::path dir_;
-  std::unique_ptr<Editor> editor_;
-};
+using EditorTest = testing::EditorFixture;
 
 TEST_F(EditorTest, DragMovesTheJointTowardTheTargetWithoutTouching) {
   const int hand = joint("LeftHand");
