@@ -6,6 +6,8 @@ endif()
 add_library(untangle_ui STATIC
   editor.cc
   editor_files.cc
+  editor_solve.cc
+  editor_checks.cc
   panels.cc
   panels_dialogs.cc
   picking.cc
@@ -14,7 +16,10 @@ add_library(untangle_ui STATIC
   viewport.cc
   rotate_gizmo.cc
   file_browser.cc
-  pose_library.cc)
+  pose_library.cc
+  plot_axes.cc
+  panels_solve.cc
+  panels_timeline.cc)
 # render for the camera type (OrbitCamera, framing) only: ui makes no GL calls.
 target_link_libraries(untangle_ui PUBLIC untangle_runtime untangle_io untangle_render PkgConfig::IMGUI)
 target_compile_options(untangle_ui PRIVATE ${UNTANGLE_WARNINGS})

@@ -12,21 +12,13 @@
 #include "ui/panels_text.h"
 
 namespace untangle::ui {
-namespace {
-
-constexpr float kStatusHeight = 24.0f;
-constexpr float kSideWidth = 300.0f;
-constexpr float kTimelineHeight = 74.0f;
-
-}  // namespace
-
 void Panels::report(Editor& editor, const Status& status, const std::string& success) {
   if (status.is_ok()) note_ = success;
   else editor.messages().push_back(status.message());
 }
 
 void Panels::request_close(const Editor& editor) {
-  if (editor.dirty()) confirm_close_ = true;
+  if (!editor.needs_confirmation(Action::kQuit).empty()) confirm_close_ = true;
   else quit_ = true;
 }
 
@@ -44,6 +36,7 @@ void Panels::draw(Editor& editor, Viewport& viewport, double fps) {
   pose_panel(editor, viewport);
   timeline_panel(editor);
   status_bar(editor, fps);
+  touching_overlay(editor, viewport);
   dialogs(editor, viewport);
 }
 
@@ -55,14 +48,14 @@ void Panels::menu_bar(Editor& editor, Viewport& viewport) {
       for (const std::string& p : editor.recent_files()) {
         if (ImGui::MenuItem(p.c_str())) {
           const std::string path = p;  // open() reorders the list
-          open_file(editor, viewport, path);
+          guarded(editor, Action::kOpen, [this, &editor, &viewport, path] { open_file(editor, viewport, path); });
           break;
         }
       }
       ImGui::EndMenu();
     }
     ImGui::Separator();
-    if (ImGui::MenuItem("Save Pose...", "Ctrl+S", false, editor.has_character())) {
+    if (ImGui::MenuItem("Save Pose As...", "Ctrl+S", false, editor.has_character())) {
       show_file_dialog(PathDialog::kSavePose, stem_with(editor.path(), "_pose.glb"));
     }
     if (ImGui::MenuItem("Export Motion...", nullptr, false, !editor.timeline().empty())) {
@@ -114,7 +107,8 @@ void Panels::poses_menu(Editor& editor, Viewport& viewport) {
   if (poses.empty()) ImGui::TextDisabled("No assets/poses/*.glb found");
   for (const PoseEntry& pose : poses) {
     if (ImGui::MenuItem(pose.label.c_str(), nullptr, editor.path() == pose.path)) {
-      open_file(editor, viewport, pose.path);
+      const std::string path = pose.path;
+      guarded(editor, Action::kOpen, [this, &editor, &viewport, path] { open_file(editor, viewport, path); });
       break;
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", pose.path.c_str());
@@ -129,79 +123,6 @@ void Panels::show_file_dialog(PathDialog which, const std::string& file) {
   const std::size_t slash = file.rfind('/');
   copy_path(path_buffer_, sizeof(path_buffer_), slash == std::string::npos ? file : file.substr(slash + 1));
   open_path_popup_ = true;
-}
-
-void Panels::solve_panel(Editor& editor) {
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float top = ImGui::GetFrameHeight();
-  ImGui::SetNextWindowPos(ImVec2(display.x - kSideWidth, top), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(kSideWidth, display.y - top - kStatusHeight - kTimelineHeight), ImGuiCond_Always);
-  ImGui::Begin("Solve", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-  int mode = editor.mode() == SolveMode::kUnfold ? 0 : 1;
-  if (ImGui::RadioButton("Unfold", &mode, 0)) editor.set_mode(SolveMode::kUnfold);
-  ImGui::SameLine();
-  if (ImGui::RadioButton("Interpolate", &mode, 1)) editor.set_mode(SolveMode::kInterpolate);
-  if (editor.mode() == SolveMode::kInterpolate) {
-    for (int s = 0; s < 2; ++s) {
-      if (s) ImGui::SameLine();
-      if (ImGui::Button(s ? "Set B" : "Set A")) editor.set_slot(s);
-    }
-    for (int s = 0; s < 2; ++s) {
-      if (s) ImGui::SameLine();
-      if (slot_preview[s]) {
-        // GL textures are bottom-up: flip v.
-        ImGui::Image(slot_preview[s], ImVec2(112, 112), ImVec2(0, 1), ImVec2(1, 0));
-      } else {
-        ImGui::Dummy(ImVec2(112, 112));
-      }
-    }
-    for (int s = 0; s < 2; ++s) {
-      double c = 0.0;
-      if (editor.has_slot(s)) {
-        const double e = editor.energy_of(editor.slot(s), &c);
-        ImGui::Text("%s: energy %.3g, clearance %.0f mm", s ? "B" : "A", e, 1000.0 * c);
-      } else {
-        ImGui::TextDisabled("%s: not set", s ? "B" : "A");
-      }
-    }
-  }
-  const bool running = editor.running() && editor.snapshot().state == runtime::RunState::kRunning;
-  if (ImGui::Button(running ? "Pause" : "Play", ImVec2(60, 0))) running ? editor.pause() : editor.play();
-  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-  play_button_x = 0.5f * (lo.x + hi.x);
-  play_button_y = 0.5f * (lo.y + hi.y);
-  ImGui::SameLine();
-  if (ImGui::Button("Step")) editor.step();
-  ImGui::SameLine();
-  if (ImGui::Button("Reset")) editor.reset();
-  int spf = editor.steps_per_frame();
-  if (ImGui::SliderInt("steps/batch", &spf, 1, 50)) editor.set_steps_per_frame(spf);
-
-  const runtime::Snapshot& snap = editor.snapshot();
-  ImGui::Text("state: %s   step %d", editor.view() == View::kEdit ? "editing" : runtime::run_state_name(snap.state),
-              snap.step);
-  if (!snap.status.empty()) ImGui::TextWrapped("%s", snap.status.c_str());
-  const std::vector<runtime::Sample>& samples = editor.samples();
-  std::vector<float> log_energy, clearance;
-  for (const runtime::Sample& s : samples) {
-    log_energy.push_back(std::isfinite(s.energy) && s.energy > 0 ? float(std::log10(s.energy)) : 0.0f);
-    clearance.push_back(float(1000.0 * s.min_clearance));
-  }
-  char overlay[64];
-  std::snprintf(overlay, sizeof(overlay), "%s", samples.empty() ? "" : "");
-  if (!samples.empty()) std::snprintf(overlay, sizeof(overlay), "E %.4g", samples.back().energy);
-  ImGui::Text("energy (log10)");
-  ImGui::PlotLines("##energy", log_energy.data(), int(log_energy.size()), 0, overlay, FLT_MAX, FLT_MAX,
-                   ImVec2(kSideWidth - 20, 90));
-  if (!samples.empty()) std::snprintf(overlay, sizeof(overlay), "%.1f mm", clearance.back());
-  ImGui::Text("min clearance (mm)");
-  // From zero up: how far from touching reads at a glance (autoscale would flatten a steady run).
-  float scale_top = 1.0f;
-  for (float c : clearance) scale_top = std::isfinite(c) ? std::max(scale_top, 1.2f * c) : scale_top;
-  ImGui::PlotLines("##clearance", clearance.data(), int(clearance.size()), 0, overlay, 0.0f, scale_top,
-                   ImVec2(kSideWidth - 20, 90));
-  if (editor.view() != View::kEdit && ImGui::Button("Use shown pose")) editor.adopt_shown_pose();
-  ImGui::End();
 }
 
 void Panels::pose_panel(Editor& editor, Viewport& viewport) {
@@ -225,38 +146,26 @@ void Panels::pose_panel(Editor& editor, Viewport& viewport) {
   ImGui::Text("%d pins", int(editor.pins().size()));
   ImGui::TextDisabled("drag: collision-aware; Ctrl: pass through");
   ImGui::TextDisabled("drag a ring, or arrows, PgUp/PgDn: rotate");
-  if (viewport.last_drag_blocked()) ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "a limb is in the way");
+  const std::string warning = editor.touching_warning();
+  if (!warning.empty()) {
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 280.0f);
+    ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.35f, 1.0f), "%s", warning.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  if (!editor.drag_note().empty()) {
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 280.0f);
+    ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "%s", editor.drag_note().c_str());
+    ImGui::PopTextWrapPos();
+  } else if (viewport.last_drag_blocked()) {
+    ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "a limb is in the way");
+  }
   ImGui::Checkbox("mesh", &viewport.toggles.mesh);
   ImGui::SameLine();
   ImGui::Checkbox("capsules", &viewport.toggles.capsules);
   ImGui::Checkbox("joints", &viewport.toggles.joints);
   ImGui::SameLine();
   ImGui::Checkbox("closest pairs", &viewport.toggles.clearance);
-  ImGui::End();
-}
-
-void Panels::timeline_panel(Editor& editor) {
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(0, display.y - kStatusHeight - kTimelineHeight), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(display.x, kTimelineHeight), ImGuiCond_Always);
-  ImGui::Begin("Timeline", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-  Timeline& t = editor.timeline();
-  if (t.empty()) {
-    ImGui::TextDisabled("No motion yet: press Play; the finished run becomes a motion here.");
-  } else {
-    if (ImGui::Button(t.playing ? "||" : ">", ImVec2(30, 0))) t.playing = !t.playing;
-    ImGui::SameLine();
-    ImGui::Checkbox("loop", &t.loop);
-    ImGui::SameLine();
-    float time = float(t.time());
-    ImGui::SetNextItemWidth(display.x - 330);
-    if (ImGui::SliderFloat("##time", &time, 0.0f, float(t.motion().duration()), "%.2f s")) {
-      t.playing = false;
-      t.set_time(time);
-    }
-    ImGui::SameLine();
-    ImGui::Text("frame %d / %d @ %.0f fps", t.frame(), int(t.motion().frames.size()) - 1, t.motion().fps);
-  }
+  legend(editor);
   ImGui::End();
 }
 
@@ -266,12 +175,19 @@ void Panels::status_bar(const Editor& editor, double fps) {
   ImGui::SetNextWindowSize(ImVec2(display.x, kStatusHeight), ImGuiCond_Always);
   ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                                         ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
-  double clearance = 0.0;
-  const double energy = editor.has_character() ? editor.energy_of(editor.shown_pose(), &clearance) : 0.0;
-  ImGui::Text("energy %.4g | min clearance %.1f mm | solver %.0f steps/s | %.0f fps | %s%s%s%s", energy,
-              1000.0 * clearance, editor.solver_steps_per_second(), fps,
-              editor.path().empty() ? "no file" : editor.path().c_str(), editor.dirty() ? " *" : "",
-              note_.empty() ? "" : " | ", note_.c_str());
+  const runtime::PoseReading r = editor.reading_of(editor.shown_pose());
+  // The closest pair a limb can change, named: the spine's own pairs sit a fixed few centimetres
+  // apart and would hold a plain minimum there whatever the limbs do.
+  char clearance[160];
+  if (r.closest_limb_pair >= 0) {
+    std::snprintf(clearance, sizeof(clearance), "closest limbs %.1f mm (%s)", 1000.0 * r.limb_clearance,
+                  editor.pair_name(r.closest_limb_pair).c_str());
+  } else {
+    std::snprintf(clearance, sizeof(clearance), "min clearance %.1f mm", 1000.0 * r.min_clearance);
+  }
+  ImGui::Text("energy %.4g | %s | solver %.0f steps/s | %.0f fps | %s%s%s%s", r.energy, clearance,
+              editor.solver_steps_per_second(), fps, editor.path().empty() ? "no file" : editor.path().c_str(),
+              editor.dirty() ? " *" : "", note_.empty() ? "" : " | ", note_.c_str());
   ImGui::End();
 }
 

@@ -2,6 +2,7 @@
 // The editor's ImGui panels: menu bar, the Solve panel (mode, Play/Pause/Step/Reset, steps per
 // frame, A/B slots, live plots), the Pose panel, the timeline, the status bar and the modal
 // dialogs (open/save paths, errors, unsaved changes, autosave restore).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,8 @@ class Panels {
   // Draws every panel for this frame; fps is the render rate shown in the status bar.
   void draw(Editor& editor, Viewport& viewport, double fps);
 
-  // The window's close button: quits at once when nothing is unsaved, else asks.
+  // The window's close button: quits at once when nothing would be lost (unsaved pose edits, an
+  // unexported motion), else asks.
   void request_close(const Editor& editor);
   bool quit() const { return quit_; }
   bool discarded() const { return discarded_; }  // the user chose to quit without saving
@@ -44,7 +46,22 @@ class Panels {
 
  private:
   void menu_bar(Editor& editor, Viewport& viewport);
+  // panels_solve.cc: the Solve panel, its A/B slots and plots.
   void solve_panel(Editor& editor);
+  void run_controls(Editor& editor);
+  void slot_controls(Editor& editor);
+  void plots(const Editor& editor);
+  // The touching pairs drawn over the viewport (thick red, named), and the warning banner.
+  void touching_overlay(const Editor& editor, const Viewport& viewport);
+  // Colour keys of joints, pairs and the ghost (the Pose panel).
+  void legend(const Editor& editor);
+  // Asks first when `action` would lose work (needs_confirmation), else runs it now.
+  void guarded(Editor& editor, Action action, std::function<void()> run);
+  void confirm_dialog(Editor& editor);
+  // What Save would write where ("the pose to a/b_pose.glb and the motion to a/b_motion.glb").
+  std::string save_targets(const Editor& editor) const;
+  // Saves the pose (if edited) and exports the motion (if unexported) there; false on a failure.
+  bool save_work(Editor& editor);
   void pose_panel(Editor& editor, Viewport& viewport);
   void timeline_panel(Editor& editor);
   void status_bar(const Editor& editor, double fps);
@@ -53,7 +70,7 @@ class Panels {
   void poses_menu(Editor& editor, Viewport& viewport);
   void report(Editor& editor, const Status& status, const std::string& success);
 
-  enum class PathDialog { kNone, kOpen, kSavePose, kExportMotion };
+  enum class PathDialog { kNone, kOpen, kSavePose, kExportMotion, kSlotA, kSlotB };
   PathDialog path_dialog_ = PathDialog::kNone;
   // Opens the file dialog in the folder of `file`, with its name typed in.
   void show_file_dialog(PathDialog which, const std::string& file);
@@ -66,6 +83,14 @@ class Panels {
   FileBrowser browser_;
   std::vector<PoseEntry> poses_;
   bool poses_listed_ = false;
+  // The action waiting for an answer to "save first?", and what it would lose.
+  struct Pending {
+    Action action = Action::kOpen;
+    std::string question;
+    std::function<void()> run;
+  };
+  Pending pending_;
+  bool open_confirm_popup_ = false;
 };
 
 }  // namespace untangle::ui

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ui/panels.h"
+#include "ui/keys.h"
 #include "ui/panels_text.h"
 
 namespace untangle::ui {
@@ -15,8 +16,11 @@ namespace untangle::ui {
 void Panels::file_dialog(Editor& editor, Viewport& viewport) {
   ImGui::SetNextWindowSize(ImVec2(560, 0), ImGuiCond_Appearing);
   if (!ImGui::BeginPopupModal("File", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  const char* what = path_dialog_ == PathDialog::kOpen ? "Open character or pose (.glb/.gltf)"
-                     : path_dialog_ == PathDialog::kSavePose ? "Save pose as" : "Export motion as";
+  const char* what = path_dialog_ == PathDialog::kOpen ? "Open character, pose or motion (.glb/.gltf)"
+                     : path_dialog_ == PathDialog::kSavePose ? "Save pose as (the saved file becomes the document)"
+                     : path_dialog_ == PathDialog::kExportMotion ? "Export motion as"
+                     : path_dialog_ == PathDialog::kSlotA ? "Pose A from a file of this character"
+                                                          : "Pose B from a file of this character";
   ImGui::Text("%s", what);
   if (ImGui::Button("Up")) browser_.up();
   ImGui::SameLine();
@@ -63,7 +67,10 @@ void Panels::file_dialog(Editor& editor, Viewport& viewport) {
   } else if (confirm && path_buffer_[0] != 0) {
     const std::string path = browser_.resolve(path_buffer_);
     if (path_dialog_ == PathDialog::kOpen) {
-      open_file(editor, viewport, path);
+      guarded(editor, Action::kOpen, [this, &editor, &viewport, path] { open_file(editor, viewport, path); });
+    } else if (path_dialog_ == PathDialog::kSlotA || path_dialog_ == PathDialog::kSlotB) {
+      const int slot = path_dialog_ == PathDialog::kSlotB ? 1 : 0;
+      report(editor, editor.set_slot_from_file(slot, path), std::string(slot ? "B" : "A") + " from " + path);
     } else if (path_dialog_ == PathDialog::kSavePose) {
       report(editor, editor.save_pose(path), "Saved " + path);
     } else {
@@ -107,11 +114,10 @@ void Panels::dialogs(Editor& editor, Viewport& viewport) {
     confirm_close_ = false;
   }
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("The pose has changes that are not saved.");
+    ImGui::Text("%s", editor.needs_confirmation(Action::kQuit).c_str());
+    ImGui::TextDisabled("Save writes %s", save_targets(editor).c_str());
     if (ImGui::Button("Save and quit")) {
-      Status s = editor.save_pose(stem_with(editor.path(), "_pose.glb"));
-      report(editor, s, "Saved");
-      quit_ = s.is_ok();
+      quit_ = save_work(editor);
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
@@ -124,6 +130,8 @@ void Panels::dialogs(Editor& editor, Viewport& viewport) {
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
+
+  confirm_dialog(editor);
 
   if (offer_autosave_) {
     ImGui::OpenPopup("Restore autosave?");
@@ -144,6 +152,66 @@ void Panels::dialogs(Editor& editor, Viewport& viewport) {
       ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();
+  }
+}
+
+void Panels::guarded(Editor& editor, Action action, std::function<void()> run) {
+  const std::string question = editor.needs_confirmation(action);
+  if (question.empty()) {
+    run();
+    return;
+  }
+  pending_ = {action, question, std::move(run)};
+  open_confirm_popup_ = true;  // opened at the top level in dialogs(), never inside another popup
+}
+
+std::string Panels::save_targets(const Editor& editor) const {
+  std::string where;
+  if (editor.dirty()) where = "the pose to " + editor.quick_save_path();
+  if (editor.motion_unexported())
+    where += (where.empty() ? "" : " and ") + std::string("the motion to ") + editor.quick_export_path();
+  return where;
+}
+
+bool Panels::save_work(Editor& editor) {
+  const std::string pose_to = editor.quick_save_path(), motion_to = editor.quick_export_path();
+  if (editor.motion_unexported()) {
+    Status s = editor.export_motion(motion_to);
+    report(editor, s, "Exported " + motion_to);
+    if (!s.is_ok()) return false;
+  }
+  if (editor.dirty()) {
+    Status s = editor.save_pose(pose_to);
+    report(editor, s, "Saved " + pose_to);
+    if (!s.is_ok()) return false;
+  }
+  return true;
+}
+
+void Panels::confirm_dialog(Editor& editor) {
+  if (open_confirm_popup_) {
+    ImGui::OpenPopup("Keep your work?");
+    open_confirm_popup_ = false;
+  }
+  if (!ImGui::BeginPopupModal("Keep your work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::Text("%s", pending_.question.c_str());
+  ImGui::TextDisabled("Save writes %s", save_targets(editor).c_str());
+  std::function<void()> run;
+  if (ImGui::Button("Save")) {
+    if (save_work(editor)) run = pending_.run;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Discard")) {
+    run = pending_.run;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(keys::kEscape, false)) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+  if (run) {
+    pending_ = {};
+    run();
   }
 }
 

@@ -1,10 +1,17 @@
 #pragma once
-// Small text helpers shared by the panels and the dialogs (ImGui edits fixed char buffers).
+// Small text helpers and the layout shared by the panels and the dialogs (ImGui edits fixed char
+// buffers).
 #include <cstddef>
 #include <cstdio>
 #include <string>
 
 namespace untangle::ui {
+
+// The fixed layout (pixels): the status bar at the bottom, the timeline above it, the Solve panel
+// down the right.
+constexpr float kStatusHeight = 24.0f;
+constexpr float kSideWidth = 300.0f;
+constexpr float kTimelineHeight = 92.0f;
 
 inline void copy_path(char* buffer, std::size_t size, const std::string& s) { std::snprintf(buffer, size, "%s", s.c_str()); }
 

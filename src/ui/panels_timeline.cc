@@ -1,0 +1,143 @@
+// The timeline (clips, play, scrub, frame ticks and numbers, Space and Left/Right), the touching
+// pairs drawn over the viewport, and the colour legend.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "render/scene_renderer.h"
+#include "rig/segment_distance.h"
+#include "ui/keys.h"
+#include "ui/panels.h"
+#include "ui/panels_text.h"
+
+namespace untangle::ui {
+
+namespace {
+
+constexpr float kMinTickPixels = 36.0f;  // frame numbers closer than this would overlap
+constexpr std::size_t kMaxDrawnTouching = 3;
+const ImU32 kTouchingColor = IM_COL32(255, 60, 60, 255);
+
+ImVec4 rgba(float r, float g, float b) { return ImVec4(r, g, b, 1.0f); }
+
+// A small filled square in `color` and its caption, on one line.
+void key(const ImVec4& color, const char* caption) {
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  const float h = ImGui::GetTextLineHeight();
+  ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(at.x, at.y + 2), ImVec2(at.x + h - 4, at.y + h - 2),
+                                            ImGui::ColorConvertFloat4ToU32(color));
+  ImGui::Dummy(ImVec2(h, h));
+  ImGui::SameLine();
+  ImGui::TextUnformatted(caption);
+}
+
+}  // namespace
+
+void Panels::timeline_panel(Editor& editor) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(0, display.y - kStatusHeight - kTimelineHeight), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(display.x, kTimelineHeight), ImGuiCond_Always);
+  ImGui::Begin("Timeline", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  Timeline& t = editor.timeline();
+  if (t.clips().empty()) {
+    ImGui::TextDisabled("No motion yet: press Play, or open a motion file; its clips come here.");
+    ImGui::End();
+    return;
+  }
+  // Left/Right step frames while a motion is shown (Space plays and pauses: Editor::play).
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureKeyboard && !io.KeyCtrl && editor.view() == View::kMotion) {
+    if (ImGui::IsKeyPressed(keys::kLeft, true)) editor.step_frames(-1);
+    if (ImGui::IsKeyPressed(keys::kRight, true)) editor.step_frames(1);
+  }
+  const bool shown = editor.view() == View::kMotion;
+  ImGui::SetNextItemWidth(200);
+  if (ImGui::BeginCombo("##clip", t.clips()[t.current()].name.c_str())) {
+    for (int i = 0; i < int(t.clips().size()); ++i)
+      if (ImGui::Selectable(t.clips()[i].name.c_str(), i == t.current())) editor.show_clip(i);
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(shown && t.playing ? "||" : ">", ImVec2(30, 0))) {
+    if (!shown) editor.show_clip(t.current());
+    editor.play();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("<|")) editor.step_frames(-1);
+  ImGui::SameLine();
+  if (ImGui::Button("|>")) editor.step_frames(1);
+  ImGui::SameLine();
+  ImGui::Checkbox("loop", &t.loop);
+  ImGui::SameLine();
+  const int last = std::max(0, int(t.motion().frames.size()) - 1);
+  ImGui::Text("frame %d / %d  %.2f s @ %.0f fps%s", t.frame(), last, t.time(), t.motion().fps,
+              shown ? "" : "  (editing: the viewport shows the edit pose)");
+  ImGui::TextDisabled("Space plays/pauses, Left/Right step a frame");
+
+  // The bar: a frame scrubber with ticks and numbers under it.
+  const float width = display.x - 24.0f;
+  ImGui::SetNextItemWidth(width);
+  int frame = t.frame();
+  if (ImGui::SliderInt("##frame", &frame, 0, last, "")) editor.scrub(frame / t.motion().fps);
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float grab = ImGui::GetStyle().GrabMinSize;  // the slider's ends sit half a grab inside
+  const float x0 = lo.x + 0.5f * grab, x1 = hi.x - 0.5f * grab;
+  const int every = tick_step(std::max(last, 1), x1 - x0, kMinTickPixels);
+  for (int f = 0; f <= last; f += every) {
+    const float x = last > 0 ? x0 + (x1 - x0) * f / last : x0;
+    draw->AddLine(ImVec2(x, hi.y), ImVec2(x, hi.y + 4), IM_COL32(170, 175, 185, 255));
+    char number[16];
+    std::snprintf(number, sizeof(number), "%d", f);
+    draw->AddText(ImVec2(x - 0.5f * ImGui::CalcTextSize(number).x, hi.y + 4), IM_COL32(170, 175, 185, 255), number);
+  }
+  ImGui::End();
+}
+
+void Panels::touching_overlay(const Editor& editor, const Viewport& viewport) {
+  if (!editor.has_character() || editor.view() != View::kEdit) return;
+  const std::vector<TouchingPair> pairs = editor.touching();
+  if (pairs.empty()) return;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const int w = int(display.x), h = int(display.y);
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  rig::JointFrames frames;
+  rig::forward_kinematics(editor.character().skeleton, editor.pose(), frames);
+  const rig::Body& body = editor.body();
+  auto pixel = [&](const Vec3& p) {
+    const Eigen::Vector2d px = render::project_to_pixel(viewport.camera, w, h, p);
+    return ImVec2(float(px.x()), float(px.y()));
+  };
+  for (std::size_t i = 0; i < std::min(pairs.size(), kMaxDrawnTouching); ++i) {
+    const rig::SegmentPair& p = body.pairs[pairs[i].pair];
+    for (int s : {p.a, p.b}) {
+      // The two capsules' axes, thick, so the pair stands out from the other bones.
+      const rig::Segment& seg = body.segments[s];
+      draw->AddLine(pixel(rig::segment_start(frames, seg)), pixel(rig::segment_end(frames, seg)), kTouchingColor, 5.0f);
+    }
+    const rig::Segment &a = body.segments[p.a], &b = body.segments[p.b];
+    const rig::ClosestPoints cp = rig::closest_points(rig::segment_start(frames, a), rig::segment_end(frames, a),
+                                                      rig::segment_start(frames, b), rig::segment_end(frames, b));
+    const ImVec2 at = pixel(0.5 * (cp.on1 + cp.on2));
+    draw->AddCircle(at, 14.0f, kTouchingColor, 24, 3.0f);
+    const std::string label = pairs[i].names + " touch";
+    draw->AddRectFilled(ImVec2(at.x + 16, at.y - 9), ImVec2(at.x + 24 + ImGui::CalcTextSize(label.c_str()).x, at.y + 9),
+                        IM_COL32(40, 10, 10, 210), 3.0f);
+    draw->AddText(ImVec2(at.x + 20, at.y - 7), IM_COL32(255, 220, 220, 255), label.c_str());
+  }
+}
+
+void Panels::legend(const Editor& editor) {
+  if (!ImGui::CollapsingHeader("Legend")) return;
+  key(rgba(0.9f, 0.9f, 0.95f), "joint");
+  key(rgba(1.0f, 0.6f, 0.1f), "selected joint");
+  key(rgba(0.2f, 0.85f, 1.0f), "pinned joint, its anchor");
+  key(rgba(1.0f, 0.2f, 0.2f), "closest pair at contact ...");
+  key(rgba(0.2f, 0.9f, 0.2f), "... 10 cm or more apart");
+  key(rgba(1.0f, 0.24f, 0.24f), "touching pair (thick, named)");
+  if (editor.mode() == SolveMode::kInterpolate) key(rgba(0.45f, 0.65f, 1.0f), "ghost: front B");
+}
+
+}  // namespace untangle::ui
