@@ -43,7 +43,7 @@ bool changed_by_a_limb(const rig::Skeleton& skeleton, const std::vector<int>& le
 }  // namespace
 
 PoseTools::PoseTools(const rig::Skeleton& skeleton, const rig::Body& body)
-    : dragger_(skeleton, body), energy_(skeleton, body), body_(body) {
+    : dragger_(skeleton, body), energy_(skeleton, body), skeleton_(skeleton), body_(body) {
   const std::vector<int> leaves = leaf_counts(skeleton);
   for (const rig::SegmentPair& p : body.pairs)
     limb_pair_.push_back(changed_by_a_limb(skeleton, leaves, body.segments[p.a].joint, body.segments[p.b].joint));
@@ -69,6 +69,21 @@ PoseReading PoseTools::read(const VecX& q) const {
     }
   }
   return r;
+}
+
+std::pair<int, double> PoseTools::closest_to(const VecX& q, int joint) const {
+  std::pair<int, double> best{-1, std::numeric_limits<double>::infinity()};
+  const int n = skeleton_.joint_count();
+  if (joint < 0 || joint >= n) return best;
+  std::vector<bool> below(n, false);  // children come after parents
+  below[joint] = true;
+  for (int j = joint + 1; j < n; ++j) below[j] = below[skeleton_.joint(j).parent];
+  const std::vector<double> c = clearances(q);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const bool a = below[body_.segments[body_.pairs[i].a].joint], b = below[body_.segments[body_.pairs[i].b].joint];
+    if (a != b && c[i] < best.second) best = {int(i), c[i]};
+  }
+  return best;
 }
 
 std::vector<int> PoseTools::touching_pairs(const VecX& q, double margin) const {

@@ -4,6 +4,7 @@
 // certified steps the solver runs), and readings of a pose's energy and clearances. The editor (ui)
 // goes through this and the solver thread, never to the solver itself.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/types.h"
@@ -47,6 +48,9 @@ class PoseTools {
   PoseReading read(const VecX& q) const;
   // #pairs clearances of q (metres).
   std::vector<double> clearances(const VecX& q) const;
+  // The closest pair between what `joint` carries (it and every joint below it) and the rest of
+  // the body: how far the limb being posed is from everything else. {-1, +inf} when none.
+  std::pair<int, double> closest_to(const VecX& q, int joint) const;
   // The pairs of q at or below `margin` (metres), closest first.
   std::vector<int> touching_pairs(const VecX& q, double margin = kTouching) const;
   // "LeftForeArm->LeftHand and Spine->Chest": a pair in the segment names info prints.
@@ -55,6 +59,7 @@ class PoseTools {
   bool limb_pair(int pair) const { return limb_pair_[pair]; }
 
  private:
+  const rig::Skeleton& skeleton_;
   const rig::Body& body_;
   std::vector<bool> limb_pair_;  // #pairs
   solver::PoseDragger dragger_;

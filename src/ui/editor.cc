@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "ui/editor_document.h"
 
@@ -205,6 +206,11 @@ runtime::PoseReading Editor::reading_of(const VecX& q) const {
 }
 
 std::string Editor::pair_name(int pair) const { return has_character() ? doc_->tools->pair_name(pair) : "no pair"; }
+
+std::pair<int, double> Editor::selected_clearance(const VecX& q) const {
+  if (!has_character() || selected_ <= 0) return {-1, std::numeric_limits<double>::infinity()};
+  return doc_->tools->closest_to(q, selected_);
+}
 
 std::vector<double> Editor::clearances_of(const VecX& q) const {
   return has_character() ? doc_->tools->clearances(q) : std::vector<double>{};

@@ -174,6 +174,8 @@ class Editor {
   // The whole reading: the closest pair and the closest pair a limb can change, with names.
   runtime::PoseReading reading_of(const VecX& q) const;
   std::string pair_name(int pair) const;
+  // The selected joint's limb against the rest of the body, in q: {pair, clearance}, or {-1, inf}.
+  std::pair<int, double> selected_clearance(const VecX& q) const;
   // Per pair clearance of a pose (the closest-pair lines).
   std::vector<double> clearances_of(const VecX& q) const;
 

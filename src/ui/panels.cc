@@ -178,12 +178,20 @@ void Panels::status_bar(const Editor& editor, double fps) {
   const runtime::PoseReading r = editor.reading_of(editor.shown_pose());
   // The closest pair a limb can change, named: the spine's own pairs sit a fixed few centimetres
   // apart and would hold a plain minimum there whatever the limbs do.
-  char clearance[160];
+  char clearance[320];
   if (r.closest_limb_pair >= 0) {
     std::snprintf(clearance, sizeof(clearance), "closest limbs %.1f mm (%s)", 1000.0 * r.limb_clearance,
                   editor.pair_name(r.closest_limb_pair).c_str());
   } else {
     std::snprintf(clearance, sizeof(clearance), "min clearance %.1f mm", 1000.0 * r.min_clearance);
+  }
+  const auto [pair, selected] = editor.selected_clearance(editor.shown_pose());
+  if (pair >= 0 && pair != r.closest_limb_pair) {
+    // The limb being posed: how far it is from anything, even while another pair is closer.
+    const std::size_t used = std::strlen(clearance);
+    std::snprintf(clearance + used, sizeof(clearance) - used, " | %s %.1f mm (%s)",
+                  editor.character().skeleton.joint(editor.selected()).name.c_str(), 1000.0 * selected,
+                  editor.pair_name(pair).c_str());
   }
   ImGui::Text("energy %.4g | %s | solver %.0f steps/s | %.0f fps | %s%s%s%s", r.energy, clearance,
               editor.solver_steps_per_second(), fps, editor.path().empty() ? "no file" : editor.path().c_str(),

@@ -11,7 +11,7 @@ namespace untangle::ui {
 // down the right.
 constexpr float kStatusHeight = 24.0f;
 constexpr float kSideWidth = 300.0f;
-constexpr float kTimelineHeight = 92.0f;
+constexpr float kTimelineHeight = 96.0f;
 
 inline void copy_path(char* buffer, std::size_t size, const std::string& s) { std::snprintf(buffer, size, "%s", s.c_str()); }
 

@@ -72,9 +72,10 @@ void Panels::timeline_panel(Editor& editor) {
   ImGui::Checkbox("loop", &t.loop);
   ImGui::SameLine();
   const int last = std::max(0, int(t.motion().frames.size()) - 1);
-  ImGui::Text("frame %d / %d  %.2f s @ %.0f fps%s", t.frame(), last, t.time(), t.motion().fps,
-              shown ? "" : "  (editing: the viewport shows the edit pose)");
-  ImGui::TextDisabled("Space plays/pauses, Left/Right step a frame");
+  ImGui::Text("frame %d / %d  %.2f s @ %.0f fps", t.frame(), last, t.time(), t.motion().fps);
+  ImGui::SameLine();
+  ImGui::TextDisabled(shown ? "Space plays/pauses, Left/Right step a frame"
+                            : "editing: the viewport shows the edit pose; > shows the clip");
 
   // The bar: a frame scrubber with ticks and numbers under it.
   const float width = display.x - 24.0f;
@@ -102,7 +103,7 @@ void Panels::touching_overlay(const Editor& editor, const Viewport& viewport) {
   if (pairs.empty()) return;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const int w = int(display.x), h = int(display.y);
-  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();  // over the scene, under the panels
   rig::JointFrames frames;
   rig::forward_kinematics(editor.character().skeleton, editor.pose(), frames);
   const rig::Body& body = editor.body();
@@ -110,6 +111,7 @@ void Panels::touching_overlay(const Editor& editor, const Viewport& viewport) {
     const Eigen::Vector2d px = render::project_to_pixel(viewport.camera, w, h, p);
     return ImVec2(float(px.x()), float(px.y()));
   };
+  ImVec2 label_at;
   for (std::size_t i = 0; i < std::min(pairs.size(), kMaxDrawnTouching); ++i) {
     const rig::SegmentPair& p = body.pairs[pairs[i].pair];
     for (int s : {p.a, p.b}) {
@@ -122,10 +124,16 @@ void Panels::touching_overlay(const Editor& editor, const Viewport& viewport) {
                                                       rig::segment_start(frames, b), rig::segment_end(frames, b));
     const ImVec2 at = pixel(0.5 * (cp.on1 + cp.on2));
     draw->AddCircle(at, 14.0f, kTouchingColor, 24, 3.0f);
+    // Labels stack downward from the first pair's: touching pairs often share a spot.
     const std::string label = pairs[i].names + " touch";
-    draw->AddRectFilled(ImVec2(at.x + 16, at.y - 9), ImVec2(at.x + 24 + ImGui::CalcTextSize(label.c_str()).x, at.y + 9),
-                        IM_COL32(40, 10, 10, 210), 3.0f);
-    draw->AddText(ImVec2(at.x + 20, at.y - 7), IM_COL32(255, 220, 220, 255), label.c_str());
+    const float width = ImGui::CalcTextSize(label.c_str()).x + 8.0f;
+    // Under the first spot, stacked, kept clear of the Solve panel on the right.
+    if (i == 0) label_at = ImVec2(at.x, at.y + 22.0f);
+    const float right = display.x - kSideWidth - 8.0f;
+    const ImVec2 lo(std::clamp(label_at.x - 0.5f * width, 8.0f, std::max(8.0f, right - width)),
+                    label_at.y + 20.0f * float(i));
+    draw->AddRectFilled(lo, ImVec2(lo.x + width, lo.y + 18), IM_COL32(40, 10, 10, 225), 3.0f);
+    draw->AddText(ImVec2(lo.x + 4, lo.y + 2), IM_COL32(255, 220, 220, 255), label.c_str());
   }
 }
 

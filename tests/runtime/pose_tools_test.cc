@@ -54,6 +54,20 @@ TEST_F(PoseToolsTest, TheLimbReadingFollowsTheLimbsWhenTheTrunkPairIsCloser) {
   EXPECT_DOUBLE_EQ(closer.limb_clearance, least_limb);
 }
 
+TEST_F(PoseToolsTest, TheSelectedLimbsReadingIsItsClosestPairWithTheRestOfTheBody) {
+  VecX q = rig::rest_pose(skeleton_);
+  const int arm = skeleton_.find("LeftArm");
+  const auto [far_pair, far] = tools_.closest_to(q, arm);
+  ASSERT_GE(far_pair, 0);
+  // Swinging the arm down toward the hips: its reading falls, whatever the spine's pairs read.
+  q[3 * arm + 2] = -1.2;
+  const auto [near_pair, near] = tools_.closest_to(q, arm);
+  EXPECT_LT(near, far);
+  const std::vector<double> c = tools_.clearances(q);
+  EXPECT_DOUBLE_EQ(c[near_pair], near);
+  EXPECT_EQ(tools_.closest_to(q, -1).first, -1);
+}
+
 TEST_F(PoseToolsTest, TouchingPairsAreListedClosestFirstWithTheirNames) {
   VecX q = rig::rest_pose(skeleton_);
   EXPECT_TRUE(tools_.touching_pairs(q).empty());
