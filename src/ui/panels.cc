@@ -28,7 +28,7 @@ void Panels::draw(Editor& editor, Viewport& viewport, double fps) {
     if (ImGui::IsKeyPressed(keys::kO, false)) {
       show_file_dialog(PathDialog::kOpen, editor.path());
     } else if (ImGui::IsKeyPressed(keys::kS, false) && editor.has_character()) {
-      show_file_dialog(PathDialog::kSavePose, stem_with(editor.path(), "_pose.glb"));
+      show_file_dialog(PathDialog::kSavePose, editor.quick_save_path());
     }
   }
   menu_bar(editor, viewport);
@@ -56,7 +56,7 @@ void Panels::menu_bar(Editor& editor, Viewport& viewport) {
     }
     ImGui::Separator();
     if (ImGui::MenuItem("Save Pose As...", "Ctrl+S", false, editor.has_character())) {
-      show_file_dialog(PathDialog::kSavePose, stem_with(editor.path(), "_pose.glb"));
+      show_file_dialog(PathDialog::kSavePose, editor.quick_save_path());
     }
     if (ImGui::MenuItem("Export Motion...", nullptr, false, !editor.timeline().empty())) {
       show_file_dialog(PathDialog::kExportMotion, stem_with(editor.path(), "_motion.glb"));

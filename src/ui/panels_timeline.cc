@@ -33,6 +33,21 @@ void key(const ImVec4& color, const char* caption) {
   ImGui::TextUnformatted(caption);
 }
 
+// Frame ticks and numbers under a slider spanning lo..hi that shows frames 0..last.
+void frame_ticks(const ImVec2& lo, const ImVec2& hi, int last) {
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float grab = ImGui::GetStyle().GrabMinSize;  // the slider's ends sit half a grab inside
+  const float x0 = lo.x + 0.5f * grab, x1 = hi.x - 0.5f * grab;
+  const int every = tick_step(std::max(last, 1), x1 - x0, kMinTickPixels);
+  for (int f = 0; f <= last; f += every) {
+    const float x = last > 0 ? x0 + (x1 - x0) * f / last : x0;
+    draw->AddLine(ImVec2(x, hi.y), ImVec2(x, hi.y + 4), IM_COL32(170, 175, 185, 255));
+    char number[16];
+    std::snprintf(number, sizeof(number), "%d", f);
+    draw->AddText(ImVec2(x - 0.5f * ImGui::CalcTextSize(number).x, hi.y + 4), IM_COL32(170, 175, 185, 255), number);
+  }
+}
+
 }  // namespace
 
 void Panels::timeline_panel(Editor& editor) {
@@ -78,22 +93,10 @@ void Panels::timeline_panel(Editor& editor) {
                             : "editing: the viewport shows the edit pose; > shows the clip");
 
   // The bar: a frame scrubber with ticks and numbers under it.
-  const float width = display.x - 24.0f;
-  ImGui::SetNextItemWidth(width);
+  ImGui::SetNextItemWidth(display.x - 24.0f);
   int frame = t.frame();
   if (ImGui::SliderInt("##frame", &frame, 0, last, "")) editor.scrub(frame / t.motion().fps);
-  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-  ImDrawList* draw = ImGui::GetWindowDrawList();
-  const float grab = ImGui::GetStyle().GrabMinSize;  // the slider's ends sit half a grab inside
-  const float x0 = lo.x + 0.5f * grab, x1 = hi.x - 0.5f * grab;
-  const int every = tick_step(std::max(last, 1), x1 - x0, kMinTickPixels);
-  for (int f = 0; f <= last; f += every) {
-    const float x = last > 0 ? x0 + (x1 - x0) * f / last : x0;
-    draw->AddLine(ImVec2(x, hi.y), ImVec2(x, hi.y + 4), IM_COL32(170, 175, 185, 255));
-    char number[16];
-    std::snprintf(number, sizeof(number), "%d", f);
-    draw->AddText(ImVec2(x - 0.5f * ImGui::CalcTextSize(number).x, hi.y + 4), IM_COL32(170, 175, 185, 255), number);
-  }
+  frame_ticks(ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), last);
   ImGui::End();
 }
 
