@@ -75,7 +75,9 @@ int run_window(const RunOptions& options) {
   double last = glfwGetTime();
   for (int frame = 0; options.frames <= 0 || frame < options.frames; ++frame) {
     glfwPollEvents();
-    for (const std::string& path : g_dropped) editor_app.open(path);
+    // A drop asks first when it would replace unsaved work (the panels' question).
+    for (const std::string& path : g_dropped)
+      editor_app.panels().request_open(editor_app.editor(), editor_app.viewport(), path);
     g_dropped.clear();
     if (glfwWindowShouldClose(window)) {
       glfwSetWindowShouldClose(window, GLFW_FALSE);

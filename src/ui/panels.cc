@@ -48,7 +48,7 @@ void Panels::menu_bar(Editor& editor, Viewport& viewport) {
       for (const std::string& p : editor.recent_files()) {
         if (ImGui::MenuItem(p.c_str())) {
           const std::string path = p;  // open() reorders the list
-          guarded(editor, Action::kOpen, [this, &editor, &viewport, path] { open_file(editor, viewport, path); });
+          request_open(editor, viewport, path);
           break;
         }
       }
@@ -92,6 +92,10 @@ void Panels::open_file(Editor& editor, Viewport& viewport, const std::string& pa
   viewport.frame(editor, false);
 }
 
+void Panels::request_open(Editor& editor, Viewport& viewport, const std::string& path) {
+  guarded(editor, Action::kOpen, [this, &editor, &viewport, path] { open_file(editor, viewport, path); });
+}
+
 const std::vector<PoseEntry>& Panels::pose_library() {
   if (!poses_listed_) {
     poses_ = find_pose_library(asset_dirs);
@@ -107,8 +111,7 @@ void Panels::poses_menu(Editor& editor, Viewport& viewport) {
   if (poses.empty()) ImGui::TextDisabled("No assets/poses/*.glb found");
   for (const PoseEntry& pose : poses) {
     if (ImGui::MenuItem(pose.label.c_str(), nullptr, editor.path() == pose.path)) {
-      const std::string path = pose.path;
-      guarded(editor, Action::kOpen, [this, &editor, &viewport, path] { open_file(editor, viewport, path); });
+      request_open(editor, viewport, pose.path);
       break;
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", pose.path.c_str());

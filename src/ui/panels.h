@@ -30,6 +30,8 @@ class Panels {
   // Opens a file the way every menu does (File > Open, Open Recent, Poses): on failure the UI shows
   // the message and what was open stays; on success the view frames the new pose.
   void open_file(Editor& editor, Viewport& viewport, const std::string& path);
+  // As open_file, but asks first when unsaved work would be lost (a file dropped on the window).
+  void request_open(Editor& editor, Viewport& viewport, const std::string& path);
 
   // Where the "Poses" menu looks for poses/*.glb, in order (the app adds the built-in asset dir).
   std::vector<std::string> asset_dirs = {"assets"};

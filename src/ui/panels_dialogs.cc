@@ -67,7 +67,7 @@ void Panels::file_dialog(Editor& editor, Viewport& viewport) {
   } else if (confirm && path_buffer_[0] != 0) {
     const std::string path = browser_.resolve(path_buffer_);
     if (path_dialog_ == PathDialog::kOpen) {
-      guarded(editor, Action::kOpen, [this, &editor, &viewport, path] { open_file(editor, viewport, path); });
+      request_open(editor, viewport, path);
     } else if (path_dialog_ == PathDialog::kSlotA || path_dialog_ == PathDialog::kSlotB) {
       const int slot = path_dialog_ == PathDialog::kSlotB ? 1 : 0;
       report(editor, editor.set_slot_from_file(slot, path), std::string(slot ? "B" : "A") + " from " + path);
