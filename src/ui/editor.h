@@ -92,6 +92,10 @@ class Editor {
   std::vector<TouchingPair> touching() const;
   // One sentence for the panels: which pair touches and how to get out; "" when none does.
   std::string touching_warning() const;
+  // Pushes the touching limbs apart (pass-through drag steps, each pair's limb side moved away
+  // from the other capsule) until every pair is clear by a few millimetres: one undo entry.
+  // Returns whether the pose is clear afterwards; a message says so when it is not.
+  bool separate();
   // Why the last drag step could not move (blocked by a limb, or starting from a touching pose);
   // "" while it moves freely.
   const std::string& drag_note() const { return drag_note_; }

@@ -154,6 +154,7 @@ void Panels::pose_panel(Editor& editor, Viewport& viewport) {
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 280.0f);
     ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.35f, 1.0f), "%s", warning.c_str());
     ImGui::PopTextWrapPos();
+    if (ImGui::Button("Separate")) editor.separate();
   }
   if (!editor.drag_note().empty()) {
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 280.0f);

@@ -64,6 +64,19 @@ TEST_F(EditorChecksTest, ATouchingPoseIsNamedAndRefusedByPlayAndTheSlots) {
   EXPECT_TRUE(editor_->set_slot(1));
 }
 
+TEST_F(EditorChecksTest, SeparateClearsATouchingPoseInOneUndoStep) {
+  push_hand_into_chest();
+  const VecX touching = editor_->pose();
+  EXPECT_NE(editor_->touching_warning().find("Separate"), std::string::npos);
+  EXPECT_TRUE(editor_->separate()) << (editor_->messages().empty() ? "" : editor_->messages().back());
+  EXPECT_TRUE(editor_->touching().empty());
+  double clearance = 0.0;
+  editor_->energy_of(editor_->pose(), &clearance);
+  EXPECT_GT(clearance, 0.0);
+  editor_->undo();
+  EXPECT_EQ(editor_->pose(), touching);
+}
+
 TEST_F(EditorChecksTest, ACollisionAwareDragFromATouchingPoseSaysWhyItCannotMove) {
   push_hand_into_chest();
   const VecX stuck = editor_->pose();
