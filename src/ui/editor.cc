@@ -12,6 +12,7 @@ namespace untangle::ui {
 Editor::Editor(std::string state_dir) : state_dir_(std::move(state_dir)) {
   // recent.txt is read by editor_files.cc's remember_recent on first use; load it now.
   remember_recent("");
+  load_settings();
 }
 
 // The solver thread joins in its destructor, before the document it was built from goes.

@@ -131,8 +131,10 @@ class Editor {
   // Cancels the run, drops a computed motion, the plots and the stop reason, and shows the edit
   // pose again (ask first: needs_confirmation).
   void reset();
+  // How far Play goes and the Untangle margin are remembered across sessions (settings.txt in the
+  // state folder).
   Reach reach() const { return reach_; }
-  void set_reach(Reach reach) { reach_ = reach; }
+  void set_reach(Reach reach);
   double untangle_margin_mm() const { return untangle_margin_mm_; }
   void set_untangle_margin_mm(double mm);
   // Unfold only the selected joint and what hangs below it; the rest of the body holds still.
@@ -202,6 +204,8 @@ class Editor {
   // Refuses (with a message) to use pose q as `what` when it touches; true when it may be used.
   bool clear_for(const VecX& q, const std::string& what);
   runtime::UnfoldGoal unfold_goal() const;
+  void load_settings();  // editor_solve.cc
+  void save_settings() const;
   // Sets drag_note_ after a drag or turn step from `before` (editor_checks.cc).
   void note_drag(const runtime::DragResult& result, const VecX& before);
 

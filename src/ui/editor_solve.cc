@@ -1,5 +1,9 @@
 // The editor's runs: Play/Pause/Step/Reset, the two modes, how far an unfold goes, the A/B slots.
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "ui/editor.h"
 #include "ui/editor_document.h"
@@ -10,6 +14,8 @@ namespace {
 // The Untangle margin's range (millimetres): below a tenth of a millimetre any pose is "clear";
 // past 200 mm no human body gets there.
 constexpr double kMinMarginMm = 0.1, kMaxMarginMm = 200.0;
+constexpr const char* kSettings = "settings.txt";
+namespace fs = std::filesystem;
 }  // namespace
 
 void Editor::set_mode(SolveMode mode) {
@@ -18,7 +24,41 @@ void Editor::set_mode(SolveMode mode) {
   mode_ = mode;
 }
 
-void Editor::set_untangle_margin_mm(double mm) { untangle_margin_mm_ = std::clamp(mm, kMinMarginMm, kMaxMarginMm); }
+void Editor::set_reach(Reach reach) {
+  if (reach == reach_) return;
+  reach_ = reach;
+  save_settings();
+}
+
+void Editor::set_untangle_margin_mm(double mm) {
+  const double clamped = std::clamp(mm, kMinMarginMm, kMaxMarginMm);
+  if (clamped == untangle_margin_mm_) return;
+  untangle_margin_mm_ = clamped;
+  save_settings();
+}
+
+// settings.txt: "reach untangle|fully" and "margin_mm X", one a line; anything else is ignored, so
+// a damaged file costs the defaults, never a start.
+void Editor::load_settings() {
+  if (state_dir_.empty()) return;
+  std::ifstream in(fs::path(state_dir_) / kSettings);
+  for (std::string key, value; in >> key >> value;) {
+    if (key == "reach") reach_ = value == "untangle" ? Reach::kUntangle : Reach::kUnfoldFully;
+    if (key == "margin_mm") {
+      char* end = nullptr;
+      const double mm = std::strtod(value.c_str(), &end);
+      if (end && *end == 0 && std::isfinite(mm)) untangle_margin_mm_ = std::clamp(mm, kMinMarginMm, kMaxMarginMm);
+    }
+  }
+}
+
+void Editor::save_settings() const {
+  if (state_dir_.empty()) return;
+  std::error_code ec;
+  fs::create_directories(state_dir_, ec);
+  std::ofstream(fs::path(state_dir_) / kSettings) << "reach " << (reach_ == Reach::kUntangle ? "untangle" : "fully")
+                                                 << "\nmargin_mm " << untangle_margin_mm_ << "\n";
+}
 
 bool Editor::running() const {
   return view_ == View::kSolving &&

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "rig/forward_kinematics.h"
@@ -171,6 +172,19 @@ TEST_F(EditorChecksTest, UntangleStopsAtTheMarginAndSaysSo) {
   double clearance = 0.0;
   editor_->energy_of(editor_->timeline().motion().frames.back(), &clearance);
   EXPECT_GE(clearance, 0.025 - 1e-3);  // the smoothed motion ends on the run's last pose, within rounding
+}
+
+TEST_F(EditorChecksTest, TheReachAndMarginAreRememberedForTheNextSession) {
+  EXPECT_EQ(editor_->reach(), Reach::kUnfoldFully) << "the paper's behaviour until the user chooses";
+  editor_->set_reach(Reach::kUntangle);
+  editor_->set_untangle_margin_mm(35.0);
+  Editor next(dir_.string());
+  EXPECT_EQ(next.reach(), Reach::kUntangle);
+  EXPECT_DOUBLE_EQ(next.untangle_margin_mm(), 35.0);
+  std::ofstream(dir_ / "settings.txt") << "reach sideways\nmargin_mm lots\n";
+  Editor damaged(dir_.string());
+  EXPECT_EQ(damaged.reach(), Reach::kUnfoldFully);
+  EXPECT_DOUBLE_EQ(damaged.untangle_margin_mm(), 20.0);
 }
 
 TEST_F(EditorChecksTest, UntangleTheSelectionOnlyHoldsTheRestStill) {
