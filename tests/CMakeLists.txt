@@ -71,13 +71,14 @@ untangle_test_module(render_tests
 
 # --- runtime tests (also run under the thread sanitizer: cmake --preset tsan) ---
 untangle_test_module(runtime_tests SERIAL
-  SOURCES runtime/solver_thread_test.cc
+  SOURCES runtime/solver_thread_test.cc runtime/pose_tools_test.cc
   LIBS untangle_runtime untangle_test_support)
 
 # --- editor logic (src/ui), no window ---
 untangle_test_module(ui_tests
-  SOURCES ui/editor_test.cc ui/rotate_gizmo_test.cc ui/file_browser_test.cc
-  LIBS untangle_ui)
+  SOURCES ui/editor_test.cc ui/rotate_gizmo_test.cc ui/file_browser_test.cc ui/plot_axes_test.cc
+          ui/timeline_test.cc ui/editor_checks_test.cc
+  LIBS untangle_ui untangle_test_support)
 
 # --- editor rendering: the skinned mesh against tests/golden (OSMesa) ---
 untangle_test_module(render_skin_tests

@@ -192,7 +192,8 @@ int run_frame_loop(Platform& platform, const RunOptions& options) {
   auto last = std::chrono::steady_clock::now();
   for (int f = 0; frames <= 0 || f < frames; ++f) {
     const bool close_asked = platform.poll(&dropped);
-    for (const std::string& path : dropped) app.open(path);
+    // A drop asks first when it would replace unsaved work (the panels' question).
+    for (const std::string& path : dropped) app.panels().request_open(app.editor(), app.viewport(), path);
     dropped.clear();
     if (close_asked) app.panels().request_close(app.editor());
     if (app.panels().quit()) break;
