@@ -79,8 +79,6 @@ struct Interval {
   double t0 = 0.0, t1 = 1.0;  // times reported for u = 0 and u = 1
 };
 
-constexpr int kMaxDepth = 40;
-
 void note(MotionCheck& result, const EnergySample& s, double t) {
   ++result.checked_instants;
   if (s.min_clearance < result.min_clearance) {
@@ -95,26 +93,57 @@ void mark_contact(MotionCheck& result, const EnergySample& s, double t) {
   result.contact_pair = s.closest_pair;
 }
 
-// Returns false (result filled) when some instant has clearance at or below the margin.
-bool bisect(const RepulsiveEnergy& energy, const ClearanceBound& bound, const Interval& iv, double margin,
-            double u0, double u1, const std::vector<double>& c0, const std::vector<double>& c1,
-            const std::vector<int>& pending, int depth, MotionCheck& result) {
-  const std::vector<double> turn = iv.turn_between(u0, u1);
+// One key interval's bisection: what it may spend and what it has spent.
+struct Search {
+  const RepulsiveEnergy& energy;
+  const ClearanceBound& bound;
+  const Interval& iv;
+  double margin;
+  const CheckBudget& budget;
+  int poses = 0;  // evaluated so far inside this key interval
+  MotionCheck& result;
+};
+
+void mark_stop(Search& search, CheckStop why, int closest_pair) {
+  search.result.intersection_free = false;
+  search.result.stop = why;
+  search.result.stop_t0 = search.iv.t0;
+  search.result.stop_t1 = search.iv.t1;
+  search.result.contact_pair = closest_pair;
+}
+
+// Returns false (result filled) when some instant has clearance at or below the margin, or when
+// the search ran out of budget before it could tell.
+bool bisect(Search& search, double u0, double u1, const std::vector<double>& c0, const std::vector<double>& c1,
+            const std::vector<int>& pending) {
+  const std::vector<double> turn = search.iv.turn_between(u0, u1);
   std::vector<int> open;
   for (int p : pending)
-    if (c0[p] + c1[p] - bound.pair_bound(p, turn) <= 2.0 * margin) open.push_back(p);
+    if (c0[p] + c1[p] - search.bound.pair_bound(p, turn) <= 2.0 * search.margin) open.push_back(p);
   if (open.empty()) return true;
-  const double um = 0.5 * (u0 + u1);
-  const double tm = iv.t0 + um * (iv.t1 - iv.t0);
-  std::vector<double> cm;
-  const EnergySample s = energy.evaluate(iv.pose_at(um), &cm);
-  note(result, s, tm);
-  if (s.min_clearance <= margin || depth >= kMaxDepth) {
-    mark_contact(result, s, tm);
+  if (search.budget.keep_going && !search.budget.keep_going()) {
+    mark_stop(search, CheckStop::kStopped, open.front());
     return false;
   }
-  return bisect(energy, bound, iv, margin, u0, um, c0, cm, open, depth + 1, result) &&
-         bisect(energy, bound, iv, margin, um, u1, cm, c1, open, depth + 1, result);
+  if (search.poses >= search.budget.poses_per_interval) {
+    mark_stop(search, CheckStop::kBudget, open.front());
+    return false;
+  }
+  const double um = 0.5 * (u0 + u1);
+  const double tm = search.iv.t0 + um * (search.iv.t1 - search.iv.t0);
+  std::vector<double> cm;
+  const EnergySample s = search.energy.evaluate(search.iv.pose_at(um), &cm);
+  ++search.poses;
+  note(search.result, s, tm);
+  if (s.min_clearance <= search.margin) {
+    mark_contact(search.result, s, tm);
+    return false;
+  }
+  if (u1 - u0 <= kCheckFloor) {
+    mark_stop(search, CheckStop::kFloor, s.closest_pair);
+    return false;
+  }
+  return bisect(search, u0, um, c0, cm, open) && bisect(search, um, u1, cm, c1, open);
 }
 
 std::vector<int> all_pairs(const rig::Body& body) {
@@ -125,8 +154,8 @@ std::vector<int> all_pairs(const rig::Body& body) {
 
 // Evaluates every key, then certifies each interval (make_interval(k) spans keys k and k + 1).
 MotionCheck check_keys(const RepulsiveEnergy& energy, const ClearanceBound& bound, const rig::Body& body,
-                       const std::vector<double>& times, double margin, const std::function<VecX(int)>& key_pose,
-                       const std::function<Interval(int)>& make_interval) {
+                       const std::vector<double>& times, double margin, const CheckBudget& budget,
+                       const std::function<VecX(int)>& key_pose, const std::function<Interval(int)>& make_interval) {
   MotionCheck result;
   result.min_clearance = std::numeric_limits<double>::infinity();
   const std::vector<int> all = all_pairs(body);
@@ -142,7 +171,8 @@ MotionCheck check_keys(const RepulsiveEnergy& energy, const ClearanceBound& boun
       Interval iv = make_interval(static_cast<int>(k) - 1);
       iv.t0 = times[k - 1];
       iv.t1 = times[k];
-      if (!bisect(energy, bound, iv, margin, 0.0, 1.0, prev, next, all, 0, result)) return result;
+      Search search{energy, bound, iv, margin, budget, 0, result};
+      if (!bisect(search, 0.0, 1.0, prev, next, all)) return result;
     }
     prev.swap(next);
   }
@@ -169,7 +199,7 @@ Interval straight_interval(const rig::Skeleton& skeleton, const VecX& a, const V
 MotionChecker::MotionChecker(const rig::Skeleton& skeleton, const rig::Body& body)
     : skeleton_(skeleton), body_(body), energy_(skeleton, body), bound_(skeleton, body) {}
 
-MotionCheck MotionChecker::check_keyed(const rig::KeyedMotion& motion, double margin) const {
+MotionCheck MotionChecker::check_keyed(const rig::KeyedMotion& motion, double margin, const CheckBudget& budget) const {
   const int n = skeleton_.joint_count();
   const bool hold = motion.interpolation == rig::KeyInterpolation::kStep;
   auto key_pose = [&](int k) { return pose_from_rotations(skeleton_, motion.rotation[k]); };
@@ -189,23 +219,25 @@ MotionCheck MotionChecker::check_keyed(const rig::KeyedMotion& motion, double ma
     };
     return iv;
   };
-  return check_keys(energy_, bound_, body_, motion.times, margin, key_pose, make_interval);
+  return check_keys(energy_, bound_, body_, motion.times, margin, budget, key_pose, make_interval);
 }
 
-MotionCheck MotionChecker::check_path(const std::vector<VecX>& path, double margin) const {
+MotionCheck MotionChecker::check_path(const std::vector<VecX>& path, double margin, const CheckBudget& budget) const {
   std::vector<double> times(path.size());
   for (size_t k = 0; k < path.size(); ++k) times[k] = static_cast<double>(k);
   auto key_pose = [&](int k) { return path[k]; };
   auto make_interval = [&](int k) { return straight_interval(skeleton_, path[k], path[k + 1]); };
-  return check_keys(energy_, bound_, body_, times, margin, key_pose, make_interval);
+  return check_keys(energy_, bound_, body_, times, margin, budget, key_pose, make_interval);
 }
 
 bool MotionChecker::step_clear(const VecX& a, const std::vector<double>& clearance_a, const VecX& b,
                                const std::vector<double>& clearance_b, double margin) const {
   MotionCheck result;
   result.min_clearance = std::numeric_limits<double>::infinity();
-  return bisect(energy_, bound_, straight_interval(skeleton_, a, b), margin, 0.0, 1.0, clearance_a, clearance_b,
-                all_pairs(body_), 0, result);
+  const Interval iv = straight_interval(skeleton_, a, b);
+  const CheckBudget budget;
+  Search search{energy_, bound_, iv, margin, budget, 0, result};
+  return bisect(search, 0.0, 1.0, clearance_a, clearance_b, all_pairs(body_));
 }
 
 MotionCheck check_keyed_motion(const rig::Skeleton& skeleton, const rig::Body& body,

@@ -11,6 +11,7 @@
 // phi_j for a straight step dq in joint coordinates is at most |dx| + |dy| + |dz| (the rotation
 // metric is bi-invariant), and for a slerp between two local rotations it is their angle; the
 // same bound covers both, so a certified solver step is also certified as glTF plays it back.
+#include <functional>
 #include <vector>
 
 #include "core/types.h"
@@ -45,27 +46,51 @@ std::vector<double> turn_of_step(const rig::Skeleton& skeleton, const VecX& dq);
 double certified_fraction(const ClearanceBound& bound, const rig::Skeleton& skeleton,
                           const std::vector<double>& clearances, const VecX& dq, double keep = 0.5);
 
+// Why a check ended without deciding: the motion is then neither shown clean nor shown to touch.
+enum class CheckStop {
+  kNone,     // decided
+  kBudget,   // CheckBudget::poses_per_interval poses were evaluated inside one key interval
+  kFloor,    // a sub-interval kCheckFloor of its key interval wide could still not be certified
+  kStopped,  // CheckBudget::keep_going said stop
+};
+
+// The narrowest sub-interval the bisection splits, as a fraction of its key interval (2^-30):
+// below it a float key time cannot tell instants apart, and a clearance that needs a finer split
+// is a graze the bound cannot settle.
+constexpr double kCheckFloor = 1.0 / (1 << 30);
+
+// What one check may spend: bisection is exponential in the worst case (a pair grazing while a
+// joint twists keeps every sub-interval open), so each key interval gets a bounded number of poses.
+struct CheckBudget {
+  static constexpr int kDefaultPosesPerInterval = 20000;
+  int poses_per_interval = kDefaultPosesPerInterval;
+  std::function<bool()> keep_going;  // asked before each pose; false stops the check (kStopped)
+};
+
 struct MotionCheck {
-  bool intersection_free = true;     // no clearance at or below the margin anywhere
+  bool intersection_free = true;     // no clearance at or below the margin anywhere (false when stopped)
+  CheckStop stop = CheckStop::kNone;  // not kNone: undecided, stopped in [stop_t0, stop_t1]
+  double stop_t0 = 0.0, stop_t1 = 0.0;
   double min_clearance = 0.0;        // smallest clearance seen at any checked instant (metres)
   double min_clearance_time = 0.0;   // seconds (or pose index for paths)
   double first_contact_time = -1.0;  // when not intersection-free: first instant found at/below the margin
   int contact_pair = -1;             // index into Body::pairs
   int checked_instants = 0;
+  bool decided() const { return stop == CheckStop::kNone; }
 };
 
 // Checks motions at every instant: keys are evaluated, and each interval between them is accepted
 // once (D(start) + D(end) - B) / 2 > margin for every pair, which rules out any clearance at or
-// below `margin` inside it; otherwise it is bisected. With margin 0, a failed check means contact.
-// Holds scratch buffers: one instance per thread.
+// below `margin` inside it; otherwise it is bisected, down to kCheckFloor and within `budget`.
+// With margin 0, a failed decided check means contact. Holds scratch buffers: one instance per thread.
 class MotionChecker {
  public:
   MotionChecker(const rig::Skeleton& skeleton, const rig::Body& body);
 
   // A keyed motion as glTF plays it: per-joint slerp (or hold) between keys.
-  MotionCheck check_keyed(const rig::KeyedMotion& motion, double margin = 0.0) const;
+  MotionCheck check_keyed(const rig::KeyedMotion& motion, double margin = 0.0, const CheckBudget& budget = {}) const;
   // A polyline of poses joined by straight steps in joint coordinates.
-  MotionCheck check_path(const std::vector<VecX>& path, double margin = 0.0) const;
+  MotionCheck check_path(const std::vector<VecX>& path, double margin = 0.0, const CheckBudget& budget = {}) const;
   // One straight step whose endpoint clearances (#pairs) are already known; cheap when certified at once.
   bool step_clear(const VecX& a, const std::vector<double>& clearance_a, const VecX& b,
                   const std::vector<double>& clearance_b, double margin) const;

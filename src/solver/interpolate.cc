@@ -111,9 +111,11 @@ namespace {
 InterpolateResult run_direct(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& a, const VecX& b,
                              const InterpolateOptions& options) {
   Interpolator walk(skeleton, body, a, b, options);
-  while (walk.step()) {
+  bool stopped = false;
+  while (!(stopped = options.keep_going && !options.keep_going()) && walk.step()) {
   }
   InterpolateResult result;
+  result.stopped = stopped && !walk.met();
   result.iterations = walk.iterations();
   result.gap = walk.gap();
   result.success = walk.met();
@@ -128,17 +130,21 @@ InterpolateResult interpolate(const rig::Skeleton& skeleton, const rig::Body& bo
                               const InterpolateOptions& options) {
   InterpolateResult result = run_direct(skeleton, body, a, b, options);
   std::ostringstream detail;
-  if (!result.success && options.allow_fallback) {
+  if (result.stopped) {
+    detail << "stopped by its caller " << result.gap << " rad apart after " << result.iterations << " iterations";
+  } else if (!result.success && options.allow_fallback) {
     detail << "the direct walk stalled " << result.gap << " rad apart after " << result.iterations
            << " iterations; ";
     UnfoldOptions unfold_options = options.unfold;
     unfold_options.pins = options.pins;
+    unfold_options.keep_going = options.keep_going;
     const UnfoldResult ua = unfold(skeleton, body, a, unfold_options);
     const UnfoldResult ub = unfold(skeleton, body, b, unfold_options);
     InterpolateOptions inner = options;
     inner.allow_fallback = false;
     InterpolateResult middle = run_direct(skeleton, body, ua.path.back(), ub.path.back(), inner);
     result.iterations += middle.iterations;
+    result.stopped = ua.reason == StopReason::kStopped || ub.reason == StopReason::kStopped || middle.stopped;
     if (middle.success) {
       result.path = ua.path;
       result.path.insert(result.path.end(), middle.path.begin() + 1, middle.path.end() - 1);

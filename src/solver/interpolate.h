@@ -6,6 +6,7 @@
 //
 // When the fronts stop getting closer, the walk is stuck: the fallback unfolds both poses and
 // interpolates between the unfolded forms, so the route goes A -> unfold(A) -> unfold(B) -> B.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct InterpolateOptions {
   std::vector<Pin> pins;
   ProjectionOptions projection;
   UnfoldOptions unfold;  // for the fallback route
+  // Asked before each iteration (and passed to the fallback's unfolding); false stops the search,
+  // which then fails with InterpolateResult::stopped set. See UnfoldOptions::keep_going.
+  std::function<bool()> keep_going;
 };
 
 enum class Route { kDirect, kThroughUnfolded, kFailed };
@@ -83,6 +87,7 @@ struct InterpolateResult {
   bool success = false;
   int iterations = 0;
   double gap = 0.0;         // what was left between the fronts when it failed
+  bool stopped = false;     // keep_going said stop
   std::string detail;       // a sentence on what happened
 };
 

@@ -12,6 +12,7 @@ const char* stop_reason_name(StopReason reason) {
     case StopReason::kStuck: return "stuck";
     case StopReason::kIterationCap: return "iteration cap";
     case StopReason::kTouching: return "start pose intersects";
+    case StopReason::kStopped: return "stopped by its caller";
   }
   return "unknown";
 }
@@ -85,12 +86,13 @@ UnfoldResult unfold(const rig::Skeleton& skeleton, const rig::Body& body, const 
   result.path.push_back(unfolder.pose());
   result.energy.push_back(unfolder.energy());
   result.clearance.push_back(unfolder.min_clearance());
-  while (unfolder.step()) {
+  bool stopped = false;
+  while (!(stopped = options.keep_going && !options.keep_going()) && unfolder.step()) {
     result.path.push_back(unfolder.pose());
     result.energy.push_back(unfolder.energy());
     result.clearance.push_back(unfolder.min_clearance());
   }
-  result.reason = unfolder.reason();
+  result.reason = stopped ? StopReason::kStopped : unfolder.reason();
   return result;
 }
 

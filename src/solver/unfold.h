@@ -4,6 +4,7 @@
 //
 // The Unfolder steps one at a time so the editor's solver thread can stream it; unfold() runs it
 // to the end for the CLI.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct UnfoldOptions {
   double keep_clearance = 0.5;     // a step may use at most half of the current clearance
   std::vector<Pin> pins;
   ProjectionOptions projection;
+  // Asked before each step of unfold(); false stops the walk (kStopped). How the caller bounds
+  // the walk beyond max_steps, such as untangle-cli's wall-time limit (the solver keeps no clock).
+  std::function<bool()> keep_going;
 };
 
 enum class StopReason {
@@ -34,6 +38,7 @@ enum class StopReason {
   kStuck,          // no admissible step could lower the energy
   kIterationCap,   // max_steps reached while still descending
   kTouching,       // the start pose already touches or intersects
+  kStopped,        // keep_going said stop
 };
 
 const char* stop_reason_name(StopReason reason);

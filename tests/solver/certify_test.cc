@@ -16,6 +16,14 @@ class CertifyTest : public ::testing::Test {
   rig::Body body_ = rig::build_body(skeleton_);
   RepulsiveEnergy energy_{skeleton_, body_};
   ClearanceBound bound_{skeleton_, body_};
+
+  // `a` with every free coordinate moved by `by` radians, kept within its limits.
+  VecX shifted(const VecX& a, double by) const {
+    VecX b = a;
+    for (int k = 0; k < b.size(); ++k)
+      if (skeleton_.is_free(k)) b[k] = std::clamp(a[k] + by, skeleton_.lower(k), skeleton_.upper(k));
+    return b;
+  }
 };
 
 // The property the solver relies on: along a certified fraction of any step, no pair loses more
@@ -60,9 +68,7 @@ TEST_F(CertifyTest, FindsAPenetrationBetweenTwoClearKeys) {
 TEST_F(CertifyTest, KeyedSlerpAndStraightStepsAgreeOnSmallClearMotions) {
   std::mt19937 rng(10);
   const VecX a = testing::random_clear_pose(skeleton_, body_, rng, 0.02);
-  VecX b = a;
-  for (int k = 0; k < b.size(); ++k)
-    if (skeleton_.is_free(k)) b[k] = std::clamp(a[k] + 0.02, skeleton_.lower(k), skeleton_.upper(k));
+  const VecX b = shifted(a, 0.02);
   ASSERT_GT(energy_.evaluate(b).min_clearance, 0.0);
   rig::KeyedMotion keys;
   keys.times = {0.0, 1.0};
@@ -85,6 +91,35 @@ TEST_F(CertifyTest, MarginTurnsAGrazeIntoAFailure) {
   const double least = energy_.evaluate(q).min_clearance;
   EXPECT_TRUE(check_path(skeleton_, body_, {q, q}, 0.5 * least).intersection_free);
   EXPECT_FALSE(check_path(skeleton_, body_, {q, q}, 2.0 * least).intersection_free);
+}
+
+// A motion whose check bisects at all stops undecided at a budget of one pose, at once when its
+// caller says stop, and is decided as before with the default budget: a stop is never "clear".
+TEST_F(CertifyTest, BudgetStopsAreUndecidedNeverClear) {
+  std::mt19937 rng(12);
+  const VecX a = testing::random_clear_pose(skeleton_, body_, rng, 0.02);
+  const VecX b = shifted(a, 0.3);
+  const MotionChecker checker(skeleton_, body_);
+  const MotionCheck full = checker.check_path({a, b});
+  ASSERT_TRUE(full.decided());
+  ASSERT_GT(full.checked_instants, 3);  // the keys and more than one bisection pose
+
+  CheckBudget one;
+  one.poses_per_interval = 1;
+  const MotionCheck cut = checker.check_path({a, b}, 0.0, one);
+  EXPECT_EQ(cut.stop, CheckStop::kBudget);
+  EXPECT_FALSE(cut.decided());
+  EXPECT_FALSE(cut.intersection_free);
+  EXPECT_EQ(cut.stop_t0, 0.0);
+  EXPECT_EQ(cut.stop_t1, 1.0);
+  EXPECT_EQ(cut.checked_instants, 3);  // two keys and the one pose of the budget
+  EXPECT_GE(cut.contact_pair, 0);
+
+  CheckBudget stopped;
+  stopped.keep_going = [] { return false; };
+  const MotionCheck halted = checker.check_path({a, b}, 0.0, stopped);
+  EXPECT_EQ(halted.stop, CheckStop::kStopped);
+  EXPECT_EQ(halted.checked_instants, 2);  // the keys only
 }
 
 }  // namespace

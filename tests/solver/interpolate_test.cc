@@ -83,5 +83,20 @@ TEST_F(InterpolateTest, StalledWalkTriesTheUnfoldedRouteAndSaysSo) {
   EXPECT_NE(r.detail.find("unfolded poses could not be joined"), std::string::npos) << r.detail;
 }
 
+TEST_F(InterpolateTest, KeepGoingStopsTheSearchWithoutTheFallback) {
+  std::mt19937 rng(17);
+  const VecX a = testing::random_clear_pose(skeleton_, body_, rng);
+  const VecX b = testing::random_clear_pose(skeleton_, body_, rng);
+  int asked = 0;
+  InterpolateOptions options;
+  options.keep_going = [&asked] { return ++asked <= 3; };
+  const InterpolateResult r = interpolate(skeleton_, body_, a, b, options);
+  EXPECT_FALSE(r.success);
+  EXPECT_TRUE(r.stopped);
+  EXPECT_EQ(r.iterations, 3);
+  EXPECT_EQ(asked, 4);  // the fallback's unfolding was not started
+  EXPECT_NE(r.detail.find("stopped by its caller"), std::string::npos) << r.detail;
+}
+
 }  // namespace
 }  // namespace untangle::solver

@@ -80,5 +80,17 @@ TEST_F(UnfoldTest, AnIntersectingStartIsReportedNotWalked) {
   EXPECT_EQ(r.path.size(), 1u);
 }
 
+// keep_going is asked before every step: the caller's bound (untangle-cli's time limit) ends the
+// walk where it stands, and says so.
+TEST_F(UnfoldTest, KeepGoingStopsTheWalk) {
+  int asked = 0;
+  UnfoldOptions options;
+  options.keep_going = [&asked] { return ++asked <= 5; };
+  const UnfoldResult r = unfold(skeleton_, body_, folded(), options);
+  EXPECT_EQ(r.reason, StopReason::kStopped);
+  EXPECT_EQ(r.path.size(), 6u);  // the start and five steps
+  EXPECT_EQ(asked, 6);
+}
+
 }  // namespace
 }  // namespace untangle::solver
