@@ -73,18 +73,27 @@ StatusOr<Channel> read_channel(const tinygltf::Model& m, const tinygltf::Animati
   return c;
 }
 
+// Checked before a channel is read and as the key grid grows: the memory of the resampled motion
+// is keys x joints, and verify's work grows with the keys.
+Status too_many_keys(const std::string& path, size_t keys, int max_keys) {
+  return file_error(path, "its animations have at least " + std::to_string(keys) + " key times, more than the " +
+                              std::to_string(max_keys) + " Untangle takes (the key limit; --max-keys N raises it)");
+}
+
 }  // namespace
 
-StatusOr<std::vector<NamedAnimation>> read_animations(const Document& doc, const SkeletonMap& map,
+StatusOr<std::vector<NamedAnimation>> read_animations(const Document& doc, const SkeletonMap& map, int max_keys,
                                                       std::vector<std::string>* notes) {
   const tinygltf::Model& m = doc.model;
   const std::string& path = doc.path;
   std::vector<NamedAnimation> out;
   const int joint_count = static_cast<int>(map.joint_nodes.size());
+  size_t keys_before = 0;  // key times of the animations already read
   for (int a = 0; a < static_cast<int>(m.animations.size()); ++a) {
     const tinygltf::Animation& anim = m.animations[a];
     const std::string name = anim.name.empty() ? "animation " + std::to_string(a) : anim.name;
     std::vector<Channel> channels;
+    std::set<double> grid;  // the union of the channels' key times, grown channel by channel
     std::vector<bool> seen(joint_count, false);
     bool other_paths = false, cubic = false;
     for (int ci = 0; ci < static_cast<int>(anim.channels.size()); ++ci) {
@@ -104,22 +113,26 @@ StatusOr<std::vector<NamedAnimation>> read_animations(const Document& doc, const
         if (notes) notes->push_back(label + ": a second rotation channel of the same joint, ignored");
         continue;
       }
+      const int input = anim.samplers[ch.sampler].input;
+      if (input >= 0 && input < static_cast<int>(m.accessors.size()) &&
+          keys_before + m.accessors[input].count > static_cast<size_t>(max_keys))
+        return too_many_keys(path, keys_before + m.accessors[input].count, max_keys);
       auto c = read_channel(m, anim.samplers[ch.sampler], joint, path, label + " (" + node_label(m, ch.target_node) + ")");
       if (!c.is_ok()) return c.status();
       cubic = cubic || c->interp == Interp::kCubic;
       seen[joint] = true;
+      grid.insert(c->times.begin(), c->times.end());
+      if (keys_before + grid.size() > static_cast<size_t>(max_keys))
+        return too_many_keys(path, keys_before + grid.size(), max_keys);
       channels.push_back(std::move(*c));
     }
     if (channels.empty()) {
       if (notes) notes->push_back("animation '" + name + "' has no rotation channel on a skeleton joint: skipped");
       continue;
     }
-    std::set<double> grid;
+    keys_before += grid.size();
     bool all_step = true;
-    for (const Channel& c : channels) {
-      grid.insert(c.times.begin(), c.times.end());
-      all_step = all_step && c.interp == Interp::kStep;
-    }
+    for (const Channel& c : channels) all_step = all_step && c.interp == Interp::kStep;
     NamedAnimation named;
     named.name = name;
     rig::KeyedMotion& keys = named.keys;

@@ -49,9 +49,21 @@ struct LimitOverride {
 // [[xlo, xhi], [ylo, yhi], [zlo, zhi]] in degrees. Errors name the file and the entry.
 StatusOr<std::vector<LimitOverride>> read_limits_file(const std::string& path);
 
+// Bounds on what a file may ask of Untangle, checked before the work that grows with them (the
+// solver's cost grows with the square of the joints; the animations' memory with keys x joints).
+// untangle-cli raises them with --max-joints and --max-keys, which the messages name.
+struct LoadLimits {
+  static constexpr int kDefaultMaxJoints = 1000;   // a rig with every finger and face bone has a few hundred
+  static constexpr int kDefaultMaxKeys = 20000;    // over all animations: 11 minutes at 30 keys a second
+  int max_joints = kDefaultMaxJoints;  // distinct joints of the character's skins
+  int max_keys = kDefaultMaxKeys;      // animation key times of the file, each animation's union counted
+};
+
 // Reads a .glb or .gltf (embedded or external buffers). Errors name the file and the problem.
 // `limits` (optional) override the named joints' limits; a name the skeleton lacks is an error.
-StatusOr<Character> load_character(const std::string& path, const std::vector<LimitOverride>& limits = {});
+// A file past `bounds` is refused with a sentence naming the bound, the count found and the flag.
+StatusOr<Character> load_character(const std::string& path, const std::vector<LimitOverride>& limits = {},
+                                   const LoadLimits& bounds = {});
 
 // Two files hold one character when each bone's length (Joint::offset norm) and capsule radius
 // (Joint::radius) agree within the larger of these. Exporters round (single precision, a few

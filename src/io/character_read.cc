@@ -130,8 +130,9 @@ void note_pose_outside_limits(Character& ch) {
 
 }  // namespace
 
-StatusOr<Character> load_character(const std::string& path, const std::vector<LimitOverride>& limits) {
-  auto doc_or = read_document(path);
+StatusOr<Character> load_character(const std::string& path, const std::vector<LimitOverride>& limits,
+                                   const LoadLimits& bounds) {
+  auto doc_or = read_document(path, bounds.max_joints);
   if (!doc_or.is_ok()) return doc_or.status();
   const std::shared_ptr<Document> doc = *doc_or;
   const tinygltf::Model& m = doc->model;
@@ -143,7 +144,7 @@ StatusOr<Character> load_character(const std::string& path, const std::vector<Li
   auto parents_or = node_parents(m, path);
   if (!parents_or.is_ok()) return parents_or.status();
   const std::vector<int>& parents = *parents_or;
-  auto skins = read_character_skins(m, path, &ch.notes);
+  auto skins = read_character_skins(m, bounds.max_joints, path, &ch.notes);
   if (!skins.is_ok()) return skins.status();
   auto raw = read_raw_skin(*doc, skins->skins, &ch.notes);
   if (!raw.is_ok()) return raw.status();
@@ -171,7 +172,7 @@ StatusOr<Character> load_character(const std::string& path, const std::vector<Li
     ch.pose.segment<3>(3 * j) = rig::coordinates_from_local_rotation(ch.skeleton.joint(j), map.node_rotation[j]);
   note_pose_outside_limits(ch);
 
-  auto animations = read_animations(*doc, map, &ch.notes);
+  auto animations = read_animations(*doc, map, bounds.max_keys, &ch.notes);
   if (!animations.is_ok()) return animations.status();
   ch.animations = std::move(*animations);
   ch.joint_nodes = map.joint_nodes;

@@ -22,7 +22,14 @@ class Document {
 // Reads and parses a .glb or .gltf (format told by its first bytes, not its name). Images are not
 // decoded: their bytes stay where they were (bufferView, external uri) or, for data URIs, in
 // Image::image with as_is set, so that writing can put them back.
-StatusOr<std::shared_ptr<Document>> read_document(const std::string& path);
+// A skin listing more than `max_joints` joints is refused before the parse (LoadLimits::max_joints).
+StatusOr<std::shared_ptr<Document>> read_document(const std::string& path, int max_joints);
+
+// "PATH: its skin has N joints, more than the M Untangle takes (the joint limit; --max-joints N raises it)"
+inline Status too_many_joints(const std::string& path, size_t joints, int max_joints) {
+  return invalid_input(path + ": its skin has " + std::to_string(joints) + " joints, more than the " +
+                       std::to_string(max_joints) + " Untangle takes (the joint limit; --max-joints N raises it)");
+}
 
 // "PATH: what" as an invalid-input status: every message names the file.
 inline Status file_error(const std::string& path, const std::string& what) {

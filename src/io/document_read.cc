@@ -295,10 +295,11 @@ std::string kind_name(char first) {
   return "a number";
 }
 
-// The JSON text (text[0, size)) before the parser sees it: nesting too deep for it, and top-level
-// members of the wrong kind.
-Status check_json_text(const char* text, size_t size, const std::string& path) {
+// The JSON text (text[0, size)) before the parser sees it: nesting too deep for it, top-level
+// members of the wrong kind, and a skin past the joint limit (parsing 100,000 nodes takes seconds).
+Status check_json_text(const char* text, size_t size, int max_joints, const std::string& path) {
   const JsonScan scan = scan_json(text, size, kMaxJsonDepth);
+  if (scan.largest_skin_joints > static_cast<size_t>(max_joints)) return too_many_joints(path, scan.largest_skin_joints, max_joints);
   if (scan.too_deep)
     return file_error(path, "its JSON nests arrays and objects more than " + std::to_string(kMaxJsonDepth) +
                                 " levels deep (at byte " + std::to_string(scan.too_deep_at) +
@@ -317,7 +318,7 @@ Status check_json_text(const char* text, size_t size, const std::string& path) {
 
 }  // namespace
 
-StatusOr<std::shared_ptr<Document>> read_document(const std::string& path) {
+StatusOr<std::shared_ptr<Document>> read_document(const std::string& path, int max_joints) {
   auto bytes_or = read_input(path);
   if (!bytes_or.is_ok()) return bytes_or.status();
   const std::vector<unsigned char>& bytes = *bytes_or;
@@ -326,13 +327,16 @@ StatusOr<std::shared_ptr<Document>> read_document(const std::string& path) {
   if (binary) {
     const Status s = check_glb(bytes, path);
     if (!s.is_ok()) return s;
-    if (Status d = check_json_text(reinterpret_cast<const char*>(bytes.data()) + 20, read_u32(bytes, 12), path); !d.is_ok())
+    if (Status d = check_json_text(reinterpret_cast<const char*>(bytes.data()) + 20, read_u32(bytes, 12), max_joints, path);
+        !d.is_ok())
       return d;
   } else {
     size_t i = 0;
     while (i < bytes.size() && std::isspace(bytes[i])) ++i;
     if (i == bytes.size() || bytes[i] != '{') return file_error(path, "not a glTF file (neither glb nor glTF JSON)");
-    if (Status d = check_json_text(reinterpret_cast<const char*>(bytes.data()), bytes.size(), path); !d.is_ok()) return d;
+    if (Status d = check_json_text(reinterpret_cast<const char*>(bytes.data()), bytes.size(), max_joints, path);
+        !d.is_ok())
+      return d;
   }
 
   auto doc = std::make_shared<Document>();

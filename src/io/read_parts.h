@@ -31,9 +31,10 @@ bool extras_written_with(const tinygltf::Node& node, const char* key);
 // Whether that member, as written, is `rows` arrays of `columns` numbers each.
 bool extras_number_table(const tinygltf::Node& node, const char* key, size_t rows, size_t columns);
 
-// Refuses a character whose skins list more distinct joints than Untangle takes (kMaxJoints in
-// skin_read.cc), before any work that grows with the joints.
-Status check_joint_count(const tinygltf::Model& m, const std::vector<int>& skins, const std::string& path);
+// Refuses a character whose skins list more than `max_joints` distinct joints (LoadLimits), before
+// any work that grows with the joints.
+Status check_joint_count(const tinygltf::Model& m, const std::vector<int>& skins, int max_joints,
+                         const std::string& path);
 
 // Reads every triangle primitive of every mesh node whose skin is in `skins`.
 StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& skins, std::vector<std::string>* notes);
@@ -51,7 +52,8 @@ struct CharacterSkins {
   std::vector<int> skins;
   std::map<int, std::map<int, Mat4>> inverse_bind;  // skin -> node -> inverse bind matrix
 };
-StatusOr<CharacterSkins> read_character_skins(const tinygltf::Model& m, const std::string& path,
+// More than `max_joints` distinct joints is refused before any per-joint work (check_joint_count).
+StatusOr<CharacterSkins> read_character_skins(const tinygltf::Model& m, int max_joints, const std::string& path,
                                              std::vector<std::string>* notes);
 
 // Which joint nodes form the skeleton, in topological order (see skeleton_read.cc): the root is
@@ -96,8 +98,9 @@ inline std::string join_names(const std::vector<std::string>& names) {
   return out;
 }
 
-// The document's animations as keyed local rotations of the skeleton's joints.
-StatusOr<std::vector<NamedAnimation>> read_animations(const Document& doc, const SkeletonMap& map,
+// The document's animations as keyed local rotations of the skeleton's joints. More than
+// `max_keys` key times over all animations is refused before they are resampled (LoadLimits).
+StatusOr<std::vector<NamedAnimation>> read_animations(const Document& doc, const SkeletonMap& map, int max_keys,
                                                       std::vector<std::string>* notes);
 
 }  // namespace untangle::io

@@ -142,12 +142,12 @@ StatusOr<std::map<int, Mat4>> inverse_binds_of(const tinygltf::Model& m, int ski
   return out;
 }
 
-StatusOr<CharacterSkins> read_character_skins(const tinygltf::Model& m, const std::string& path,
+StatusOr<CharacterSkins> read_character_skins(const tinygltf::Model& m, int max_joints, const std::string& path,
                                              std::vector<std::string>* notes) {
   auto list = character_skin_list(m, path, notes);
   if (!list.is_ok()) return list.status();
   // Before any per-joint work: a skeleton too large to solve is refused at once.
-  if (Status s = check_joint_count(m, *list, path); !s.is_ok()) return s;
+  if (Status s = check_joint_count(m, *list, max_joints, path); !s.is_ok()) return s;
   CharacterSkins out;
   out.skins = std::move(*list);
   for (const int s : out.skins) {

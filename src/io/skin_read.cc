@@ -33,18 +33,14 @@ int attribute(const tinygltf::Primitive& p, const char* name) {
 
 using Influence = std::pair<double, int>;  // weight, skin joint index
 
-// Far more joints than a character has (a rig with every finger and face bone has a few hundred),
-// and a bound on the solver's work, which grows with the square of the count (capsule pairs).
-constexpr size_t kMaxJoints = 1000;
-
 }  // namespace
 
-Status check_joint_count(const tinygltf::Model& m, const std::vector<int>& skins, const std::string& path) {
+Status check_joint_count(const tinygltf::Model& m, const std::vector<int>& skins, int max_joints,
+                         const std::string& path) {
   std::set<int> joints;
   for (const int s : skins) joints.insert(m.skins[s].joints.begin(), m.skins[s].joints.end());
-  if (joints.size() <= kMaxJoints) return Status::ok();
-  return file_error(path, "its skin has " + std::to_string(joints.size()) + " joints, more than the " +
-                              std::to_string(kMaxJoints) + " Untangle takes");
+  if (joints.size() <= static_cast<size_t>(max_joints)) return Status::ok();
+  return too_many_joints(path, joints.size(), max_joints);
 }
 
 StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& skins, std::vector<std::string>* notes) {

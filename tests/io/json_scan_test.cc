@@ -50,6 +50,17 @@ TEST(JsonScan, TopLevelMembersAndTheKindOfTheirValues) {
   EXPECT_TRUE(scan("[1, {\"a\": 2}]").top_members.empty());
 }
 
+TEST(JsonScan, LongestSkinJointsArray) {
+  // Only "joints" of an object in the top-level "skins" counts: not a "joints" elsewhere, not the
+  // elements of nested arrays, not an empty array.
+  const JsonScan s = scan(R"({"skins": [{"joints": [0, 1, 2], "extras": {"joints": [1, 2, 3, 4, 5]}},
+                                        {"name": "b", "joints": [ 3 , [4, 5, 6, 7, 8], "x,y", 9 ]}, {"joints": []}],
+                              "nodes": [{"joints": [1, 2, 3, 4, 5, 6, 7]}]})");
+  EXPECT_EQ(s.largest_skin_joints, 4u);
+  EXPECT_EQ(scan(R"({"skins": [{"joints": []}]})").largest_skin_joints, 0u);
+  EXPECT_EQ(scan(R"({"a": {"skins": [{"joints": [1, 2]}]}})").largest_skin_joints, 0u);
+}
+
 TEST(JsonScan, MalformedTextEndsTheScanWithoutHarm) {
   for (const std::string text : {"", "}", "]]]]", "{\"a\":", "{\"unterminated", "{\"a\" \"b\" : : , ,}", "\\"})
     EXPECT_FALSE(scan(text).too_deep) << text;
