@@ -1,4 +1,6 @@
 // untangle-cli verify and info.
+#include <chrono>
+#include <cstdio>
 #include <sstream>
 
 #include "cli/commands.h"
@@ -15,9 +17,37 @@ StatusOr<LoadedPose> load_one_input(const Options& options) {
   if (options.inputs.size() != 1) return invalid_input(options.command + " takes one file; see untangle-cli --help");
   return load_pose(options.inputs[0], options);
 }
+
+// A check that ran out of its budget decided nothing: the motion is neither clean nor shown to
+// penetrate, so it is no pass (exit 3, a budget), and the sentence says where and how to go on.
+int report_undecided(const Options& options, const rig::Body& body, const io::NamedAnimation& animation,
+                     const solver::MotionCheck& check, Summary& s) {
+  std::ostringstream m;
+  m << options.inputs[0] << ": animation '" << animation.name << "' could not be certified between t = " << check.stop_t0
+    << " and " << check.stop_t1 << " s, where " << pair_name(body, check.contact_pair) << " come within "
+    << check.min_clearance * 1000.0 << " mm: verify ";
+  if (check.stop == solver::CheckStop::kStopped) {
+    m << time_limit_words(options);
+  } else if (check.stop == solver::CheckStop::kBudget) {
+    m << "stopped at its budget of " << options.verify_budget
+      << " poses between two keys (--verify-budget N raises it)";
+  } else {
+    m << "stopped at its floor: a sub-interval of 2^-30 of the key interval still grazes";
+  }
+  m << "; neither clean nor a penetration";
+  s.set("ok", false);
+  s.set("decided", false);
+  s.set("animation", animation.name);
+  s.set("time", check.stop_t0);
+  s.set("segments", pair_name(body, check.contact_pair));
+  s.set("error", m.str());
+  std::fprintf(stderr, "untangle-cli: %s\n", m.str().c_str());
+  return report(s, m.str(), options.json, kExitSolverFailed);
+}
 }  // namespace
 
 int run_verify(const Options& options) {
+  const auto start = std::chrono::steady_clock::now();
   StatusOr<LoadedPose> loaded = load_one_input(options);
   if (!loaded.is_ok()) return report_error(loaded.status(), options.json);
   const std::string& path = options.inputs[0];
@@ -32,9 +62,16 @@ int run_verify(const Options& options) {
   double least = solver::RepulsiveEnergy(skeleton, body).evaluate(character->pose).min_clearance;
   int instants = 1;
   std::ostringstream human;
+  solver::CheckBudget budget;
+  budget.poses_per_interval = options.verify_budget;
+  budget.keep_going = within_time_limit(options, start);
   for (const io::NamedAnimation& animation : character->animations) {
-    const solver::MotionCheck check = checker.check_keyed(animation.keys);
+    const solver::MotionCheck check = checker.check_keyed(animation.keys, 0.0, budget);
     instants += check.checked_instants;
+    if (!check.decided()) {
+      s.set("checked_instants", instants);
+      return report_undecided(options, body, animation, check, s);
+    }
     least = std::min(least, check.min_clearance);
     if (!check.intersection_free) {
       human << path << ": animation '" << animation.name << "' penetrates at t = " << check.first_contact_time

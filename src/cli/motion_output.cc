@@ -31,7 +31,10 @@ StatusOr<io::Character> load_character_with_limits(const std::string& path, cons
     if (!read.is_ok()) return read.status();
     limits = std::move(*read);
   }
-  return io::load_character(path, limits);
+  io::LoadLimits bounds;
+  bounds.max_joints = options.max_joints;
+  bounds.max_keys = options.max_keys;
+  return io::load_character(path, limits, bounds);
 }
 
 StatusOr<LoadedPose> load_pose(const std::string& path, const Options& options) {
@@ -39,6 +42,11 @@ StatusOr<LoadedPose> load_pose(const std::string& path, const Options& options) 
   if (!character.is_ok()) return character.status();
   LoadedPose loaded{std::move(character.value()), {}};
   loaded.body = rig::build_body(loaded.character.skeleton);
+  // Every energy evaluation (the solver's steps, verify's instants) sums over the pairs.
+  if (loaded.body.pairs.size() > static_cast<size_t>(options.max_pairs))
+    return invalid_input(path + ": its capsules make " + std::to_string(loaded.body.pairs.size()) +
+                         " pairs, more than the " + std::to_string(options.max_pairs) +
+                         " Untangle takes (the pair limit; --max-pairs N raises it)");
   return loaded;
 }
 
@@ -67,6 +75,18 @@ StatusOr<std::vector<solver::Pin>> pins_from_names(const LoadedPose& loaded, con
     pins.push_back({j, positions[j]});
   }
   return pins;
+}
+
+std::function<bool()> within_time_limit(const Options& options, std::chrono::steady_clock::time_point start) {
+  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(options.time_limit));
+  return [deadline] { return std::chrono::steady_clock::now() < deadline; };
+}
+
+std::string time_limit_words(const Options& options) {
+  std::ostringstream m;
+  m << "stopped at the time limit of " << options.time_limit << " s (--time-limit S raises it)";
+  return m.str();
 }
 
 StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector<VecX>& raw_path,

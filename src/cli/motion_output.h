@@ -1,6 +1,8 @@
 #pragma once
 // Shared by the solving subcommands: load a pose and make sure it is clear, turn a raw solver
 // path into the written motion (smoothed, checked as glTF plays it), and write it.
+#include <chrono>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,12 @@ struct WrittenMotion {
 // Smooths (unless --no-smooth or pins), checks the motion as it will play, writes it atomically.
 StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector<VecX>& raw_path,
                                      const Options& options, bool has_pins, const std::string& animation_name);
+
+// The --time-limit as the solver's keep_going: true until options.time_limit seconds after `start`.
+std::function<bool()> within_time_limit(const Options& options, std::chrono::steady_clock::time_point start);
+
+// "... stopped at the time limit of 600 s (--time-limit S raises it)", the tail of a budget message.
+std::string time_limit_words(const Options& options);
 
 // "LeftForeArm and RightHand"
 std::string pair_name(const rig::Body& body, int pair);

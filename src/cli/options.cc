@@ -19,6 +19,14 @@ constexpr double kMinSpeed = 0.01;  // rad/s
 constexpr double kMaxSpeed = 100.0;
 constexpr long long kMinMaxSteps = 1;
 constexpr long long kMaxMaxSteps = 1000000;
+// How far the limits may be raised (README "Limits and safety"). Past these the int counts and
+// the memory they imply stop making sense on one machine; a day is longer than any batch wants.
+constexpr long long kMaxMaxJoints = 100000;
+constexpr long long kMaxMaxKeys = 100000000;
+constexpr long long kMaxMaxPairs = 100000000;
+constexpr long long kMaxVerifyBudget = 1000000000;
+constexpr double kMinTimeLimit = 0.1;     // seconds
+constexpr double kMaxTimeLimit = 86400.0;
 
 // A decimal number as people write it: optional sign, digits with at most one point, optional
 // exponent. strtod alone would also take "inf", "nan", hex floats and leading blanks.
@@ -91,6 +99,12 @@ const char* usage() {
          "  --max-steps N       solver step limit, an integer from 1 to 1000000\n"
          "  --limits FILE.json  joint limits that win over the file's and the human defaults:\n"
          "                      {\"JointName\": [[xlo, xhi], [ylo, yhi], [zlo, zhi]], ...} in degrees (rest . Rz . Ry . Rx)\n"
+         "limits (past an input limit: exit 2; past a budget: exit 3; each message names its flag):\n"
+         "  --max-joints N      joints of the character's skins, up to 100000 (default 1000)\n"
+         "  --max-keys N        animation key times in the file, over all animations (default 20000)\n"
+         "  --max-pairs N       capsule pairs the energy sums over (default 50000)\n"
+         "  --time-limit S      seconds of wall time for unfold, interpolate or verify, 0.1 to 86400 (default 600)\n"
+         "  --verify-budget N   poses verify may evaluate between two keys before it gives up (default 20000)\n"
          "exit: 0 done, 1 verify found a penetration, 2 bad input, 3 the solver did not reach its goal\n";
 }
 
@@ -123,6 +137,19 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
       out = x;
       return true;
     };
+    // An integer within [lo, hi], written as digits.
+    auto integer_in = [&](int& out, long long lo, long long hi) {
+      const std::string range = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+      const auto v = value(range.c_str());
+      if (!v) return false;
+      long long x = 0;
+      if (!parse_integer(*v, x) || x < lo || x > hi) {
+        error = word + " takes " + range + ", not '" + *v + "'";
+        return false;
+      }
+      out = static_cast<int>(x);
+      return true;
+    };
     if (word == "-o" || word == "--output") {
       const auto v = value("a file name");
       if (!v) return std::nullopt;
@@ -136,15 +163,17 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
     } else if (word == "--speed") {
       if (!real_in(o.speed, kMinSpeed, kMaxSpeed, "(rad/s)")) return std::nullopt;
     } else if (word == "--max-steps") {
-      const std::string range = "an integer in [" + std::to_string(kMinMaxSteps) + ", " + std::to_string(kMaxMaxSteps) + "]";
-      const auto v = value(range.c_str());
-      if (!v) return std::nullopt;
-      long long steps = 0;
-      if (!parse_integer(*v, steps) || steps < kMinMaxSteps || steps > kMaxMaxSteps) {
-        error = word + " takes " + range + ", not '" + *v + "'";
-        return std::nullopt;
-      }
-      o.max_steps = static_cast<int>(steps);
+      if (!integer_in(o.max_steps, kMinMaxSteps, kMaxMaxSteps)) return std::nullopt;
+    } else if (word == "--max-joints") {
+      if (!integer_in(o.max_joints, 1, kMaxMaxJoints)) return std::nullopt;
+    } else if (word == "--max-keys") {
+      if (!integer_in(o.max_keys, 1, kMaxMaxKeys)) return std::nullopt;
+    } else if (word == "--max-pairs") {
+      if (!integer_in(o.max_pairs, 1, kMaxMaxPairs)) return std::nullopt;
+    } else if (word == "--verify-budget") {
+      if (!integer_in(o.verify_budget, 1, kMaxVerifyBudget)) return std::nullopt;
+    } else if (word == "--time-limit") {
+      if (!real_in(o.time_limit, kMinTimeLimit, kMaxTimeLimit, "(seconds)")) return std::nullopt;
     } else if (word == "--limits") {
       const auto v = value("a JSON file of joint limits");
       if (!v) return std::nullopt;

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "io/character.h"
+
 namespace untangle::cli {
 
 struct Options {
@@ -17,6 +19,12 @@ struct Options {
   int max_steps = 0;                // --max-steps, 0 = the solver's default
   std::vector<std::string> pins;    // --pin JOINT (repeatable): hold that joint where it starts
   std::string limits_file;          // --limits FILE.json: per-joint limits that win over the file's
+  // Limits (README "Limits and safety"): past an input limit the command exits 2, past a budget 3.
+  int max_joints = io::LoadLimits::kDefaultMaxJoints;  // --max-joints: distinct joints of the character's skins
+  int max_keys = io::LoadLimits::kDefaultMaxKeys;      // --max-keys: animation key times in the file
+  int max_pairs = 50000;            // --max-pairs: capsule pairs the energy sums over
+  double time_limit = 600.0;        // --time-limit: seconds of wall time for the solver or verify
+  int verify_budget = 20000;        // --verify-budget: poses verify evaluates between two keys
 };
 
 // Parses argv; on a bad word returns nullopt and fills `error` with a sentence.

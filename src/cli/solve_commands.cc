@@ -46,6 +46,7 @@ int run_unfold(const Options& options) {
   StatusOr<std::vector<solver::Pin>> pins = pins_from_names(*loaded, options.pins, character.pose);
   if (!pins.is_ok()) return report_error(pins.status(), options.json);
   unfold_options.pins = *pins;
+  unfold_options.keep_going = within_time_limit(options, start);
 
   const solver::UnfoldResult result = solver::unfold(character.skeleton, loaded->body, character.pose, unfold_options);
   const double solve_seconds = seconds_since(start);
@@ -56,12 +57,15 @@ int run_unfold(const Options& options) {
   s.set("energy_last", result.energy.back());
   s.set("stop_reason", std::string(solver::stop_reason_name(result.reason)));
   s.set("route", std::string("unfold"));
-  if (result.reason == solver::StopReason::kStuck || result.reason == solver::StopReason::kIterationCap) {
+  if (result.reason == solver::StopReason::kStuck || result.reason == solver::StopReason::kIterationCap ||
+      result.reason == solver::StopReason::kStopped) {
     s.set("ok", false);
     s.set("seconds", solve_seconds);
     std::ostringstream m;
-    m << options.inputs[0] << ": unfolding stopped (" << solver::stop_reason_name(result.reason) << ") after "
-      << result.path.size() - 1 << " steps with the energy at " << result.energy.back() << " (from "
+    m << options.inputs[0] << ": unfolding "
+      << (result.reason == solver::StopReason::kStopped ? time_limit_words(options)
+                                                         : "stopped (" + std::string(solver::stop_reason_name(result.reason)) + ")")
+      << " after " << result.path.size() - 1 << " steps with the energy at " << result.energy.back() << " (from "
       << result.energy.front() << "); nothing was written";
     s.set("error", m.str());
     std::fprintf(stderr, "untangle-cli: %s\n", m.str().c_str());
@@ -101,6 +105,7 @@ int run_interpolate(const Options& options) {
   StatusOr<std::vector<solver::Pin>> pins = pins_from_names(*a, options.pins, a->character.pose);
   if (!pins.is_ok()) return report_error(pins.status(), options.json);
   interpolate_options.pins = *pins;
+  interpolate_options.keep_going = within_time_limit(options, start);
 
   const solver::InterpolateResult result =
       solver::interpolate(a->character.skeleton, a->body, a->character.pose, *qb, interpolate_options);
@@ -115,7 +120,10 @@ int run_interpolate(const Options& options) {
     s.set("seconds", solve_seconds);
     s.set("gap", result.gap);
     const std::string m = options.inputs[0] + " -> " + options.inputs[1] + ": no collision-free motion found: " +
-                          result.detail + "; nothing was written";
+                          (result.stopped ? time_limit_words(options) + " after " + std::to_string(result.iterations) +
+                                                " iterations"
+                                          : result.detail) +
+                          "; nothing was written";
     s.set("error", m);
     std::fprintf(stderr, "untangle-cli: %s\n", m.c_str());
     return report(s, m, options.json, kExitSolverFailed);
