@@ -2,6 +2,7 @@
 # (document.h, accessor.h, node_transform.h, buffer_pack.h and read_parts.h are private to io).
 add_library(untangle_io STATIC
   accessor.cc
+  accessor_uses.cc
   animation_read.cc
   atomic_file.cc
   buffer_pack.cc

@@ -110,17 +110,19 @@ double read_component(const unsigned char* p, int component_type, bool normalize
 
 }  // namespace
 
-StatusOr<AccessorData> read_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
-                                     const std::string& path, const std::string& what) {
+StatusOr<AccessorLayout> check_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
+                                        const std::string& path, const std::string& what) {
   const std::string label = "accessor " + std::to_string(index) + " (" + what + ")";
   if (index < 0 || index >= static_cast<int>(model.accessors.size()))
     return file_error(path, label + " does not exist (the file has " + std::to_string(model.accessors.size()) +
                                 " accessors)");
   const tinygltf::Accessor& a = model.accessors[index];
   if (a.sparse.isSparse) return file_error(path, label + " is sparse, which Untangle does not read");
-  const int components = type_components(a.type);
-  const int bytes = component_bytes(a.componentType);
-  if (components == 0 || bytes == 0)
+  AccessorLayout out;
+  out.components = type_components(a.type);
+  out.component_bytes = component_bytes(a.componentType);
+  const int bytes = out.component_bytes;
+  if (out.components == 0 || bytes == 0)
     return file_error(path, label + " has an invalid type or component type");
   if (!contains(spec.types, a.type) || !contains(spec.component_types, a.componentType))
     return file_error(path, label + " is " + type_name(a.type) + " of " + component_name(a.componentType) +
@@ -129,17 +131,11 @@ StatusOr<AccessorData> read_accessor(const tinygltf::Model& model, int index, co
   if (spec.require_normalized_integers && !is_float && !a.normalized)
     return file_error(path, label + " holds integers that are not marked normalized");
   // Matrix columns of 1- and 2-byte components are padded to 4 bytes; no glTF data Untangle reads uses them.
-  if (components >= 4 && a.type != TINYGLTF_TYPE_VEC4 && bytes < 4)
+  if (out.components >= 4 && a.type != TINYGLTF_TYPE_VEC4 && bytes < 4)
     return file_error(path, label + " is a matrix of " + component_name(a.componentType) + ", which is not supported");
-
-  AccessorData out;
-  out.components = components;
-  out.count = a.count;
-  const uint64_t element = static_cast<uint64_t>(components) * bytes;
   if (a.bufferView < 0) {
     // The spec: an accessor without a buffer view is all zeros (only sparse data would change that).
     if (a.count > (uint64_t(1) << 28)) return file_error(path, label + " has an implausible count");
-    out.values.assign(a.count * components, 0.0);
     return out;
   }
   if (a.bufferView >= static_cast<int>(model.bufferViews.size()))
@@ -153,27 +149,42 @@ StatusOr<AccessorData> read_accessor(const tinygltf::Model& model, int index, co
     return file_error(path, label + ": " + view_label + " reaches past the end of buffer " + std::to_string(view.buffer) +
                                 " (" + std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
                                 " > " + std::to_string(data.size()) + " bytes)");
-  const uint64_t stride = view.byteStride == 0 ? element : view.byteStride;
-  if (stride < element || stride % bytes != 0)
+  const uint64_t element = static_cast<uint64_t>(out.components) * bytes;
+  out.stride = view.byteStride == 0 ? element : view.byteStride;
+  if (out.stride < element || out.stride % bytes != 0)
     return file_error(path, label + ": byteStride " + std::to_string(view.byteStride) + " of " + view_label +
                                 " does not fit its elements");
   if (a.count > 0) {
     // Division instead of multiplication: a hostile count must not overflow the check itself.
     const uint64_t length = view.byteLength;
     if (a.byteOffset > length || element > length - a.byteOffset ||
-        (a.count - 1) > (length - a.byteOffset - element) / stride)
+        (a.count - 1) > (length - a.byteOffset - element) / out.stride)
       return file_error(path, label + " reaches past the end of " + view_label + " (" + std::to_string(a.count) +
                                   " elements from byte " + std::to_string(a.byteOffset) + " in " +
                                   std::to_string(view.byteLength) + " bytes)");
   }
-  out.values.resize(a.count * components);
-  const unsigned char* base = data.data() + view.byteOffset + a.byteOffset;
+  out.data = data.data() + view.byteOffset + a.byteOffset;
+  return out;
+}
+
+StatusOr<AccessorData> read_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
+                                     const std::string& path, const std::string& what) {
+  auto layout = check_accessor(model, index, spec, path, what);
+  if (!layout.is_ok()) return layout.status();
+  const tinygltf::Accessor& a = model.accessors[index];
+  const int components = layout->components, bytes = layout->component_bytes;
+  AccessorData out;
+  out.components = components;
+  out.count = a.count;
+  out.values.assign(a.count * components, 0.0);
+  if (!layout->data) return out;  // no buffer view: zeros
   for (size_t i = 0; i < a.count; ++i) {
-    const unsigned char* e = base + i * stride;
+    const unsigned char* e = layout->data + i * layout->stride;
     for (int c = 0; c < components; ++c) {
       const double v = read_component(e + c * bytes, a.componentType, a.normalized);
       if (!std::isfinite(v))
-        return file_error(path, label + " holds NaN or infinity (element " + std::to_string(i) + ")");
+        return file_error(path, "accessor " + std::to_string(index) + " (" + what + ") holds NaN or infinity (element " +
+                                    std::to_string(i) + ")");
       out.values[i * components + c] = v;
     }
   }

@@ -1,6 +1,7 @@
 #pragma once
 // PRIVATE to the io module. Reading accessors with every byte checked against its buffer view and
 // buffer, so that a broken file gives a message instead of a crash.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,17 +18,36 @@ struct AccessorSpec {
   bool require_normalized_integers = false;  // integer data must be `normalized` (weights, rotations)
 };
 
+// Where an accessor's elements lie, every byte of them checked to be inside its view and buffer.
+struct AccessorLayout {
+  int components = 0;
+  int component_bytes = 0;
+  uint64_t stride = 0;                 // bytes from one element to the next
+  const unsigned char* data = nullptr;  // the first element; null for an accessor without a view (zeros)
+};
+
 struct AccessorData {
   int components = 0;          // per element (3 for VEC3, 16 for MAT4)
   size_t count = 0;            // elements
   std::vector<double> values;  // count * components; normalized integers mapped to [0,1] / [-1,1]
 };
 
+// The accessor's type, component type, view, stride and bounds checked against `spec`, without
+// reading its values; messages as read_accessor's.
+StatusOr<AccessorLayout> check_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
+                                        const std::string& path, const std::string& what);
+
 // `what` says what the accessor is for ("POSITION of mesh 'Body' primitive 0"); messages read
 // "PATH: accessor 4 (WHAT): problem". Float data is checked for NaN and infinity. Sparse accessors
 // are refused.
 StatusOr<AccessorData> read_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
                                      const std::string& path, const std::string& what);
+
+// Every accessor the document uses (mesh attributes and indices, inverse bind matrices, animation
+// samplers) checked against its use with check_accessor, and counts that must agree (attributes
+// of one primitive, matrices per joint, values per key). Untangle reads only some of them, but
+// writes all of them back: a broken one is refused here, naming the accessor, not carried over.
+Status check_accessor_uses(const tinygltf::Model& model, const std::string& path);
 
 // Number of components of a TINYGLTF_TYPE_* (0 when unknown) and bytes of a component type (0 when unknown).
 int type_components(int type);

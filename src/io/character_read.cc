@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/accessor.h"
 #include "io/character.h"
 #include "io/node_transform.h"
 #include "io/read_parts.h"
@@ -141,6 +142,7 @@ StatusOr<Character> load_character(const std::string& path, const std::vector<Li
   ch.notes = doc->notes;
 
   if (Status s = check_node_values(m, path); !s.is_ok()) return s;
+  if (Status s = check_accessor_uses(m, path); !s.is_ok()) return s;
   auto parents_or = node_parents(m, path);
   if (!parents_or.is_ok()) return parents_or.status();
   const std::vector<int>& parents = *parents_or;

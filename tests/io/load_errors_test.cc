@@ -152,6 +152,30 @@ TEST_F(LoadErrors, AccessorPastItsBufferView) {
   expect_variant_error([](GltfParts& p) { p.json["accessors"][0]["byteOffset"] = 25200; }, {"accessor 0", "reaches past"});
 }
 
+TEST_F(LoadErrors, AccessorOnTheWrongBufferViewIsRefusedNamingIt) {
+  // The rig's NORMAL is accessor 1; views 2, 3 and 4 hold its joints, weights and indices. Untangle
+  // does not read normals, but writes them back: before, each of these was written on silently.
+  const std::string normal = "accessor 1 (NORMAL of mesh 0";
+  expect_variant_error([](GltfParts& p) { p.json["accessors"][1]["bufferView"] = 2; },
+                       {normal, "reaches past the end of buffer view 2"});
+  expect_variant_error([](GltfParts& p) { p.json["accessors"][1]["bufferView"] = 4; },
+                       {normal, "buffer view 4 holds indices"});
+  expect_variant_error([](GltfParts& p) { p.json["accessors"][1]["bufferView"] = 3; },
+                       {normal, "holds a normal of length", "right buffer view"});
+  expect_variant_error([](GltfParts& p) { p.json["accessors"][1]["count"] = 2000; }, {normal, "2000 elements for 2100 vertices"});
+  expect_variant_error([](GltfParts& p) { p.json["accessors"][1]["type"] = "VEC4"; }, {normal, "VEC4 of float"});
+  // Inverse bind matrices (accessor 5) fewer than the joints, and an animation's values off its keys.
+  expect_variant_error([](GltfParts& p) { p.json["accessors"][5]["count"] = 21; }, {"accessor 5", "21 matrices for 22 joints"});
+  expect_variant_error(
+      [](GltfParts& p) {
+        const int t = p.add_float_accessor({0.f, 1.f}, "SCALAR", true);
+        const int v = p.add_float_accessor({0, 0, 0, 0, 0, 0, 0, 0, 0}, "VEC3");
+        p.json["animations"] = {{{"samplers", {{{"input", t}, {"output", v}}}},
+                                 {"channels", {{{"sampler", 0}, {"target", {{"node", 22}, {"path", "translation"}}}}}}}};
+      },
+      {"values of animation 0 sampler 0", "3 elements for 2 keys"});
+}
+
 TEST_F(LoadErrors, BufferViewPastItsBuffer) {
   expect_variant_error([](GltfParts& p) { p.json["bufferViews"][3]["byteOffset"] = 140000; }, {"buffer view 3"});
 }
