@@ -16,7 +16,8 @@ add_library(untangle_io STATIC
   match_pose.cc
   node_transform.cc
   skeleton_read.cc
-  skin_read.cc)
+  skin_read.cc
+  written_json.cc)
 target_link_libraries(untangle_io
   PUBLIC untangle_rig untangle_mesh
   PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

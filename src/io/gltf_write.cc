@@ -13,6 +13,7 @@
 #include "io/character.h"
 #include "io/document.h"
 #include "io/node_transform.h"
+#include "io/written_json.h"
 #include "rig/forward_kinematics.h"
 
 namespace untangle::io {
@@ -140,7 +141,10 @@ Status serialize_and_write(tinygltf::Model& m, Format format, const std::string&
     return io_error(out + ": serialising glTF failed: " + e.what());
   }
   if (!ok || !bytes) return io_error(out + ": serialising glTF failed");
-  return write_file_atomically(out, bytes.str());
+  std::string written = bytes.str();
+  if (Status s = restore_empty_objects(written, format == Format::kGlb, format == Format::kGltf, out); !s.is_ok())
+    return s;
+  return write_file_atomically(out, written);
 }
 
 // Hook for a moving root: rig::Motion keeps the root in place (self-collision does not depend on

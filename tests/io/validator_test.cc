@@ -97,6 +97,31 @@ TEST_F(Validator, FilesKeepingTheirOwnAnimationHaveNoErrors) {
   }
 }
 
+// glTF allows a node, a scene or a texture with no member; tinygltf wrote each as null, which no
+// reader takes (the written motion did not load). They are written as {} again.
+TEST_F(Validator, EmptyObjectsOfTheInputStayObjectsInTheOutput) {
+  const std::pair<const char*, nlohmann::json> empties[] = {{"nodes", nlohmann::json::object()},
+                                                            {"scenes", nlohmann::json::object()},
+                                                            {"scenes", {{"nodes", nlohmann::json::array()}}},
+                                                            {"textures", nlohmann::json::object()}};
+  for (const auto& [member, empty] : empties) {
+    test::GltfParts parts = test::GltfParts::read_glb(test::bench("rig.glb"));
+    parts.json[member].push_back(empty);
+    parts.write_glb(dir_ + "/empty.glb");
+    const Character c = test::load_ok(dir_ + "/empty.glb");
+    rig::Motion motion;
+    motion.fps = 30.0;
+    motion.frames = {c.pose, c.pose};
+    for (const char* ext : {".glb", ".gltf"}) {
+      const std::string out = dir_ + "/motion" + ext;
+      ASSERT_TRUE(save_motion(c, motion, "still", out).is_ok()) << member;
+      const Character back = test::load_ok(out);
+      EXPECT_EQ(back.animations.size(), 1u) << member << ext;
+      expect_valid(out);
+    }
+  }
+}
+
 TEST_F(Validator, CatchesABrokenFile) {
   // The check itself must be able to fail: an animation-time accessor without min/max is an error.
   test::GltfParts parts = test::GltfParts::read_glb(test::bench("rig.glb"));
