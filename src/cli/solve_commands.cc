@@ -1,5 +1,6 @@
 // untangle-cli unfold and interpolate.
 #include <chrono>
+#include <filesystem>
 #include <sstream>
 
 #include "cli/commands.h"
@@ -21,6 +22,13 @@ Status require_output(const Options& options, int inputs) {
     return invalid_input(std::string(options.command) + " takes " + std::to_string(inputs) +
                          (inputs == 1 ? " input file" : " input files") + "; see untangle-cli --help");
   if (options.output.empty()) return invalid_input(options.command + ": say where to write the motion with -o FILE");
+  // The motion would replace the pose it starts from: refused, so that the input stays a pose.
+  for (const std::string& input : options.inputs) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(input, options.output, ec))
+      return invalid_input(options.output + ": -o names the input " + input +
+                           " itself; write the motion to another file (the input was left as it was)");
+  }
   return Status::ok();
 }
 

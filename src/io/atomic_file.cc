@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
@@ -18,7 +19,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string errno_text() { return std::strerror(errno); }
+// What a failed system call means for the user, in words that say what to do about it.
+std::string errno_text() {
+  switch (errno) {
+    case ENOSPC: return "no space left on the device (the disk is full)";
+    case EDQUOT: return "the disk quota is used up";
+    case EFBIG: return "the file would pass the file-size limit (ulimit -f)";
+    case EROFS: return "the folder is on a read-only file system";
+    case EACCES:
+    case EPERM: return "permission denied (the folder is not writable)";
+    default: return std::strerror(errno);
+  }
+}
 
 // Unique within the process (counter) and across processes (pid); O_EXCL guards the rest.
 std::string temp_name(const fs::path& target) {
@@ -26,6 +38,40 @@ std::string temp_name(const fs::path& target) {
   const std::string name = "." + target.filename().string() + "." + std::to_string(::getpid()) + "." +
                            std::to_string(counter++) + ".tmp";
   return (target.parent_path() / name).string();
+}
+
+// What would make writing `target` wrong before a byte is written: a folder that is not there, or
+// a target that is not a regular file (renaming over /dev/full or a FIFO would replace the device
+// node itself, and root may do that).
+Status check_target(const fs::path& target, const std::string& path) {
+  std::error_code ec;
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  if (!fs::is_directory(folder, ec)) return io_error(path + ": its folder " + folder.string() + " does not exist");
+  const fs::file_status st = fs::symlink_status(target, ec);
+  if (ec || st.type() == fs::file_type::not_found || st.type() == fs::file_type::regular ||
+      st.type() == fs::file_type::symlink)
+    return Status::ok();
+  const char* kind = st.type() == fs::file_type::directory   ? "a directory"
+                     : st.type() == fs::file_type::character ? "a character device"
+                     : st.type() == fs::file_type::block     ? "a block device"
+                     : st.type() == fs::file_type::fifo      ? "a FIFO"
+                                                             : "not a regular file";
+  return io_error(path + ": is " + kind + "; Untangle replaces only regular files, and it is left as it was");
+}
+
+// A writer killed with SIGKILL (or by a power cut) cannot remove its temporary file: the next
+// write to the same target removes those whose process is gone (".NAME.PID.N.tmp", temp_name).
+void remove_stale_temporaries(const fs::path& target) {
+  std::error_code ec;
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  const std::string prefix = "." + target.filename().string() + ".";
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() + 4 || name.rfind(prefix, 0) != 0 || name.substr(name.size() - 4) != ".tmp") continue;
+    const std::string rest = name.substr(prefix.size());
+    const long pid = std::strtol(rest.c_str(), nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove(it->path(), ec);
+  }
 }
 
 // --- Removing the temporary file when the process is told to stop mid-write ---------------------
@@ -69,9 +115,17 @@ void on_stop_signal(int sig) {
   errno = saved_errno;
 }
 
+// A file-size limit (ulimit -f) would end the process with SIGXFSZ halfway through the temporary
+// file; ignored while writing, the write fails with EFBIG instead and is cleaned up and reported.
+struct sigaction g_previous_xfsz;
+
 void install_handlers() {
   std::lock_guard<std::mutex> lock(g_install_mutex);
   if (g_guarded_writes++ > 0) return;
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  ::sigaction(SIGXFSZ, &ignore, &g_previous_xfsz);
   struct sigaction action {};
   action.sa_handler = &on_stop_signal;
   action.sa_flags = SA_RESTART;
@@ -87,6 +141,7 @@ void install_handlers() {
 void restore_handlers() {
   std::lock_guard<std::mutex> lock(g_install_mutex);
   if (--g_guarded_writes > 0) return;
+  ::sigaction(SIGXFSZ, &g_previous_xfsz, nullptr);
   for (int i = 0; i < kStopSignalCount; ++i)
     if (g_installed[i]) ::sigaction(kStopSignals[i], &g_previous[i], nullptr);
 }
@@ -147,10 +202,12 @@ void pause_mid_write_for_testing(int milliseconds) { g_pause_mid_write_ms.store(
 Status write_file_atomically(const std::string& path, const std::string& bytes) {
   const fs::path target(path);
   if (target.filename().empty()) return io_error(path + ": not a file name");
+  if (Status s = check_target(target, path); !s.is_ok()) return s;
+  remove_stale_temporaries(target);
   const std::string temp = temp_name(target);
   const TempGuard guard(temp);
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) return io_error(path + ": cannot create a temporary file beside it: " + errno_text());
+  if (fd < 0) return io_error(path + ": cannot create a temporary file beside it: " + errno_text() + "; nothing was replaced");
   Status s = write_all(fd, bytes);
   // fsync before rename: otherwise a crash can leave the new name pointing at an empty file.
   if (s.is_ok() && ::fsync(fd) != 0) s = io_error(errno_text());
@@ -163,7 +220,7 @@ Status write_file_atomically(const std::string& path, const std::string& bytes) 
   if (!s.is_ok()) {
     std::error_code ignored;
     fs::remove(temp, ignored);
-    return io_error(path + ": writing failed: " + s.message());
+    return io_error(path + ": writing failed: " + s.message() + "; nothing was replaced");
   }
   return Status::ok();
 }

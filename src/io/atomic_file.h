@@ -11,6 +11,9 @@ namespace untangle::io {
 // system), flushes it to disk, then renames it over `path`. On any failure the temporary file is
 // removed and io_error names `path` and the reason. SIGINT, SIGTERM or SIGHUP while it writes
 // remove the temporary file too, then do what they did before (by default, end the process).
+// Refused before writing: a missing folder, a target that is not a regular file (a device, a
+// FIFO, a directory). A file-size limit makes the write fail (SIGXFSZ is ignored while writing),
+// and temporaries that killed writers left beside the target are removed.
 Status write_file_atomically(const std::string& path, const std::string& bytes);
 
 // Test hook: every later write sleeps this long halfway through its bytes (0, the default: none),

@@ -122,5 +122,34 @@ TEST(AtomicFile, HandlersAreOnlyThereWhileWriting) {
   EXPECT_EQ(before.sa_handler, after.sa_handler);
 }
 
+TEST(AtomicFile, KilledWritersTemporaryIsRemovedByTheNextWrite) {
+  // SIGKILL leaves no chance to clean up: the old file stays whole, the temporary file stays; the
+  // next write to the same file removes it (its writer is gone), and leaves a live writer's alone.
+  const test::TempDir tmp("atomic-killed");
+  const std::string target = tmp.path + "/motion.glb";
+  ASSERT_TRUE(write_file_atomically(target, "old").is_ok());
+  const int status = signal_mid_write(tmp.path, target, SIGKILL, kPauseMs, false);
+  EXPECT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(test::read_text(target), "old");
+  EXPECT_TRUE(has_temporary(tmp.path));
+  const std::string live = tmp.path + "/.motion.glb." + std::to_string(::getpid()) + ".999.tmp";
+  test::write_bytes(live, {'x'});
+  ASSERT_TRUE(write_file_atomically(target, "new").is_ok());
+  EXPECT_EQ(test::read_text(target), "new");
+  EXPECT_EQ(entries(tmp.path), 2u) << "the killed writer's temporary file must be gone";
+  EXPECT_TRUE(fs::exists(live)) << "a live writer's temporary file must stay";
+}
+
+TEST(AtomicFile, TargetsThatAreNoRegularFileAreLeftAlone) {
+  const test::TempDir tmp("atomic-kinds");
+  const Status device = write_file_atomically("/dev/null", "data");
+  EXPECT_EQ(device.code(), StatusCode::kIoError);
+  EXPECT_NE(device.message().find("/dev/null: is a character device"), std::string::npos) << device.message();
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  const Status missing = write_file_atomically(tmp.path + "/none/f.glb", "data");
+  EXPECT_NE(missing.message().find("its folder " + tmp.path + "/none does not exist"), std::string::npos)
+      << missing.message();
+}
+
 }  // namespace
 }  // namespace untangle::io
