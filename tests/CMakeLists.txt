@@ -76,8 +76,9 @@ untangle_test_module(runtime_tests SERIAL
 
 # --- editor logic (src/ui), no window ---
 untangle_test_module(ui_tests
-  SOURCES ui/editor_test.cc ui/rotate_gizmo_test.cc ui/file_browser_test.cc
-  LIBS untangle_ui)
+  SOURCES ui/editor_test.cc ui/rotate_gizmo_test.cc ui/file_browser_test.cc ui/editor_open_test.cc io/glb_edit.cc
+  LIBS untangle_ui untangle_io nlohmann_json::nlohmann_json)
+target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # --- editor rendering: the skinned mesh against tests/golden (OSMesa) ---
 untangle_test_module(render_skin_tests
