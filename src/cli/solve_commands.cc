@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/motion_output.h"
 #include "cli/report.h"
+#include "io/atomic_file.h"
 #include "solver/interpolate.h"
 #include "solver/unfold.h"
 
@@ -22,6 +23,8 @@ Status require_output(const Options& options, int inputs) {
     return invalid_input(std::string(options.command) + " takes " + std::to_string(inputs) +
                          (inputs == 1 ? " input file" : " input files") + "; see untangle-cli --help");
   if (options.output.empty()) return invalid_input(options.command + ": say where to write the motion with -o FILE");
+  // Before the solver runs, not after: a folder that is not there, a FIFO or a device.
+  if (Status s = io::check_output_path(options.output); !s.is_ok()) return s;
   // The motion would replace the pose it starts from: refused, so that the input stays a pose.
   for (const std::string& input : options.inputs) {
     std::error_code ec;

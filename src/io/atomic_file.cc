@@ -197,12 +197,17 @@ Status write_all(int fd, const std::string& bytes) {
 
 }  // namespace
 
+Status check_output_path(const std::string& path) {
+  const fs::path target(path);
+  if (target.filename().empty()) return io_error(path + ": not a file name");
+  return check_target(target, path);
+}
+
 void pause_mid_write_for_testing(int milliseconds) { g_pause_mid_write_ms.store(milliseconds); }
 
 Status write_file_atomically(const std::string& path, const std::string& bytes) {
   const fs::path target(path);
-  if (target.filename().empty()) return io_error(path + ": not a file name");
-  if (Status s = check_target(target, path); !s.is_ok()) return s;
+  if (Status s = check_output_path(path); !s.is_ok()) return s;
   remove_stale_temporaries(target);
   const std::string temp = temp_name(target);
   const TempGuard guard(temp);

@@ -16,6 +16,10 @@ namespace untangle::io {
 // and temporaries that killed writers left beside the target are removed.
 Status write_file_atomically(const std::string& path, const std::string& bytes);
 
+// The checks write_file_atomically makes before writing (the folder exists, the target is a
+// regular file or absent), for callers that want to refuse before hours of work, not after.
+Status check_output_path(const std::string& path);
+
 // Test hook: every later write sleeps this long halfway through its bytes (0, the default: none),
 // so that a test can signal a process while its temporary file exists.
 void pause_mid_write_for_testing(int milliseconds);
