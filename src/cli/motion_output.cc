@@ -97,6 +97,12 @@ StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector
   output.smooth = options.smooth;
   output.has_pins = has_pins;
   const solver::OutputMotion made = solver::make_output_motion(loaded.character.skeleton, loaded.body, raw_path, output);
+  // verify reads the file back under the same key limit, so a slow speed at a high frame rate is
+  // refused here rather than written unreadable.
+  if (made.motion.frames.size() > static_cast<size_t>(options.max_keys))
+    return invalid_input(options.output + ": the motion would have " + std::to_string(made.motion.frames.size()) +
+                         " frames, more than the " + std::to_string(options.max_keys) +
+                         " keys Untangle takes (the key limit; --max-keys N raises it, a higher --speed or a lower --fps makes fewer)");
   if (!made.ok)
     return Status(StatusCode::kInternal, "the solver path failed its own check at frame time " +
                                              std::to_string(made.check.first_contact_time) + "; please report this");

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "cli/cli_runner.h"
 #include "io/character.h"
@@ -77,6 +78,12 @@ TEST(Limits, EachInputLimitNamesItsFlagAndTheFlagRaisesIt) {
   expect_refusal(run_cli("verify " + motion + " --max-keys " + std::to_string(frames - 1)), 2, motion,
                  {"more than the " + std::to_string(frames - 1), "key times", "--max-keys"});
   EXPECT_EQ(run_cli("verify " + motion + " --max-keys " + std::to_string(frames)).exit_code, 0);
+  // What would be written is held to the same limit, before its frames are made.
+  const std::string fewer = dir.path + "/fewer.glb";
+  const CliRun capped = run_cli("unfold " + bench("unfold/pose_000.glb") + " -o " + fewer + " --max-keys " +
+                                std::to_string(frames - 1));
+  expect_refusal(capped, 2, fewer, {"would have " + std::to_string(frames) + " frames", "--max-keys", "--speed"});
+  EXPECT_FALSE(std::filesystem::exists(fewer));
 }
 
 TEST(Limits, LimitFlagsAreParsedStrictly) {
