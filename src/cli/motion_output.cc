@@ -103,6 +103,13 @@ StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector
     return invalid_input(options.output + ": the motion would have " + std::to_string(made.motion.frames.size()) +
                          " frames, more than the " + std::to_string(options.max_keys) +
                          " keys Untangle takes (the key limit; --max-keys N raises it, a higher --speed or a lower --fps makes fewer)");
+  // The check of the motion as it will play has the default budget per frame interval: a motion
+  // grazing that closely is a budget stop (exit 3), not a bug.
+  if (!made.ok && !made.check.decided())
+    return Status(StatusCode::kSolverFailed,
+                  options.output + ": the motion could not be certified between t = " +
+                      std::to_string(made.check.stop_t0) + " and " + std::to_string(made.check.stop_t1) +
+                      " s within the check's budget; nothing was written");
   if (!made.ok)
     return Status(StatusCode::kInternal, "the solver path failed its own check at frame time " +
                                              std::to_string(made.check.first_contact_time) + "; please report this");

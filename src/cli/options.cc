@@ -101,11 +101,12 @@ const char* usage() {
          "                      {\"JointName\": [[xlo, xhi], [ylo, yhi], [zlo, zhi]], ...} in degrees (rest . Rz . Ry . Rx)\n"
          "limits (past an input limit: exit 2; past a budget: exit 3; each message names its flag):\n"
          "  --max-joints N      joints of the character's skins, up to 100000 (default 1000)\n"
-         "  --max-keys N        animation key times in the file, over all animations (default 20000)\n"
+         "  --max-keys N        animation key times read (over all animations) or frames written (default 20000)\n"
          "  --max-pairs N       capsule pairs the energy sums over (default 50000)\n"
          "  --time-limit S      seconds of wall time for unfold, interpolate or verify, 0.1 to 86400 (default 600)\n"
          "  --verify-budget N   poses verify may evaluate between two keys before it gives up (default 20000)\n"
-         "exit: 0 done, 1 verify found a penetration, 2 bad input, 3 the solver did not reach its goal\n";
+         "exit: 0 done, 1 verify found a penetration, 2 bad input, 3 the solver did not reach its goal or a budget\n"
+         "      ran out (verify then decided nothing: neither clean nor a penetration)\n";
 }
 
 std::optional<Options> parse_options(int argc, char** argv, std::string& error) {
