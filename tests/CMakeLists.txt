@@ -58,7 +58,8 @@ target_compile_definitions(io_tests PRIVATE
 # End to end through the built untangle-cli on the real benchmark (../shared/bench).
 untangle_test_module(cli_tests
   SOURCES cli/cli_runner.cc cli/export_vtk_test.cc cli/inspect_commands_test.cc cli/solve_commands_test.cc
-          cli/real_rig_cli_test.cc cli/hostile_input_cli_test.cc cli/repair_cli_test.cc io/glb_edit.cc
+          cli/real_rig_cli_test.cc cli/hostile_input_cli_test.cc cli/limits_cli_test.cc
+          cli/output_faults_cli_test.cc cli/repair_cli_test.cc io/glb_edit.cc
   LIBS untangle_io untangle_solver untangle_mesh_gen untangle_real_rigs nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE UNTANGLE_CLI="$<TARGET_FILE:untangle-cli>")
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -77,8 +78,9 @@ untangle_test_module(runtime_tests SERIAL
 # --- editor logic (src/ui), no window ---
 untangle_test_module(ui_tests
   SOURCES ui/editor_test.cc ui/rotate_gizmo_test.cc ui/file_browser_test.cc ui/plot_axes_test.cc
-          ui/timeline_test.cc ui/editor_checks_test.cc
-  LIBS untangle_ui untangle_test_support)
+          ui/timeline_test.cc ui/editor_checks_test.cc ui/editor_open_test.cc io/glb_edit.cc
+  LIBS untangle_ui untangle_test_support untangle_io nlohmann_json::nlohmann_json)
+target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # --- editor rendering: the skinned mesh against tests/golden (OSMesa) ---
 untangle_test_module(render_skin_tests

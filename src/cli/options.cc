@@ -24,6 +24,14 @@ constexpr long long kMinMaxSteps = 1;
 constexpr long long kMaxMaxSteps = 1000000;
 constexpr double kMinMarginMm = 0.0;
 constexpr double kMaxMarginMm = 100.0;
+// How far the limits may be raised (README "Limits and safety"). Past these the int counts and
+// the memory they imply stop making sense on one machine; a day is longer than any batch wants.
+constexpr long long kMaxMaxJoints = 100000;
+constexpr long long kMaxMaxKeys = 100000000;
+constexpr long long kMaxMaxPairs = 100000000;
+constexpr long long kMaxVerifyBudget = 1000000000;
+constexpr double kMinTimeLimit = 0.1;     // seconds
+constexpr double kMaxTimeLimit = 86400.0;
 
 // A decimal number as people write it: optional sign, digits with at most one point, optional
 // exponent. strtod alone would also take "inf", "nan", hex floats and leading blanks.
@@ -102,7 +110,14 @@ const char* usage() {
          "  --margin MM         repair: the clearance every pair keeps at every instant, 0 to 100 (default 2)\n"
          "  --animation NAME    repair: the clip to repair (default: the file's only clip)\n"
          "  --all               repair: every clip of the file\n"
-         "exit: 0 done, 1 verify found a penetration, 2 bad input, 3 the solver did not reach its goal\n";
+         "limits (past an input limit: exit 2; past a budget: exit 3; each message names its flag):\n"
+         "  --max-joints N      joints of the character's skins, up to 100000 (default 1000)\n"
+         "  --max-keys N        animation key times read (over all animations) or frames written (default 20000)\n"
+         "  --max-pairs N       capsule pairs the energy sums over (default 50000)\n"
+         "  --time-limit S      seconds of wall time for unfold, interpolate or verify, 0.1 to 86400 (default 600)\n"
+         "  --verify-budget N   poses verify may evaluate between two keys before it gives up (default 20000)\n"
+         "exit: 0 done, 1 verify found a penetration, 2 bad input, 3 the solver did not reach its goal or a budget\n"
+         "      ran out (verify then decided nothing: neither clean nor a penetration)\n";
 }
 
 std::optional<Options> parse_options(int argc, char** argv, std::string& error) {
@@ -132,6 +147,19 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
         return false;
       }
       out = x;
+      return true;
+    };
+    // An integer within [lo, hi], written as digits.
+    auto integer_in = [&](int& out, long long lo, long long hi) {
+      const std::string range = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+      const auto v = value(range.c_str());
+      if (!v) return false;
+      long long x = 0;
+      if (!parse_integer(*v, x) || x < lo || x > hi) {
+        error = word + " takes " + range + ", not '" + *v + "'";
+        return false;
+      }
+      out = static_cast<int>(x);
       return true;
     };
     if (word == "-o" || word == "--output") {
@@ -166,6 +194,17 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
       o.animation = *v;
     } else if (word == "--all") {
       o.all_animations = true;
+      if (!integer_in(o.max_steps, kMinMaxSteps, kMaxMaxSteps)) return std::nullopt;
+    } else if (word == "--max-joints") {
+      if (!integer_in(o.max_joints, 1, kMaxMaxJoints)) return std::nullopt;
+    } else if (word == "--max-keys") {
+      if (!integer_in(o.max_keys, 1, kMaxMaxKeys)) return std::nullopt;
+    } else if (word == "--max-pairs") {
+      if (!integer_in(o.max_pairs, 1, kMaxMaxPairs)) return std::nullopt;
+    } else if (word == "--verify-budget") {
+      if (!integer_in(o.verify_budget, 1, kMaxVerifyBudget)) return std::nullopt;
+    } else if (word == "--time-limit") {
+      if (!real_in(o.time_limit, kMinTimeLimit, kMaxTimeLimit, "(seconds)")) return std::nullopt;
     } else if (word == "--limits") {
       const auto v = value("a JSON file of joint limits");
       if (!v) return std::nullopt;

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "io/character.h"
+
 namespace untangle::cli {
 
 struct Options {
@@ -21,6 +23,12 @@ struct Options {
   double margin_mm = 2.0;           // --margin MM: repair keeps every pair at least this far apart
   std::string animation;            // --animation NAME: the clip repair works on
   bool all_animations = false;      // --all: repair every clip of the file
+  // Limits (README "Limits and safety"): past an input limit the command exits 2, past a budget 3.
+  int max_joints = io::LoadLimits::kDefaultMaxJoints;  // --max-joints: distinct joints of the character's skins
+  int max_keys = io::LoadLimits::kDefaultMaxKeys;      // --max-keys: animation key times in the file
+  int max_pairs = 50000;            // --max-pairs: capsule pairs the energy sums over
+  double time_limit = 600.0;        // --time-limit: seconds of wall time for the solver or verify
+  int verify_budget = 20000;        // --verify-budget: poses verify evaluates between two keys
 };
 
 // Parses argv; on a bad word returns nullopt and fills `error` with a sentence.

@@ -1,10 +1,12 @@
 // untangle-cli unfold and interpolate.
 #include <chrono>
+#include <filesystem>
 #include <sstream>
 
 #include "cli/commands.h"
 #include "cli/motion_output.h"
 #include "cli/report.h"
+#include "io/atomic_file.h"
 #include "solver/interpolate.h"
 #include "solver/unfold.h"
 
@@ -21,6 +23,15 @@ Status require_output(const Options& options, int inputs) {
     return invalid_input(std::string(options.command) + " takes " + std::to_string(inputs) +
                          (inputs == 1 ? " input file" : " input files") + "; see untangle-cli --help");
   if (options.output.empty()) return invalid_input(options.command + ": say where to write the motion with -o FILE");
+  // Before the solver runs, not after: a folder that is not there, a FIFO or a device.
+  if (Status s = io::check_output_path(options.output); !s.is_ok()) return s;
+  // The motion would replace the pose it starts from: refused, so that the input stays a pose.
+  for (const std::string& input : options.inputs) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(input, options.output, ec))
+      return invalid_input(options.output + ": -o names the input " + input +
+                           " itself; write the motion to another file (the input was left as it was)");
+  }
   return Status::ok();
 }
 
@@ -47,6 +58,7 @@ int run_unfold(const Options& options) {
   StatusOr<std::vector<solver::Pin>> pins = pins_from_names(*loaded, options.pins, character.pose);
   if (!pins.is_ok()) return report_error(pins.status(), options.json);
   unfold_options.pins = *pins;
+  unfold_options.keep_going = within_time_limit(options, start);
 
   const solver::UnfoldResult result = solver::unfold(character.skeleton, loaded->body, character.pose, unfold_options);
   const double solve_seconds = seconds_since(start);
@@ -59,12 +71,15 @@ int run_unfold(const Options& options) {
   s.set("stop", solver::stop_reason_sentence(result.reason, unfold_options));
   s.set("min_clearance_last", result.clearance.back());
   s.set("route", std::string("unfold"));
-  if (result.reason == solver::StopReason::kStuck || result.reason == solver::StopReason::kIterationCap) {
+  if (result.reason == solver::StopReason::kStuck || result.reason == solver::StopReason::kIterationCap ||
+      result.reason == solver::StopReason::kStopped) {
     s.set("ok", false);
     s.set("seconds", solve_seconds);
     std::ostringstream m;
-    m << options.inputs[0] << ": unfolding stopped (" << solver::stop_reason_name(result.reason) << ") after "
-      << result.path.size() - 1 << " steps with the energy at " << result.energy.back() << " (from "
+    m << options.inputs[0] << ": unfolding "
+      << (result.reason == solver::StopReason::kStopped ? time_limit_words(options)
+                                                         : "stopped (" + std::string(solver::stop_reason_name(result.reason)) + ")")
+      << " after " << result.path.size() - 1 << " steps with the energy at " << result.energy.back() << " (from "
       << result.energy.front() << "); nothing was written";
     s.set("error", m.str());
     std::fprintf(stderr, "untangle-cli: %s\n", m.str().c_str());
@@ -104,6 +119,7 @@ int run_interpolate(const Options& options) {
   StatusOr<std::vector<solver::Pin>> pins = pins_from_names(*a, options.pins, a->character.pose);
   if (!pins.is_ok()) return report_error(pins.status(), options.json);
   interpolate_options.pins = *pins;
+  interpolate_options.keep_going = within_time_limit(options, start);
 
   const solver::InterpolateResult result =
       solver::interpolate(a->character.skeleton, a->body, a->character.pose, *qb, interpolate_options);
@@ -118,7 +134,10 @@ int run_interpolate(const Options& options) {
     s.set("seconds", solve_seconds);
     s.set("gap", result.gap);
     const std::string m = options.inputs[0] + " -> " + options.inputs[1] + ": no collision-free motion found: " +
-                          result.detail + "; nothing was written";
+                          (result.stopped ? time_limit_words(options) + " after " + std::to_string(result.iterations) +
+                                                " iterations"
+                                          : result.detail) +
+                          "; nothing was written";
     s.set("error", m);
     std::fprintf(stderr, "untangle-cli: %s\n", m.c_str());
     return report(s, m, options.json, kExitSolverFailed);

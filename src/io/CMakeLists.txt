@@ -2,6 +2,7 @@
 # (document.h, accessor.h, node_transform.h, buffer_pack.h, read_parts.h and write_parts.h are private to io).
 add_library(untangle_io STATIC
   accessor.cc
+  accessor_uses.cc
   animation_read.cc
   animation_write.cc
   atomic_file.cc
@@ -16,7 +17,8 @@ add_library(untangle_io STATIC
   match_pose.cc
   node_transform.cc
   skeleton_read.cc
-  skin_read.cc)
+  skin_read.cc
+  written_json.cc)
 target_link_libraries(untangle_io
   PUBLIC untangle_rig untangle_mesh
   PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

@@ -11,7 +11,14 @@ namespace untangle::io {
 // system), flushes it to disk, then renames it over `path`. On any failure the temporary file is
 // removed and io_error names `path` and the reason. SIGINT, SIGTERM or SIGHUP while it writes
 // remove the temporary file too, then do what they did before (by default, end the process).
+// Refused before writing: a missing folder, a target that is not a regular file (a device, a
+// FIFO, a directory). A file-size limit makes the write fail (SIGXFSZ is ignored while writing),
+// and temporaries that killed writers left beside the target are removed.
 Status write_file_atomically(const std::string& path, const std::string& bytes);
+
+// The checks write_file_atomically makes before writing (the folder exists, the target is a
+// regular file or absent), for callers that want to refuse before hours of work, not after.
+Status check_output_path(const std::string& path);
 
 // Test hook: every later write sleeps this long halfway through its bytes (0, the default: none),
 // so that a test can signal a process while its temporary file exists.

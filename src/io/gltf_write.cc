@@ -14,6 +14,7 @@
 #include "io/document.h"
 #include "io/node_transform.h"
 #include "io/write_parts.h"
+#include "io/written_json.h"
 #include "rig/forward_kinematics.h"
 
 namespace untangle::io {
@@ -141,7 +142,10 @@ Status serialize_and_write(tinygltf::Model& m, Format format, const std::string&
     return io_error(out + ": serialising glTF failed: " + e.what());
   }
   if (!ok || !bytes) return io_error(out + ": serialising glTF failed");
-  return write_file_atomically(out, bytes.str());
+  std::string written = bytes.str();
+  if (Status s = restore_empty_objects(written, format == Format::kGlb, format == Format::kGltf, out); !s.is_ok())
+    return s;
+  return write_file_atomically(out, written);
 }
 
 namespace {

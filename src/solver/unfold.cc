@@ -14,6 +14,7 @@ const char* stop_reason_name(StopReason reason) {
     case StopReason::kIterationCap: return "iteration cap";
     case StopReason::kTouching: return "start pose intersects";
     case StopReason::kClear: return "clear";
+    case StopReason::kStopped: return "stopped by its caller";
   }
   return "unknown";
 }
@@ -34,6 +35,7 @@ std::string stop_reason_sentence(StopReason reason, const UnfoldOptions& options
       m << "stopped at the step limit (" << options.max_steps << " steps) while the energy was still falling";
       return m.str();
     case StopReason::kTouching: return "cannot start: limbs already touch; separate them first";
+    case StopReason::kStopped: return "stopped by its caller's budget (the time limit) before the energy settled";
   }
   return "stopped";
 }
@@ -115,12 +117,13 @@ UnfoldResult unfold(const rig::Skeleton& skeleton, const rig::Body& body, const 
   result.path.push_back(unfolder.pose());
   result.energy.push_back(unfolder.energy());
   result.clearance.push_back(unfolder.min_clearance());
-  while (unfolder.step()) {
+  bool stopped = false;
+  while (!(stopped = options.keep_going && !options.keep_going()) && unfolder.step()) {
     result.path.push_back(unfolder.pose());
     result.energy.push_back(unfolder.energy());
     result.clearance.push_back(unfolder.min_clearance());
   }
-  result.reason = unfolder.reason();
+  result.reason = stopped ? StopReason::kStopped : unfolder.reason();
   return result;
 }
 

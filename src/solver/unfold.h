@@ -4,6 +4,7 @@
 //
 // The Unfolder steps one at a time so the editor's solver thread can stream it; unfold() runs it
 // to the end for the CLI.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct UnfoldOptions {
   double until_clear = 0.0;
   std::vector<Pin> pins;
   ProjectionOptions projection;
+  // Asked before each step of unfold(); false stops the walk (kStopped). How the caller bounds
+  // the walk beyond max_steps, such as untangle-cli's wall-time limit (the solver keeps no clock).
+  std::function<bool()> keep_going;
 };
 
 enum class StopReason {
@@ -38,6 +42,7 @@ enum class StopReason {
   kIterationCap,   // max_steps reached while still descending
   kTouching,       // the start pose already touches or intersects
   kClear,          // every pair is clear by UnfoldOptions::until_clear
+  kStopped,        // keep_going said stop
 };
 
 // A short name for logs and JSON ("limits reached").
