@@ -44,9 +44,9 @@ std::vector<rig::Pin> pins_at(const rig::Skeleton& skeleton, const VecX& origina
 }
 
 // Spans: runs of core keys; each reports its changes over its blend windows too, and whether the
-// repaired clip clears the margin from the key before it to the key after it.
+// repaired clip is intersection-free from the key before it to the key after it.
 std::vector<RepairSpan> report_spans(const MotionChecker& checker, const KeyStates& state,
-                                     const rig::KeyedMotion& repaired, double blend, double margin,
+                                     const rig::KeyedMotion& repaired, double blend,
                                      std::vector<std::pair<size_t, size_t>>& ranges) {
   const rig::Skeleton& skeleton = checker.energy().skeleton();
   const std::vector<double>& times = state.base.times;
@@ -217,7 +217,7 @@ RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, c
   }
 
   std::vector<std::pair<size_t, size_t>> ranges;
-  result.spans = report_spans(checker, state, result.motion, options.blend, options.margin, ranges);
+  result.spans = report_spans(checker, state, result.motion, options.blend, ranges);
   // A span pushing out could not clear, or cleared by straying further than a route around would,
   // takes the route (from the last span, so that the key indices of the earlier ones stay put).
   for (size_t i = result.spans.size(); i-- > 0;) {
