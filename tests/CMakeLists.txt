@@ -115,3 +115,16 @@ add_dependencies(app_flow_tests untangle)
 # --- the module map: includes that would point up or leak heavy headers fail this test ---
 add_test(NAME ModuleMap.IncludesFollowTheMap
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.sh ${PROJECT_SOURCE_DIR}/src)
+
+# --- BVH import (src/io/bvh_*): the reader, the import, and import-bvh end to end on a take the
+# project writes (tests/support/bvh_take.h) ---
+untangle_test_module(bvh_tests
+  SOURCES support/bvh_take.cc io/bvh_read_test.cc io/bvh_import_test.cc cli/import_bvh_cli_test.cc cli/cli_runner.cc
+          io/glb_edit.cc
+  LIBS untangle_io nlohmann_json::nlohmann_json)
+target_compile_definitions(bvh_tests PRIVATE
+  UNTANGLE_CLI="$<TARGET_FILE:untangle-cli>"
+  NODE_PROGRAM="${NODE_PROGRAM}"
+  UNTANGLE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tests/tools")
+target_include_directories(bvh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(bvh_tests untangle-cli)

@@ -1,5 +1,6 @@
 add_library(untangle_cli_commands STATIC
   export_vtk_command.cc
+  import_bvh_command.cc
   inspect_commands.cc
   make_character_command.cc
   make_poses_command.cc

@@ -10,5 +10,6 @@ int run_verify(const Options& options);
 int run_info(const Options& options);
 int run_export_vtk(const Options& options);
 int run_repair(const Options& options);
+int run_import_bvh(const Options& options);  // import-bvh TAKE.bvh -o CHARACTER.glb
 
 }  // namespace untangle::cli

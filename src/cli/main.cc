@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   if (options->command == "verify") return run_verify(*options);
   if (options->command == "info") return run_info(*options);
   if (options->command == "repair") return run_repair(*options);
+  if (options->command == "import-bvh") return run_import_bvh(*options);
   if (options->command == "export-vtk") return run_export_vtk(*options);
   if (options->command == "make-character") return run_make_character(*options);
   if (options->command == "make-poses") return run_make_poses(*options);

@@ -21,6 +21,11 @@ constexpr long long kMinMaxSteps = 1;
 constexpr long long kMaxMaxSteps = 1000000;
 constexpr double kMinMarginMm = 0.0;
 constexpr double kMaxMarginMm = 100.0;
+// import-bvh: from micrometres to kilometres per unit, and radii from a tenth to ten times human.
+constexpr double kMinScale = 1e-6;
+constexpr double kMaxScale = 1000.0;
+constexpr double kMinRadiusScale = 0.1;
+constexpr double kMaxRadiusScale = 10.0;
 
 // A decimal number as people write it: optional sign, digits with at most one point, optional
 // exponent. strtod alone would also take "inf", "nan", hex floats and leading blanks.
@@ -82,6 +87,7 @@ const char* usage() {
          "  info FILE.glb                             joints, capsules, pairs, energy and clearance\n"
          "  export-vtk MOTION.glb -o DIR              each frame's capsules and skinned surface as .vtp, plus DIR/motion.pvd\n"
          "  repair CLIP.glb -o FIXED.glb              remove self-penetration from a clip with the smallest change\n"
+         "  import-bvh TAKE.bvh -o CHARACTER.glb      a motion-capture take as a character with capsules, the take as its animation\n"
          "  make-character -o FILE.glb                generate the default character (mesh, skin, capsules, limits)\n"
          "  make-poses CHARACTER.glb SCRIPT.txt -o DIR walk each pose of the script; write the tangled ones as DIR/NAME.glb\n"
          "options:\n"
@@ -97,6 +103,9 @@ const char* usage() {
          "  --margin MM         repair: the clearance every pair keeps at every instant, 0 to 100 (default 2)\n"
          "  --animation NAME    repair: the clip to repair (default: the file's only clip)\n"
          "  --all               repair: every clip of the file\n"
+         "  --scale S           import-bvh: metres per BVH unit (default: the unit that makes the body 1.2-2.2 m tall)\n"
+         "  --radius-scale R    import-bvh: every capsule radius times R, 0.1 to 10 (default 1)\n"
+         "  --like FILE.glb     import-bvh: capsule radii from that character's joints of the same names\n"
          "exit: 0 done, 1 verify found a penetration, 2 bad input, 3 the solver did not reach its goal\n";
 }
 
@@ -159,6 +168,14 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
       o.animation = *v;
     } else if (word == "--all") {
       o.all_animations = true;
+    } else if (word == "--scale") {
+      if (!real_in(o.scale, kMinScale, kMaxScale, "(metres per unit)")) return std::nullopt;
+    } else if (word == "--radius-scale") {
+      if (!real_in(o.radius_scale, kMinRadiusScale, kMaxRadiusScale, "(times the human radii)")) return std::nullopt;
+    } else if (word == "--like") {
+      const auto v = value("a character file");
+      if (!v) return std::nullopt;
+      o.like = *v;
     } else if (word == "--limits") {
       const auto v = value("a JSON file of joint limits");
       if (!v) return std::nullopt;

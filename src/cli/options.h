@@ -20,6 +20,9 @@ struct Options {
   double margin_mm = 2.0;           // --margin MM: repair keeps every pair at least this far apart
   std::string animation;            // --animation NAME: the clip repair works on
   bool all_animations = false;      // --all: repair every clip of the file
+  double scale = 0.0;               // --scale S: import-bvh, metres per file unit (0: from the height)
+  double radius_scale = 1.0;        // --radius-scale R: import-bvh, every capsule radius times R
+  std::string like;                 // --like CHARACTER.glb: import-bvh, radii from its same-named joints
 };
 
 // Parses argv; on a bad word returns nullopt and fills `error` with a sentence.

@@ -6,6 +6,8 @@ add_library(untangle_io STATIC
   animation_write.cc
   atomic_file.cc
   buffer_pack.cc
+  bvh_import.cc
+  bvh_read.cc
   character_read.cc
   character_write.cc
   document_read.cc

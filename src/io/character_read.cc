@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/bvh_import.h"
 #include "io/character.h"
 #include "io/node_transform.h"
 #include "io/read_parts.h"
@@ -131,6 +132,8 @@ void note_pose_outside_limits(Character& ch) {
 }  // namespace
 
 StatusOr<Character> load_character(const std::string& path, const std::vector<LimitOverride>& limits) {
+  // A motion-capture take opens as the character import-bvh would make of it (bvh_import.h).
+  if (has_bvh_extension(path)) return load_bvh_character(path, limits);
   auto doc_or = read_document(path);
   if (!doc_or.is_ok()) return doc_or.status();
   const std::shared_ptr<Document> doc = *doc_or;

@@ -11,6 +11,7 @@
 #include "io/atomic_file.h"
 #include "io/buffer_pack.h"
 #include "io/document.h"
+#include "io/write_parts.h"
 
 namespace untangle::io {
 
@@ -92,19 +93,16 @@ Status check_model(const mesh::CharacterModel& model, const std::string& path) {
 
 }  // namespace
 
-Status save_character_model(const mesh::CharacterModel& model, const std::string& path, const WriteStyle& style) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext != ".glb" && ext != ".gltf") return invalid_input(path + ": unknown output format '" + ext + "' (write .glb or .gltf)");
+Status build_character_gltf(const mesh::CharacterModel& model, const std::string& path, const WriteStyle& style,
+                            tinygltf::Model& m, int* first_joint_node_out) {
   if (Status s = check_model(model, path); !s.is_ok()) return s;
-
   const std::vector<Vec3> p = mesh::rest_positions(model.joints);
   const std::vector<Mat3> w = world_rest_rotations(model, p, style.bone_aligned);
   const Mat3 ra = style.armature ? style.armature_rotation.normalized().toRotationMatrix() : Mat3::Identity();
   const double sa = style.armature ? style.armature_scale : 1.0;
   const size_t n = model.joints.size();
 
-  tinygltf::Model m;
+  m = tinygltf::Model();
   m.asset.version = "2.0";
   m.asset.generator = style.generator;
   const bool control = !style.control_root.empty();
@@ -144,6 +142,13 @@ Status save_character_model(const mesh::CharacterModel& model, const std::string
       if (model.joints[c].parent == static_cast<int>(j)) node.children.push_back(first_joint_node + static_cast<int>(c));
     tinygltf::Value::Object extras;
     if (style.radius_extras && j > 0 && joint.radius >= 0.0) extras["radius"] = tinygltf::Value(joint.radius);
+    // A tip in the joint node's own frame (the model's rest rotations are identity, so the joint's
+    // frame is the world's, turned into the node's by its bone-aligned frame and the armature scale).
+    if (style.radius_extras && joint.tip_radius >= 0.0) {
+      const Vec3 tip = w[j].transpose() * joint.tip / sa;
+      extras["tip"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(tip.x()), tinygltf::Value(tip.y()), tinygltf::Value(tip.z())});
+      extras["tip_radius"] = tinygltf::Value(joint.tip_radius);
+    }
     if (style.limit_extras && (joint.has_limits || j == 0)) extras["limits_deg"] = limits_value(joint);
     if (!extras.empty()) node.extras = tinygltf::Value(extras);
     m.nodes.push_back(node);
@@ -337,6 +342,16 @@ Status save_character_model(const mesh::CharacterModel& model, const std::string
   }
   m.scenes.push_back(scene);
   m.defaultScene = 0;
+  if (first_joint_node_out) *first_joint_node_out = first_joint_node;
+  return Status::ok();
+}
+
+Status save_character_model(const mesh::CharacterModel& model, const std::string& path, const WriteStyle& style) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".glb" && ext != ".gltf") return invalid_input(path + ": unknown output format '" + ext + "' (write .glb or .gltf)");
+  tinygltf::Model m;
+  if (Status s = build_character_gltf(model, path, style, m, nullptr); !s.is_ok()) return s;
   if (Status s = fill_position_bounds(m, path); !s.is_ok()) return s;
   clear_bind_matrix_targets(m);
   tinygltf::TinyGLTF writer;

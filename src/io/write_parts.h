@@ -6,6 +6,7 @@
 
 #include "core/status.h"
 #include "io/character.h"
+#include "io/character_write.h"
 #include "io/document.h"
 #include "rig/motion.h"
 
@@ -36,5 +37,10 @@ void add_channel(tinygltf::Animation& anim, int input, int output, const char* i
 // interval slerps the short way.
 void append_rotation_channels(tinygltf::Model& m, const Character& ch, const rig::KeyedMotion& keys,
                               int time_accessor, tinygltf::Animation& anim);
+
+// The glTF of a generated character (character_write.cc) before it is serialised, for writers that
+// add to it (bvh_import.cc adds the take). Joint j of the model is node *first_joint_node + j.
+Status build_character_gltf(const mesh::CharacterModel& model, const std::string& path, const WriteStyle& style,
+                            tinygltf::Model& m, int* first_joint_node);
 
 }  // namespace untangle::io

@@ -2,6 +2,7 @@
 add_library(untangle_mesh STATIC
   capsule_fit.cc
   capsule_fit_area.cc
+  capsule_mesh.cc
   character_model.cc)
 target_link_libraries(untangle_mesh PUBLIC untangle_rig)
 # OpenMesh only inside capsule_fit_area.cc (the one-ring areas of the area-weighted fit).
