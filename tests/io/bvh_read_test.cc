@@ -54,6 +54,19 @@ TEST(BvhRead, ReadsTheHierarchyChannelsAndRows) {
   EXPECT_TRUE((bvh_local_rotation(*take, 1, 1) * Vec3::UnitY()).isApprox(Vec3::UnitZ(), 1e-12));
 }
 
+TEST(BvhRead, WindowsLineEndsAndTabsReadTheSame) {
+  std::string crlf;
+  for (const char c : std::string(kSmall)) crlf += c == '\n' ? std::string("\r\n") : c == ' ' ? std::string("\t") : std::string(1, c);
+  auto a = parse_bvh(kSmall, "unix.bvh");
+  auto b = parse_bvh(crlf, "windows.bvh");
+  ASSERT_TRUE(b.is_ok()) << b.status().message();
+  EXPECT_EQ(b->joints[1].name, "Left\tLeg");
+  EXPECT_EQ(a->values, b->values);
+  auto bad = parse_bvh(crlf.substr(0, crlf.rfind("0\t0\t0")), "windows.bvh");
+  ASSERT_FALSE(bad.is_ok());
+  EXPECT_NE(bad.status().message().find("windows.bvh:20: frame 1 has"), std::string::npos) << bad.status().message();
+}
+
 TEST(BvhRead, RotationsMultiplyInTheFileOrder) {
   // The same two angles in swapped channel order give the rotation multiplied the other way.
   const std::string xz = with(kSmall, "Yrotation Xrotation Zrotation", "Xrotation Zrotation Yrotation");
