@@ -32,6 +32,11 @@ constexpr long long kMaxMaxPairs = 100000000;
 constexpr long long kMaxVerifyBudget = 1000000000;
 constexpr double kMinTimeLimit = 0.1;     // seconds
 constexpr double kMaxTimeLimit = 86400.0;
+// import-bvh: from micrometres to kilometres per unit, and radii from a tenth to ten times human.
+constexpr double kMinScale = 1e-6;
+constexpr double kMaxScale = 1000.0;
+constexpr double kMinRadiusScale = 0.1;
+constexpr double kMaxRadiusScale = 10.0;
 
 // A decimal number as people write it: optional sign, digits with at most one point, optional
 // exponent. strtod alone would also take "inf", "nan", hex floats and leading blanks.
@@ -93,6 +98,7 @@ const char* usage() {
          "  info FILE.glb                             joints, capsules, pairs, energy and clearance\n"
          "  export-vtk MOTION.glb -o DIR              each frame's capsules and skinned surface as .vtp, plus DIR/motion.pvd\n"
          "  repair CLIP.glb -o FIXED.glb              remove self-penetration from a clip with the smallest change\n"
+         "  import-bvh TAKE.bvh -o CHARACTER.glb      a motion-capture take as a character with capsules, the take as its animation\n"
          "  make-character -o FILE.glb                generate the default character (mesh, skin, capsules, limits)\n"
          "  make-poses CHARACTER.glb SCRIPT.txt -o DIR walk each pose of the script; write the tangled ones as DIR/NAME.glb\n"
          "options:\n"
@@ -110,6 +116,9 @@ const char* usage() {
          "  --margin MM         repair: the clearance every pair keeps at every instant, 0 to 100 (default 2)\n"
          "  --animation NAME    repair: the clip to repair (default: the file's only clip)\n"
          "  --all               repair: every clip of the file\n"
+         "  --scale S           import-bvh: metres per BVH unit (default: the unit that makes the body 1.2-2.2 m tall)\n"
+         "  --radius-scale R    import-bvh: every capsule radius times R, 0.1 to 10 (default 1)\n"
+         "  --like FILE.glb     import-bvh: capsule radii from that character's joints of the same names\n"
          "limits (past an input limit: exit 2; past a budget: exit 3; each message names its flag):\n"
          "  --max-joints N      joints of the character's skins, up to 100000 (default 1000)\n"
          "  --max-keys N        animation key times read (over all animations) or frames written (default 20000)\n"
@@ -205,6 +214,14 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
       if (!integer_in(o.verify_budget, 1, kMaxVerifyBudget)) return std::nullopt;
     } else if (word == "--time-limit") {
       if (!real_in(o.time_limit, kMinTimeLimit, kMaxTimeLimit, "(seconds)")) return std::nullopt;
+    } else if (word == "--scale") {
+      if (!real_in(o.scale, kMinScale, kMaxScale, "(metres per unit)")) return std::nullopt;
+    } else if (word == "--radius-scale") {
+      if (!real_in(o.radius_scale, kMinRadiusScale, kMaxRadiusScale, "(times the human radii)")) return std::nullopt;
+    } else if (word == "--like") {
+      const auto v = value("a character file");
+      if (!v) return std::nullopt;
+      o.like = *v;
     } else if (word == "--limits") {
       const auto v = value("a JSON file of joint limits");
       if (!v) return std::nullopt;

@@ -29,6 +29,9 @@ struct Options {
   int max_pairs = 50000;            // --max-pairs: capsule pairs the energy sums over
   double time_limit = 600.0;        // --time-limit: seconds of wall time for the solver or verify
   int verify_budget = 20000;        // --verify-budget: poses verify evaluates between two keys
+  double scale = 0.0;               // --scale S: import-bvh, metres per file unit (0: from the height)
+  double radius_scale = 1.0;        // --radius-scale R: import-bvh, every capsule radius times R
+  std::string like;                 // --like CHARACTER.glb: import-bvh, radii from its same-named joints
 };
 
 // Parses argv; on a bad word returns nullopt and fills `error` with a sentence.

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "io/accessor.h"
+#include "io/bvh_import.h"
 #include "io/character.h"
 #include "io/node_transform.h"
 #include "io/read_parts.h"
@@ -133,6 +134,8 @@ void note_pose_outside_limits(Character& ch) {
 
 StatusOr<Character> load_character(const std::string& path, const std::vector<LimitOverride>& limits,
                                    const LoadLimits& bounds) {
+  // A motion-capture take opens as the character import-bvh would make of it (bvh_import.h).
+  if (has_bvh_extension(path)) return load_bvh_character(path, limits, bounds);
   auto doc_or = read_document(path, bounds.max_joints);
   if (!doc_or.is_ok()) return doc_or.status();
   const std::shared_ptr<Document> doc = *doc_or;
