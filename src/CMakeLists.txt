@@ -21,9 +21,14 @@ target_link_libraries(untangle_rig PUBLIC untangle_core)
 target_compile_options(untangle_rig PRIVATE ${UNTANGLE_WARNINGS})
 
 add_subdirectory(solver)
-add_subdirectory(runtime)
 add_subdirectory(mesh)
 add_subdirectory(io)
+# The fuzz build (UNTANGLE_FUZZ) stops at the load path: nothing below needs fuzzing, and VTK, GLFW
+# and ImGui would only slow its build.
+if(UNTANGLE_FUZZ)
+  return()
+endif()
+add_subdirectory(runtime)
 add_subdirectory(cli)
 add_subdirectory(bench)
 add_subdirectory(render)

@@ -108,3 +108,6 @@ untangle_test_module(app_tests SERIAL
 # --- the module map: includes that would point up or leak heavy headers fail this test ---
 add_test(NAME ModuleMap.IncludesFollowTheMap
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.sh ${PROJECT_SOURCE_DIR}/src)
+
+# --- the load-path fuzz harness: its regression corpus replayed in every build (tests/fuzz) ---
+add_subdirectory(fuzz)

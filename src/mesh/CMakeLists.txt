@@ -8,6 +8,11 @@ target_link_libraries(untangle_mesh PUBLIC untangle_rig)
 target_link_libraries(untangle_mesh PRIVATE OpenMeshCore)
 target_compile_options(untangle_mesh PRIVATE ${UNTANGLE_WARNINGS})
 
+# The fuzz build reads characters, it never generates them: no VTK.
+if(UNTANGLE_FUZZ)
+  return()
+endif()
+
 # Character generation: the VTK body surface and the OpenMesh skinning, each kept in one .cc file
 # (both are slow to compile); linked only by what generates characters (the CLI and its tests).
 add_library(untangle_mesh_gen STATIC
