@@ -5,7 +5,8 @@ target_include_directories(untangle_fuzz_entry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(untangle_fuzz_entry PUBLIC untangle_io untangle_solver)
 target_compile_definitions(untangle_fuzz_entry PRIVATE
   UNTANGLE_DEFAULT_CHARACTER="${PROJECT_SOURCE_DIR}/assets/character.glb")
-target_compile_options(untangle_fuzz_entry PRIVATE ${UNTANGLE_WARNINGS})
+# (UNTANGLE_WARNINGS is set in src/, out of this directory's sight.)
+target_compile_options(untangle_fuzz_entry PRIVATE -Wall -Wextra -Wpedantic)
 
 if(UNTANGLE_FUZZ)
   # The preset compiles everything with -fsanitize=fuzzer-no-link; only this binary gets libFuzzer's main.
