@@ -131,3 +131,6 @@ target_compile_definitions(bvh_tests PRIVATE
   UNTANGLE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tests/tools")
 target_include_directories(bvh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(bvh_tests untangle-cli)
+
+# --- the load-path fuzz harness: its regression corpus replayed in every build (tests/fuzz) ---
+add_subdirectory(fuzz)
