@@ -7,6 +7,7 @@
 
 #include "rig/euler.h"
 #include "rig/forward_kinematics.h"
+#include "solver/key_pose.h"
 
 namespace untangle::solver {
 
@@ -179,12 +180,6 @@ MotionCheck check_keys(const RepulsiveEnergy& energy, const ClearanceBound& boun
   return result;
 }
 
-VecX pose_from_rotations(const rig::Skeleton& skeleton, const std::vector<Quat>& local) {
-  VecX q(skeleton.coordinate_count());
-  for (int j = 0; j < skeleton.joint_count(); ++j)
-    q.segment<3>(3 * j) = rig::coordinates_from_local_rotation(skeleton.joint(j), local[j]);
-  return q;
-}
 
 Interval straight_interval(const rig::Skeleton& skeleton, const VecX& a, const VecX& b) {
   Interval iv;
@@ -248,6 +243,13 @@ MotionCheck check_keyed_motion(const rig::Skeleton& skeleton, const rig::Body& b
 MotionCheck check_path(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& path,
                        double margin) {
   return MotionChecker(skeleton, body).check_path(path, margin);
+}
+
+VecX pose_from_rotations(const rig::Skeleton& skeleton, const std::vector<Quat>& local) {
+  VecX q(skeleton.coordinate_count());
+  for (int j = 0; j < skeleton.joint_count(); ++j)
+    q.segment<3>(3 * j) = rig::coordinates_from_local_rotation(skeleton.joint(j), local[j]);
+  return q;
 }
 
 }  // namespace untangle::solver

@@ -105,7 +105,7 @@ std::vector<std::vector<int>> planted_joints(const rig::Skeleton& skeleton, cons
   std::vector<std::vector<Vec3>> at(keys);
   double ground = std::numeric_limits<double>::infinity();
   for (size_t k = 0; k < keys; ++k) {
-    at[k] = rig::joint_positions(skeleton, pose_of(skeleton, motion.rotation[k]));
+    at[k] = rig::joint_positions(skeleton, pose_from_rotations(skeleton, motion.rotation[k]));
     for (const int j : extremities) ground = std::min(ground, at[k][j].y());
   }
   for (const int j : extremities) {

@@ -6,6 +6,7 @@
 #include "rig/euler.h"
 #include "rig/forward_kinematics.h"
 #include "solver/energy.h"
+#include "solver/key_pose.h"
 
 namespace untangle::solver::repair_detail {
 
@@ -57,15 +58,8 @@ std::vector<Quat> sample_clip(const rig::KeyedMotion& clip, double t) {
   return out;
 }
 
-VecX pose_of(const rig::Skeleton& skeleton, const std::vector<Quat>& local) {
-  VecX q(skeleton.coordinate_count());
-  for (int j = 0; j < skeleton.joint_count(); ++j)
-    q.segment<3>(3 * j) = rig::coordinates_from_local_rotation(skeleton.joint(j), local[j]);
-  return q;
-}
-
 VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, const VecX& reference) {
-  VecX q = pose_of(skeleton, local);
+  VecX q = pose_from_rotations(skeleton, local);
   auto distance = [](const Vec3& a, const Vec3& b) {
     double d = 0.0;
     for (int c = 0; c < 3; ++c) d += std::abs(rig::wrap_angle(a[c] - b[c]));
@@ -99,7 +93,7 @@ KeyStates initial_states(const rig::Skeleton& skeleton, const rig::KeyedMotion& 
   s.base = clip;
   s.original.resize(keys);
   for (size_t k = 0; k < keys; ++k)
-    s.original[k] = k == 0 ? pose_of(skeleton, clip.rotation[k]) : pose_near(skeleton, clip.rotation[k], s.original[k - 1]);
+    s.original[k] = k == 0 ? pose_from_rotations(skeleton, clip.rotation[k]) : pose_near(skeleton, clip.rotation[k], s.original[k - 1]);
   s.poses = s.original;
   s.change.assign(keys, VecX::Zero(skeleton.coordinate_count()));
   s.core.assign(keys, false);

@@ -9,6 +9,7 @@
 #include "rig/pin.h"
 #include "rig/skeleton.h"
 #include "solver/certify.h"
+#include "solver/key_pose.h"
 
 namespace untangle::solver::repair_detail {
 
@@ -34,7 +35,6 @@ struct Problems {
   bool any = false;
 };
 
-VecX pose_of(const rig::Skeleton& skeleton, const std::vector<Quat>& local);
 // The coordinates of `local` nearest `reference`, joint by joint: each rotation has two Euler
 // triples (euler.h), and a clip's keys must agree on which, or a locked axis would read 0 at one
 // key and 180 degrees at the next and the solver could not move between them.

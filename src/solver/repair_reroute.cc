@@ -43,7 +43,7 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
   rig::Body grown = body;
   for (rig::Segment& segment : grown.segments) segment.radius += growth;
   const MotionChecker checker(skeleton, grown);
-  const VecX qa = pose_of(skeleton, motion.rotation[a]), qb = pose_near(skeleton, motion.rotation[b], qa);
+  const VecX qa = pose_from_rotations(skeleton, motion.rotation[a]), qb = pose_near(skeleton, motion.rotation[b], qa);
   // The walk between two fronts is sensitive to where it starts; a stalled walk is tried again
   // with other step lengths before the route is given up.
   InterpolateResult route;
