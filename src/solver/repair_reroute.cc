@@ -24,7 +24,7 @@ constexpr double kRouteSteps[] = {0.05, 0.035, 0.07};
 // Pulled keys keep pinned joints within this of their spots (metres).
 constexpr double kPinHold = 1e-3;
 
-// Whether key k of `keys` (poses at `times`) is clear by the margin, with both of its intervals.
+// Whether key k (of the poses at `times`) is clear on the checker's (grown) capsules, with both its intervals.
 bool clear_around(const MotionChecker& checker, const std::vector<double>& times,
                   const std::vector<std::vector<Quat>>& rotations, size_t k, rig::KeyInterpolation interpolation) {
   rig::KeyedMotion around;

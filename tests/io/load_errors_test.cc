@@ -11,6 +11,7 @@
 #include <random>
 
 #include "glb_edit.h"
+#include "load_errors_fixture.h"
 #include "io/character.h"
 
 namespace untangle::io {
@@ -19,39 +20,7 @@ namespace {
 using test::bench;
 using test::GltfParts;
 
-class LoadErrors : public ::testing::Test {
- protected:
-  void SetUp() override { dir_ = test::make_temp_dir("errors"); }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  // Loads `path` and checks it fails with `code` and a message holding the path and `words`.
-  void expect_error(const std::string& path, StatusCode code, std::vector<std::string> words) {
-    auto c = load_character(path);
-    ASSERT_FALSE(c.is_ok()) << path << " loaded";
-    EXPECT_EQ(c.status().code(), code) << c.status().message();
-    const std::string& m = c.status().message();
-    EXPECT_EQ(m.rfind(path, 0), 0u) << "message must start with the path: " << m;
-    for (const std::string& w : words) EXPECT_NE(m.find(w), std::string::npos) << "'" << w << "' not in: " << m;
-  }
-
-  // A variant of the rig: edit its JSON/binary, write it, expect the error.
-  void expect_variant_error(const std::function<void(GltfParts&)>& edit, std::vector<std::string> words) {
-    GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
-    edit(parts);
-    const std::string path = dir_ + "/variant.glb";
-    parts.write_glb(path);
-    expect_error(path, StatusCode::kInvalidInput, std::move(words));
-  }
-
-  // Byte offset in the binary buffer of element `element` of accessor `a` (tightly packed views).
-  static size_t data_offset(const GltfParts& p, int a, size_t element_bytes, size_t element) {
-    const auto& acc = p.json["accessors"][a];
-    const auto& view = p.json["bufferViews"][acc["bufferView"].get<int>()];
-    return view.value("byteOffset", size_t(0)) + acc.value("byteOffset", size_t(0)) + element * element_bytes;
-  }
-
-  std::string dir_;
-};
+using test::LoadErrors;
 
 TEST_F(LoadErrors, MissingFile) { expect_error(dir_ + "/nothing.glb", StatusCode::kNotFound, {"no such file"}); }
 
@@ -127,92 +96,6 @@ TEST_F(LoadErrors, InfiniteOrAbsurdRotation) {
                        {"'Neck'", "translation"});
   expect_variant_error([](GltfParts& p) { p.json["nodes"][p.node("Neck")]["rotation"] = {0.0, 0.0, 1.0}; },
                        {"'Neck'", "rotation of 3 numbers"});
-}
-
-TEST_F(LoadErrors, NanInBindMatrices) {
-  expect_variant_error(
-      [&](GltfParts& p) {
-        const float nan = std::numeric_limits<float>::quiet_NaN();
-        std::memcpy(p.bin.data() + data_offset(p, 5, 64, 3) + 4 * 12, &nan, 4);  // translation x of joint 3
-      },
-      {"accessor 5", "inverse bind matrices", "NaN"});
-}
-
-TEST_F(LoadErrors, InfinityInPositions) {
-  expect_variant_error(
-      [&](GltfParts& p) {
-        const float inf = std::numeric_limits<float>::infinity();
-        std::memcpy(p.bin.data() + data_offset(p, 0, 12, 100) + 4, &inf, 4);
-      },
-      {"accessor 0", "POSITION", "element 100"});
-}
-
-TEST_F(LoadErrors, AccessorPastItsBufferView) {
-  expect_variant_error([](GltfParts& p) { p.json["accessors"][5]["count"] = 1000; }, {"accessor 5", "reaches past"});
-  expect_variant_error([](GltfParts& p) { p.json["accessors"][0]["byteOffset"] = 25200; }, {"accessor 0", "reaches past"});
-}
-
-TEST_F(LoadErrors, AccessorOnTheWrongBufferViewIsRefusedNamingIt) {
-  // The rig's NORMAL is accessor 1; views 2, 3 and 4 hold its joints, weights and indices. Untangle
-  // does not read normals, but writes them back: before, each of these was written on silently.
-  const std::string normal = "accessor 1 (NORMAL of mesh 0";
-  expect_variant_error([](GltfParts& p) { p.json["accessors"][1]["bufferView"] = 2; },
-                       {normal, "reaches past the end of buffer view 2"});
-  expect_variant_error([](GltfParts& p) { p.json["accessors"][1]["bufferView"] = 4; },
-                       {normal, "buffer view 4 holds indices"});
-  expect_variant_error([](GltfParts& p) { p.json["accessors"][1]["bufferView"] = 3; },
-                       {normal, "holds a normal of length", "right buffer view"});
-  expect_variant_error([](GltfParts& p) { p.json["accessors"][1]["count"] = 2000; }, {normal, "2000 elements for 2100 vertices"});
-  expect_variant_error([](GltfParts& p) { p.json["accessors"][1]["type"] = "VEC4"; }, {normal, "VEC4 of float"});
-  // Inverse bind matrices (accessor 5) fewer than the joints, and an animation's values off its keys.
-  expect_variant_error([](GltfParts& p) { p.json["accessors"][5]["count"] = 21; }, {"accessor 5", "21 matrices for 22 joints"});
-  expect_variant_error(
-      [](GltfParts& p) {
-        const int t = p.add_float_accessor({0.f, 1.f}, "SCALAR", true);
-        const int v = p.add_float_accessor({0, 0, 0, 0, 0, 0, 0, 0, 0}, "VEC3");
-        p.json["animations"] = {{{"samplers", {{{"input", t}, {"output", v}}}},
-                                 {"channels", {{{"sampler", 0}, {"target", {{"node", 22}, {"path", "translation"}}}}}}}};
-      },
-      {"values of animation 0 sampler 0", "3 elements for 2 keys"});
-}
-
-TEST_F(LoadErrors, BufferViewPastItsBuffer) {
-  expect_variant_error([](GltfParts& p) { p.json["bufferViews"][3]["byteOffset"] = 140000; }, {"buffer view 3"});
-}
-
-TEST_F(LoadErrors, AccessorThatDoesNotExist) {
-  expect_variant_error([](GltfParts& p) { p.json["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] = 99; },
-                       {"accessor 99", "does not exist"});
-}
-
-TEST_F(LoadErrors, SparseAccessor) {
-  expect_variant_error(
-      [](GltfParts& p) {
-        p.json["accessors"][0]["sparse"] = {{"count", 1},
-                                            {"indices", {{"bufferView", 4}, {"componentType", 5125}}},
-                                            {"values", {{"bufferView", 0}}}};
-      },
-      {"accessor 0", "sparse"});
-}
-
-TEST_F(LoadErrors, WeightedJointOutsideTheSkin) {
-  expect_variant_error(
-      [&](GltfParts& p) {
-        const uint16_t bad = 99;  // JOINTS_0 is unsigned short; vertex 7's first influence
-        std::memcpy(p.bin.data() + data_offset(p, 2, 8, 7), &bad, 2);
-        const float one = 1.0f;
-        std::memcpy(p.bin.data() + data_offset(p, 3, 16, 7), &one, 4);
-      },
-      {"vertex 7", "skin joint 99"});
-}
-
-TEST_F(LoadErrors, IndexPastTheVertices) {
-  expect_variant_error(
-      [&](GltfParts& p) {
-        const uint32_t bad = 5000;
-        std::memcpy(p.bin.data() + data_offset(p, 4, 4, 10), &bad, 4);
-      },
-      {"indices", "5000"});
 }
 
 TEST_F(LoadErrors, NoSkin) {
