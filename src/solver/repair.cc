@@ -184,6 +184,7 @@ RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, c
     return separation;
   };
   for (int round = 0; round < options.max_rounds; ++round) {
+    if (options.progress && !options.progress(double(round) / options.max_rounds)) break;
     const Problems problems = find_problems(checker, state, result.motion, options.margin);
     if (!problems.any) break;
     // Long failing intervals get keys first, so that the change has room to ease in and out.

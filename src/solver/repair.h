@@ -17,6 +17,7 @@
 //    no push brings it back the way it came and still arrives. Its keys are replaced by a clear
 //    route between the keys around it (the solver's interpolation), timed like the span and pulled
 //    toward the clip as far as it stays clear. What is left is reported.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,10 @@ struct RepairOptions {
   std::vector<int> pins;   // joints held where the clip has them, at every key
   bool hold_planted_feet = true;  // joints that rest on the clip's ground are held (planted_joints)
   int max_rounds = 16;
+  // Asked before each round with the fraction of max_rounds done (a clip usually settles sooner);
+  // false stops the rounds there and the result so far is checked and reported. For the editor's
+  // progress bar and Cancel; unset, repair runs to the end.
+  std::function<bool(double fraction)> progress;
 };
 
 struct RepairSpan {

@@ -20,7 +20,9 @@ add_library(untangle_ui STATIC
   pose_library.cc
   plot_axes.cc
   panels_solve.cc
-  panels_timeline.cc)
+  panels_timeline.cc
+  editor_repair.cc
+  panels_repair.cc)
 # render for the camera type (OrbitCamera, framing) only: ui makes no GL calls.
 target_link_libraries(untangle_ui PUBLIC untangle_runtime untangle_io untangle_render PkgConfig::IMGUI)
 target_compile_options(untangle_ui PRIVATE ${UNTANGLE_WARNINGS})

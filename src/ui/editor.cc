@@ -16,7 +16,10 @@ Editor::Editor(std::string state_dir) : state_dir_(std::move(state_dir)) {
 }
 
 // The solver thread joins in its destructor, before the document it was built from goes.
-Editor::~Editor() { solver_.reset(); }
+Editor::~Editor() {
+  repair_.reset();
+  solver_.reset();
+}
 
 const io::Character& Editor::character() const { return doc_->character; }
 const rig::Body& Editor::body() const { return doc_->body; }
@@ -137,6 +140,7 @@ const VecX& Editor::shown_pose() const {
 
 const VecX* Editor::ghost_pose() const {
   if (view_ == View::kSolving && snapshot_.other.size() == pose_.size()) return &snapshot_.other;
+  if (view_ == View::kMotion) return repair_ghost();
   return nullptr;
 }
 
@@ -171,6 +175,7 @@ void Editor::update(double dt) {
       steps_per_second_ = 0.0;
     }
   }
+  take_repair();
   timeline_.advance(dt);
   since_autosave_ += dt;
   if (dirty_ && since_autosave_ > 20.0) autosave_now();

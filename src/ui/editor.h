@@ -13,6 +13,7 @@
 #include "rig/body.h"
 #include "rig/forward_kinematics.h"
 #include "rig/pin.h"
+#include "runtime/clip_repair.h"
 #include "runtime/pose_tools.h"
 #include "runtime/solver_thread.h"
 #include "ui/timeline.h"
@@ -179,6 +180,29 @@ class Editor {
   // Scrubbing: shows the timeline's motion at time t, paused.
   void scrub(double t);
 
+  // --- repair mode (editor_repair.cc): a file's clip made intersection-free (solver/repair.h) ---
+  // Where the shown clip's limbs pass through each other, at its frames (empty for a clip
+  // without penetration, and for a repaired one that is clean).
+  const std::vector<runtime::PenetratingSpan>& shown_spans() const;
+  // The shown clip is one of the file's animations, so Repair can run on it.
+  bool can_repair() const;
+  // Repairs the shown clip on a worker thread (never waits); when it is done, update() puts
+  // "NAME (repaired)" on the timeline and shows it with the original as a ghost.
+  void start_repair(double margin_mm);
+  void cancel_repair();
+  bool repairing() const;
+  double repair_progress() const;  // 0..1
+  struct RepairReport {
+    std::string clip;                       // the repaired clip's name on the timeline
+    std::vector<runtime::RepairSpan> spans;
+    std::vector<std::string> pair_names;    // per span: its pairs, "A and B, C and D"
+    bool clean = false;
+    double min_clearance = 0.0;             // metres
+    double seconds = 0.0;                   // how long the repair ran
+  };
+  // The report of the shown repaired clip; nullptr when the shown clip is not a repair.
+  const RepairReport* repair_report() const;
+
   // Energy and minimum clearance of a pose (the status bar, and the scripted tests).
   double energy_of(const VecX& q, double* min_clearance = nullptr) const;
   // The whole reading: the closest pair and the closest pair a limb can change, with names.
@@ -208,6 +232,9 @@ class Editor {
   // Refuses (with a message) to use pose q as `what` when it touches; true when it may be used.
   bool clear_for(const VecX& q, const std::string& what);
   runtime::UnfoldGoal unfold_goal() const;
+  void take_repair();  // editor_repair.cc: a finished repair onto the timeline
+  const VecX* repair_ghost() const;
+  Status export_repaired(const std::string& path);
   void load_settings();  // editor_solve.cc
   void save_settings() const;
   // Sets drag_note_ after a drag or turn step from `before` (editor_checks.cc).
@@ -241,6 +268,13 @@ class Editor {
   double steps_per_second_ = 0.0, rate_clock_ = 0.0, last_fetch_ms_ = 0.0;
   int rate_step_ = 0;
   Timeline timeline_;
+  std::unique_ptr<runtime::RepairWorker> repair_;
+  int repairing_clip_ = -1;  // the clip the worker is repairing
+  std::vector<RepairReport> reports_;
+  // shown_spans' cache: the spans of clip spans_clip_ named spans_name_.
+  mutable std::vector<runtime::PenetratingSpan> spans_;
+  mutable int spans_clip_ = -1;
+  mutable std::string spans_name_;
   std::vector<std::string> recent_, messages_;
 };
 

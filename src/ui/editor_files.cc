@@ -37,6 +37,10 @@ void Editor::install(std::unique_ptr<Document> doc, const std::string& path) {
   doc_->tools = std::make_unique<runtime::PoseTools>(doc_->character.skeleton, doc_->body);
   solver_ = std::make_unique<runtime::SolverThread>(doc_->character.skeleton, doc_->body);
   solver_->set_steps_per_batch(steps_per_frame_);
+  repair_ = std::make_unique<runtime::RepairWorker>(doc_->character.skeleton, doc_->body);
+  repairing_clip_ = -1;
+  reports_.clear();
+  spans_clip_ = -1;
   path_ = path;
   pose_ = doc_->character.pose;
   pins_.clear();
@@ -57,9 +61,12 @@ void Editor::install(std::unique_ptr<Document> doc, const std::string& path) {
 
 void Editor::take_file_clips() {
   std::vector<Clip> clips;
-  for (const io::NamedAnimation& a : doc_->character.animations) {
-    rig::Motion m = sample_keys(doc_->character.skeleton, a.keys, rig::Motion{}.fps);
-    if (!m.frames.empty()) clips.push_back({a.name.empty() ? "animation" : a.name, std::move(m), false});
+  const std::vector<io::NamedAnimation>& animations = doc_->character.animations;
+  for (size_t i = 0; i < animations.size(); ++i) {
+    rig::Motion m = sample_keys(doc_->character.skeleton, animations[i].keys, rig::Motion{}.fps);
+    if (m.frames.empty()) continue;
+    clips.push_back({animations[i].name.empty() ? "animation" : animations[i].name, std::move(m), false});
+    clips.back().animation = int(i);
   }
   if (clips.empty()) return;
   timeline_.set_clips(std::move(clips));
@@ -92,6 +99,7 @@ Status Editor::save_pose(const std::string& path) {
 Status Editor::export_motion(const std::string& path) {
   if (!has_character()) return invalid_input("Nothing is open to export.");
   if (timeline_.empty()) return invalid_input("There is no motion to export yet: press Play and let the run finish.");
+  if (const Clip& shown = timeline_.clips()[timeline_.current()]; shown.ghost_of >= 0) return export_repaired(path);
   Status s = io::save_motion(character(), timeline_.motion(),
                              mode_ == SolveMode::kUnfold ? "unfold" : "interpolate", path);
   if (s.is_ok() && timeline_.computed()) motion_exported_ = true;

@@ -11,6 +11,8 @@
 #include "ui/pose_library.h"
 #include "ui/viewport.h"
 
+struct ImVec2;  // imgui.h, in the .cc files that draw
+
 namespace untangle::ui {
 
 class Panels {
@@ -66,6 +68,10 @@ class Panels {
   bool save_work(Editor& editor);
   void pose_panel(Editor& editor, Viewport& viewport);
   void timeline_panel(Editor& editor);
+  // Repair mode (panels_repair.cc).
+  void span_marks(const Editor& editor, const ImVec2& lo, const ImVec2& hi);
+  void repair_controls(Editor& editor);
+  void repair_report(const Editor& editor);
   void status_bar(const Editor& editor, double fps);
   void dialogs(Editor& editor, Viewport& viewport);
   void file_dialog(Editor& editor, Viewport& viewport);
@@ -85,6 +91,7 @@ class Panels {
   FileBrowser browser_;
   std::vector<PoseEntry> poses_;
   bool poses_listed_ = false;
+  float repair_margin_mm_ = 2.0f;  // Repair's margin (solver::RepairOptions::margin, the CLI's default)
   // The action waiting for an answer to "save first?", and what it would lose.
   struct Pending {
     Action action = Action::kOpen;

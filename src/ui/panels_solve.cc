@@ -87,6 +87,7 @@ void Panels::solve_panel(Editor& editor) {
   ImGui::Text("state: %s   step %d", editor.view() == View::kEdit ? "editing" : runtime::run_state_name(snap.state),
               snap.step);
   if (!snap.status.empty()) ImGui::TextWrapped("%s", snap.status.c_str());
+  repair_report(editor);
   plots(editor);
   if (editor.view() != View::kEdit && ImGui::Button("Use shown pose")) editor.adopt_shown_pose();
   ImGui::End();

@@ -89,6 +89,8 @@ void Panels::timeline_panel(Editor& editor) {
   const int last = std::max(0, int(t.motion().frames.size()) - 1);
   ImGui::Text("frame %d / %d  %.2f s @ %.0f fps", t.frame(), last, t.time(), t.motion().fps);
   ImGui::SameLine();
+  repair_controls(editor);
+  ImGui::SameLine();
   ImGui::TextDisabled(shown ? "Space plays/pauses, Left/Right step a frame"
                             : "editing: the viewport shows the edit pose; > shows the clip");
 
@@ -96,6 +98,7 @@ void Panels::timeline_panel(Editor& editor) {
   ImGui::SetNextItemWidth(display.x - 24.0f);
   int frame = t.frame();
   if (ImGui::SliderInt("##frame", &frame, 0, last, "")) editor.scrub(frame / t.motion().fps);
+  span_marks(editor, ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
   frame_ticks(ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), last);
   ImGui::End();
 }

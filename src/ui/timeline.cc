@@ -34,6 +34,14 @@ void Timeline::drop_computed() {
   }
 }
 
+void Timeline::remove_named(const std::string& name) {
+  const auto at = std::find_if(clips_.begin(), clips_.end(), [&](const Clip& c) { return c.computed && c.name == name; });
+  if (at == clips_.end()) return;
+  const int index = int(at - clips_.begin());
+  clips_.erase(at);
+  if (current_ >= index) select(std::max(0, current_ - (current_ > index ? 1 : 0)));
+}
+
 void Timeline::select(int index) {
   if (index < 0 || index >= int(clips_.size())) return;
   current_ = index;

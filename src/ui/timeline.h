@@ -13,6 +13,9 @@ struct Clip {
   std::string name;
   rig::Motion motion;
   bool computed = false;  // made by a run here (not read from the file)
+  int animation = -1;     // the file's animation it shows or repairs (index; -1: none)
+  int ghost_of = -1;      // a repaired clip: the clip of its original, drawn as a ghost beside it
+  rig::KeyedMotion keys = {};  // a repaired clip: its keys, which Export writes
 };
 
 class Timeline {
@@ -22,6 +25,7 @@ class Timeline {
   void set_clips(std::vector<Clip> clips);  // shows the first
   void add_clip(Clip clip);                 // and shows it
   void drop_computed();                     // the computed clips go; the file's stay
+  void remove_named(const std::string& name);  // a computed clip of that name goes (a redone repair)
   void clear() { clips_.clear(); current_ = 0; time_ = 0.0; playing = false; }
   bool empty() const { return clips_.empty() || clips_[current_].motion.frames.empty(); }
   const std::vector<Clip>& clips() const { return clips_; }
