@@ -72,8 +72,8 @@ untangle_test_module(render_tests
 
 # --- runtime tests (also run under the thread sanitizer: cmake --preset tsan) ---
 untangle_test_module(runtime_tests SERIAL
-  SOURCES runtime/solver_thread_test.cc runtime/pose_tools_test.cc
-  LIBS untangle_runtime untangle_test_support)
+  SOURCES runtime/solver_thread_test.cc runtime/pose_tools_test.cc runtime/clip_repair_test.cc
+  LIBS untangle_runtime untangle_test_support untangle_io)
 
 # --- editor logic (src/ui), no window ---
 untangle_test_module(ui_tests
