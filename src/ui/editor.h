@@ -195,7 +195,7 @@ class Editor {
   struct RepairReport {
     std::string clip;                       // the repaired clip's name on the timeline
     std::vector<runtime::RepairSpan> spans;
-    std::vector<std::string> pair_names;    // per span: its pairs, "A and B, C and D"
+    std::vector<std::string> pair_names;    // per span: its pairs, one "A and B" a line
     bool clean = false;
     double min_clearance = 0.0;             // metres
     double seconds = 0.0;                   // how long the repair ran

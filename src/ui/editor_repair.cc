@@ -71,7 +71,7 @@ void Editor::take_repair() {
   RepairReport report{repaired.name, out.result.spans, {}, out.result.clean, out.result.min_clearance, out.seconds};
   for (const runtime::RepairSpan& span : report.spans) {
     std::string names;
-    for (int p : span.pairs) names += (names.empty() ? "" : ", ") + runtime::pair_label(doc_->body, p);
+    for (int p : span.pairs) names += (names.empty() ? "" : "\n") + runtime::pair_label(doc_->body, p);
     report.pair_names.push_back(names);
   }
   // A second repair of the same clip replaces the first.

@@ -38,6 +38,10 @@ void Panels::repair_controls(Editor& editor) {
     if (ImGui::Button("Cancel")) editor.cancel_repair();
     return;
   }
+  if (editor.repair_report()) {
+    ImGui::TextColored(ImVec4(0.4f, 0.9f, 0.4f, 1.0f), "repaired; the ghost is the original");
+    return;
+  }
   if (!editor.can_repair()) return;
   const size_t spans = editor.shown_spans().size();
   if (ImGui::Button("Repair")) editor.start_repair(repair_margin_mm_);
