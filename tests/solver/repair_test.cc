@@ -107,6 +107,33 @@ TEST(RepairClip, IsDeterministic) {
       EXPECT_EQ(a.motion.rotation[k][j].coeffs(), b.motion.rotation[k][j].coeffs());
 }
 
+TEST(RepairClip, ReportsProgressPerRoundAndStopsWhenTheCallbackSaysSo) {
+  const Fixture f;
+  const rig::KeyedMotion clip = through_clip(f, hand_in_chest(f));
+  RepairOptions options;
+  std::vector<double> fractions;
+  options.progress = [&](double fraction) {
+    fractions.push_back(fraction);
+    return true;
+  };
+  const RepairResult full = repair_clip(f.skeleton, f.body, clip, options);
+  ASSERT_FALSE(fractions.empty());
+  EXPECT_EQ(fractions.front(), 0.0);
+  for (size_t i = 1; i < fractions.size(); ++i) EXPECT_GT(fractions[i], fractions[i - 1]);
+  EXPECT_LT(fractions.back(), 1.0);
+  EXPECT_TRUE(full.clean);
+
+  // Stopped before the first round: asked once, and no key was inserted by a round.
+  int asked = 0;
+  options.progress = [&](double) {
+    ++asked;
+    return false;
+  };
+  const RepairResult stopped = repair_clip(f.skeleton, f.body, clip, options);
+  EXPECT_EQ(asked, 1);
+  EXPECT_LE(stopped.motion.times.size(), full.motion.times.size());
+}
+
 TEST(RepairClip, LeavesAClearClipAsItIs) {
   const Fixture f;
   VecX wave = rig::rest_pose(f.skeleton);
