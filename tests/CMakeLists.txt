@@ -72,13 +72,13 @@ untangle_test_module(render_tests
 
 # --- runtime tests (also run under the thread sanitizer: cmake --preset tsan) ---
 untangle_test_module(runtime_tests SERIAL
-  SOURCES runtime/solver_thread_test.cc runtime/pose_tools_test.cc
-  LIBS untangle_runtime untangle_test_support)
+  SOURCES runtime/solver_thread_test.cc runtime/pose_tools_test.cc runtime/clip_repair_test.cc
+  LIBS untangle_runtime untangle_test_support untangle_io)
 
 # --- editor logic (src/ui), no window ---
 untangle_test_module(ui_tests
   SOURCES ui/editor_test.cc ui/rotate_gizmo_test.cc ui/file_browser_test.cc ui/plot_axes_test.cc
-          ui/timeline_test.cc ui/editor_checks_test.cc ui/editor_open_test.cc io/glb_edit.cc
+          ui/timeline_test.cc ui/editor_checks_test.cc ui/editor_open_test.cc ui/editor_repair_test.cc io/glb_edit.cc
   LIBS untangle_ui untangle_test_support untangle_io nlohmann_json::nlohmann_json)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
