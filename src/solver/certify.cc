@@ -132,8 +132,9 @@ bool bisect(Search& search, double u0, double u1, const std::vector<double>& c0,
   }
   const double um = 0.5 * (u0 + u1);
   const double tm = search.iv.t0 + um * (search.iv.t1 - search.iv.t0);
+  // Only the open pairs can reach the margin inside [u0, u1]: the others are not evaluated.
   std::vector<double> cm;
-  const EnergySample s = search.energy.evaluate(search.iv.pose_at(um), &cm);
+  const EnergySample s = search.energy.clearances_of(search.iv.pose_at(um), open, cm);
   ++search.poses;
   note(search.result, s, tm);
   if (s.min_clearance <= search.margin) {

@@ -71,7 +71,7 @@ struct MotionCheck {
   bool intersection_free = true;     // no clearance at or below the margin anywhere (false when stopped)
   CheckStop stop = CheckStop::kNone;  // not kNone: undecided, stopped in [stop_t0, stop_t1]
   double stop_t0 = 0.0, stop_t1 = 0.0;
-  double min_clearance = 0.0;        // smallest clearance seen at any checked instant (metres)
+  double min_clearance = 0.0;        // smallest clearance seen: every pair at the keys, the pairs still open in between (metres)
   double min_clearance_time = 0.0;   // seconds (or pose index for paths)
   double first_contact_time = -1.0;  // when not intersection-free: first instant found at/below the margin
   int contact_pair = -1;             // index into Body::pairs

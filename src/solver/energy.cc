@@ -35,15 +35,8 @@ EnergySample RepulsiveEnergy::evaluate_with_gradient(const VecX& q, VecX& gradie
 }
 
 
-EnergySample RepulsiveEnergy::accumulate(const VecX& q, bool with_gradient,
-                                         std::vector<double>* clearances) const {
+void RepulsiveEnergy::place_segments(const VecX& q) const {
   rig::forward_kinematics(skeleton_, q, frames_);
-  const int n = skeleton_.joint_count();
-  if (with_gradient) {
-    force_.assign(n, Vec3::Zero());
-    torque_.assign(n, Vec3::Zero());
-  }
-  if (clearances) clearances->resize(body_.pairs.size());
   // Segment axes once per evaluation, not once per pair.
   const size_t segments = body_.segments.size();
   start_.resize(segments);
@@ -54,17 +47,54 @@ EnergySample RepulsiveEnergy::accumulate(const VecX& q, bool with_gradient,
     axis_[i] = rig::segment_end(frames_, body_.segments[i]) - start_[i];
     length2_[i] = axis_[i].squaredNorm();
   }
+}
+
+// Clearance of one pair at the placed segments; separation and s locate its closest points.
+double RepulsiveEnergy::pair_clearance(int pair, Vec3& separation, double& s) const {
+  const int ia = body_.pairs[pair].a, ib = body_.pairs[pair].b;
+  double t;
+  rig::closest_parameters(start_[ia], axis_[ia], length2_[ia], start_[ib], axis_[ib], length2_[ib], s, t, separation);
+  return separation.norm() - body_.segments[ia].radius - body_.segments[ib].radius;
+}
+
+EnergySample RepulsiveEnergy::clearances_of(const VecX& q, const std::vector<int>& pairs,
+                                            std::vector<double>& clearances) const {
+  place_segments(q);
+  clearances.resize(body_.pairs.size());
+  EnergySample sample;
+  sample.min_clearance = std::numeric_limits<double>::infinity();
+  Vec3 separation;
+  double s;
+  for (int p : pairs) {
+    const double d = pair_clearance(p, separation, s);
+    clearances[p] = d;
+    if (d < sample.min_clearance) {
+      sample.min_clearance = d;
+      sample.closest_pair = p;
+    }
+  }
+  return sample;
+}
+
+EnergySample RepulsiveEnergy::accumulate(const VecX& q, bool with_gradient,
+                                         std::vector<double>* clearances) const {
+  place_segments(q);
+  const int n = skeleton_.joint_count();
+  if (with_gradient) {
+    force_.assign(n, Vec3::Zero());
+    torque_.assign(n, Vec3::Zero());
+  }
+  if (clearances) clearances->resize(body_.pairs.size());
   EnergySample sample;
   sample.min_clearance = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < body_.pairs.size(); ++i) {
-    const int ia = body_.pairs[i].a, ib = body_.pairs[i].b;
     Vec3 separation;
-    double s, t;
-    rig::closest_parameters(start_[ia], axis_[ia], length2_[ia], start_[ib], axis_[ib], length2_[ib], s, t, separation);
+    double s;
+    const double d = pair_clearance(static_cast<int>(i), separation, s);
     const double distance = separation.norm();
+    const int ia = body_.pairs[i].a;
     const rig::Segment& sa = body_.segments[ia];
-    const rig::Segment& sb = body_.segments[ib];
-    const double d = distance - sa.radius - sb.radius;
+    const rig::Segment& sb = body_.segments[body_.pairs[i].b];
     if (clearances) (*clearances)[i] = d;
     if (d < sample.min_clearance) {
       sample.min_clearance = d;

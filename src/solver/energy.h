@@ -33,6 +33,11 @@ class RepulsiveEnergy {
   EnergySample evaluate_with_gradient(const VecX& q, VecX& gradient,
                                       std::vector<double>* clearances = nullptr) const;
 
+  // Clearances of the listed pairs only (#pairs entries; the others keep their values), for
+  // checks that have already ruled the rest out. Returns the smallest of them and its pair;
+  // energy is left 0 (a partial sum means nothing).
+  EnergySample clearances_of(const VecX& q, const std::vector<int>& pairs, std::vector<double>& clearances) const;
+
   // Frames of the last evaluation (valid until the next call).
   const rig::JointFrames& frames() const { return frames_; }
   const rig::Skeleton& skeleton() const { return skeleton_; }
@@ -40,6 +45,8 @@ class RepulsiveEnergy {
 
  private:
   EnergySample accumulate(const VecX& q, bool with_gradient, std::vector<double>* clearances) const;
+  void place_segments(const VecX& q) const;  // FK, then each segment's start and axis
+  double pair_clearance(int pair, Vec3& separation, double& s) const;
 
   const rig::Skeleton& skeleton_;
   const rig::Body& body_;
