@@ -90,12 +90,13 @@ std::string time_limit_words(const Options& options) {
 }
 
 StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector<VecX>& raw_path,
-                                     const Options& options, bool has_pins, const std::string& animation_name) {
+                                     const Options& options, const std::vector<rig::Pin>& pins,
+                                     const std::string& animation_name) {
   solver::OutputMotionOptions output;
   output.fps = options.fps;
   output.speed = options.speed;
   output.smooth = options.smooth;
-  output.has_pins = has_pins;
+  output.pins = pins;
   const solver::OutputMotion made = solver::make_output_motion(loaded.character.skeleton, loaded.body, raw_path, output);
   // verify reads the file back under the same key limit, so a slow speed at a high frame rate is
   // refused here rather than written unreadable.

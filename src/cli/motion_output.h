@@ -50,7 +50,8 @@ struct WrittenMotion {
 
 // Smooths (unless --no-smooth or pins), checks the motion as it will play, writes it atomically.
 StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector<VecX>& raw_path,
-                                     const Options& options, bool has_pins, const std::string& animation_name);
+                                     const Options& options, const std::vector<rig::Pin>& pins,
+                                     const std::string& animation_name);
 
 // The --time-limit as the solver's keep_going: true until options.time_limit seconds after `start`.
 std::function<bool()> within_time_limit(const Options& options, std::chrono::steady_clock::time_point start);

@@ -85,7 +85,7 @@ int run_unfold(const Options& options) {
     std::fprintf(stderr, "untangle-cli: %s\n", m.str().c_str());
     return report(s, m.str(), options.json, kExitSolverFailed);
   }
-  StatusOr<WrittenMotion> written = write_motion(*loaded, result.path, options, !unfold_options.pins.empty(), "unfold");
+  StatusOr<WrittenMotion> written = write_motion(*loaded, result.path, options, unfold_options.pins, "unfold");
   if (!written.is_ok()) return report_error(written.status(), options.json);
   s.set("ok", true);
   s.set("seconds", seconds_since(start));
@@ -142,7 +142,7 @@ int run_interpolate(const Options& options) {
     std::fprintf(stderr, "untangle-cli: %s\n", m.c_str());
     return report(s, m, options.json, kExitSolverFailed);
   }
-  StatusOr<WrittenMotion> written = write_motion(*a, result.path, options, !interpolate_options.pins.empty(), "interpolate");
+  StatusOr<WrittenMotion> written = write_motion(*a, result.path, options, interpolate_options.pins, "interpolate");
   if (!written.is_ok()) return report_error(written.status(), options.json);
   const solver::RepulsiveEnergy energy(a->character.skeleton, a->body);
   s.set("ok", true);

@@ -43,7 +43,7 @@ bool changed_by_a_limb(const rig::Skeleton& skeleton, const std::vector<int>& le
 }  // namespace
 
 PoseTools::PoseTools(const rig::Skeleton& skeleton, const rig::Body& body)
-    : dragger_(skeleton, body), energy_(skeleton, body), skeleton_(skeleton), body_(body) {
+    : skeleton_(skeleton), body_(body), dragger_(skeleton, body), energy_(skeleton, body) {
   const std::vector<int> leaves = leaf_counts(skeleton);
   for (const rig::SegmentPair& p : body.pairs)
     limb_pair_.push_back(changed_by_a_limb(skeleton, leaves, body.segments[p.a].joint, body.segments[p.b].joint));

@@ -26,7 +26,7 @@ struct SolverThread::Command {
   std::vector<solver::Pin> pins;
   bool paused = false;
   int steps = 0;
-  UnfoldGoal goal;
+  UnfoldGoal goal = {};
 };
 
 // Everything the solver thread alone touches.
@@ -43,7 +43,7 @@ struct SolverThread::Run {
   // What the snapshots share once finished (made on the first publish after).
   mutable std::shared_ptr<const std::vector<VecX>> published_path;
   mutable std::shared_ptr<const rig::Motion> published_motion;
-  bool has_pins = false;
+  std::vector<solver::Pin> pins;  // held by the smoothing of the motion made at the end
   int step = 0;
   bool step_once = false;
   bool changed = true;  // publish even without credit (commands, finishing)
@@ -133,7 +133,7 @@ void SolverThread::apply(const Command& command, Run& run) {
       run = {};
       run.mode = Mode::kUnfold;
       run.unfolder = std::make_unique<solver::Unfolder>(skeleton, body, command.a, options);
-      run.has_pins = !command.pins.empty();
+      run.pins = command.pins;
       run.path = {command.a};
       run.state = command.paused ? RunState::kPaused : RunState::kRunning;
       if (run.unfolder->reason() == solver::StopReason::kTouching) {
@@ -147,7 +147,7 @@ void SolverThread::apply(const Command& command, Run& run) {
       run = {};
       run.mode = Mode::kInterpolate;
       run.interpolate_options.pins = command.pins;
-      run.has_pins = !command.pins.empty();
+      run.pins = command.pins;
       run.a = command.a;
       run.b = command.b;
       run.interpolator = std::make_unique<solver::Interpolator>(skeleton, body, command.a, command.b, run.interpolate_options);
@@ -240,7 +240,7 @@ void SolverThread::loop() {
         if (run.state == RunState::kFinished && run.motion.frames.empty() && run.path.size() > 1) {
           // Smoothing and checking take tens of milliseconds: here, not on the UI's frame.
           solver::OutputMotionOptions output;
-          output.has_pins = run.has_pins;
+          output.pins = run.pins;
           run.motion = solver::make_output_motion(skeleton_, body_, run.path, output).motion;
         }
       } catch (const std::exception& e) {

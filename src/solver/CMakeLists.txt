@@ -5,6 +5,7 @@ add_library(untangle_solver STATIC
   interpolate.cc
   output_motion.cc
   path_metrics.cc
+  pin_hold.cc
   pose_drag.cc
   repair.cc
   repair_keys.cc

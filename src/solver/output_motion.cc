@@ -9,8 +9,10 @@ OutputMotion make_output_motion(const rig::Skeleton& skeleton, const rig::Body& 
   OutputMotion out;
   out.motion.fps = options.fps;
   const double spacing = options.speed / options.fps;
-  out.smoothed = options.smooth && !options.has_pins;
-  out.motion.frames = out.smoothed ? smooth_path(skeleton, body, raw_path, spacing)
+  out.smoothed = options.smooth;
+  SmoothOptions smoothing;
+  smoothing.pins = options.pins;
+  out.motion.frames = out.smoothed ? smooth_path(skeleton, body, raw_path, spacing, smoothing)
                                    : resample_path(raw_path, frames_for_spacing(raw_path, spacing));
   const MotionChecker checker(skeleton, body);
   out.check = checker.check_keyed(rig::keyed_from_motion(skeleton, out.motion));

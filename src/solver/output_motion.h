@@ -1,6 +1,6 @@
 #pragma once
 // From a raw solver path to the motion people get, the same for the CLI and the editor: smoothed
-// (unless pinned joints would be pulled off their pins), at a fixed frame rate, and checked at every
+// (pinned joints held on their pins), at a fixed frame rate, and checked at every
 // instant as glTF players will slerp it; if a resampled chord fails that check, the raw certified
 // states are used instead.
 #include <vector>
@@ -8,6 +8,7 @@
 #include "core/types.h"
 #include "rig/body.h"
 #include "rig/motion.h"
+#include "rig/pin.h"
 #include "rig/skeleton.h"
 #include "solver/certify.h"
 
@@ -17,7 +18,7 @@ struct OutputMotionOptions {
   double fps = 30.0;
   double speed = 1.5;    // joint-coordinate radians per second
   bool smooth = true;
-  bool has_pins = false;  // smoothing straightens the path, which would walk pins away
+  std::vector<rig::Pin> pins;  // the run's pins: smoothing holds them (see SmoothOptions::pins)
 };
 
 struct OutputMotion {

@@ -55,10 +55,10 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
     if (route.success) break;
   }
   if (!route.success) return out;
-  // The same motion the CLI and the editor make of a route: smoothed unless pinned, checked as
-  // glTF plays it.
+  // The same motion the CLI and the editor make of a route: smoothed with the pins held, checked
+  // as glTF plays it.
   OutputMotionOptions shape;
-  shape.has_pins = !pins.empty();
+  shape.pins = pins;
   const OutputMotion shaped = make_output_motion(skeleton, grown, route.path, shape);
   if (!shaped.ok || shaped.motion.frames.size() < 2) return out;
   std::vector<VecX> path = shaped.motion.frames;

@@ -6,10 +6,31 @@
 
 #include "solver/certify.h"
 #include "solver/energy.h"
+#include "solver/pin_hold.h"
 
 namespace untangle::solver {
 
 namespace {
+
+// Raw solver paths are dense (steps of a few milliradians near obstacles). The least clearance
+// over a run only sets how much margin a shortcut may give up there, so it is read from every
+// kRawStride-th pose rather than from all of them.
+constexpr int kRawStride = 4;
+// Corners flatter than this (degrees) are not cut: what a cut would gain no player shows.
+constexpr double kFlatCornerDeg = 1.0;
+// Relaxation moves a frame this far toward its neighbours' midpoint (or half as far when that is not
+// clear): past the halfway point, so a corner spreads in fewer sweeps. Sweeps stop once the
+// sharpest corner has not come down by kRelaxProgressDeg over kRelaxPatience sweeps: what is left
+// is held by an obstacle, not by too few sweeps.
+constexpr double kRelaxRate = 0.85;
+constexpr double kRelaxProgressDeg = 0.25;
+constexpr int kRelaxPatience = 12;
+// A straight step longer than kCoarseLength (radians) is first sampled at kCoarseSamples - 1
+// poses, which rejects most failing shortcuts before any bisection.
+constexpr double kCoarseLength = 0.2;
+constexpr int kCoarseSamples = 6;
+// How far (metres) a smoothed pose may let a pin drift, or as far as the raw path did if more.
+constexpr double kPinSlack = 0.001;
 
 double polyline_length(const std::vector<VecX>& path) {
   double length = 0.0;
@@ -17,6 +38,13 @@ double polyline_length(const std::vector<VecX>& path) {
   return length;
 }
 
+// Turning angle at v between the steps prev -> v and v -> next (degrees; 0 when a step is empty).
+double turn_deg(const VecX& prev, const VecX& v, const VecX& next) {
+  const VecX a = v - prev, b = next - v;
+  const double na = a.norm(), nb = b.norm();
+  if (na <= 0.0 || nb <= 0.0) return 0.0;
+  return std::acos(std::clamp(a.dot(b) / (na * nb), -1.0, 1.0)) / kDegToRad;
+}
 
 // As resample_path; pieces[i] = index of the path vertex that ends the piece holding sample i.
 std::vector<VecX> resample_along(const std::vector<VecX>& path, int count, std::vector<int>* pieces) {
@@ -46,152 +74,245 @@ std::vector<VecX> resample_along(const std::vector<VecX>& path, int count, std::
   return out;
 }
 
+// A pose with the clearance of every pair (#pairs), so that no stage evaluates a pose twice.
+struct Pose {
+  VecX q;
+  std::vector<double> c;
+};
+
+std::vector<VecX> poses_of(const std::vector<Pose>& path) {
+  std::vector<VecX> out;
+  out.reserve(path.size());
+  for (const Pose& p : path) out.push_back(p.q);
+  return out;
+}
+
+double least_of(const std::vector<double>& c) {
+  return c.empty() ? std::numeric_limits<double>::infinity() : *std::min_element(c.begin(), c.end());
+}
+
 class Smoother {
  public:
   // margin: the clearance a smoothed step keeps where the raw path had more than that.
-  Smoother(const rig::Skeleton& skeleton, const rig::Body& body, double margin)
-      : checker_(skeleton, body), margin_(margin) {}
+  Smoother(const rig::Skeleton& skeleton, const rig::Body& body, double margin, std::vector<rig::Pin> pins,
+           double pin_tolerance)
+      : skeleton_(skeleton), checker_(skeleton, body), margin_(margin), pins_(std::move(pins)),
+        pin_tolerance_(pin_tolerance) {}
 
-  // Clearances of q (#pairs); returns false when q is at or below `margin`.
-  bool clear(const VecX& q, std::vector<double>& clearances, double margin = 0.0) const {
-    return checker_.energy().evaluate(q, &clearances).min_clearance > margin;
-  }
-  double min_clearance(const VecX& q) const { return checker_.energy().evaluate(q).min_clearance; }
-
-  // A straight step certified above `margin`; rejects quickly on a coarse sample first.
-  bool straight(const VecX& a, const std::vector<double>& ca, const VecX& b, const std::vector<double>& cb,
-                double margin) const {
-    std::vector<double> scratch;
-    constexpr int kSamples = 6;
-    if ((b - a).norm() > 0.2)
-      for (int i = 1; i < kSamples; ++i)
-        if (!clear(a + (b - a) * (static_cast<double>(i) / kSamples), scratch, margin)) return false;
-    return checker_.step_clear(a, ca, b, cb, margin);
-  }
-
-  // Greedy: from each kept pose jump to the farthest later pose in reach (halving the jump). A
-  // shortcut keeps the margin, or 90% of the least clearance the raw path had over the run it replaces.
-  std::vector<VecX> shortcut(const std::vector<VecX>& path) const {
-    std::vector<double> raw(path.size());
-    for (size_t k = 0; k < path.size(); ++k) raw[k] = min_clearance(path[k]);
-    std::vector<VecX> out{path.front()};
-    std::vector<double> ci, cj;
-    const int last = static_cast<int>(path.size()) - 1;
-    int i = 0;
-    clear(path[0], ci);
-    while (i < last) {
-      int jump = last - i;
-      for (;;) {
-        clear(path[i + jump], cj);
-        const double least = *std::min_element(raw.begin() + i, raw.begin() + i + jump + 1);
-        if (jump == 1 || straight(path[i], ci, path[i + jump], cj, std::min(margin_, 0.9 * least))) break;
-        jump /= 2;
-      }
-      i += jump;
-      out.push_back(path[i]);
-      ci.swap(cj);
-    }
-    return out;
-  }
-
-  // Evenly spaced poses along a certified polyline. A chord that cuts one of the polyline's
-  // corners is kept only if it is certified too; otherwise the corner poses are put back.
-  std::vector<VecX> resample(const std::vector<VecX>& path, int count) const {
-    std::vector<int> piece;
-    const std::vector<VecX> even = resample_along(path, count, &piece);
-    std::vector<VecX> out{even.front()};
-    std::vector<double> ca, cb;
-    clear(even.front(), ca);
-    for (size_t i = 1; i < even.size(); ++i) {
-      clear(even[i], cb);
-      if (piece[i] != piece[i - 1] && !checker_.step_clear(even[i - 1], ca, even[i], cb, 0.0))
-        for (int k = piece[i - 1]; k < piece[i]; ++k) out.push_back(path[k]);
-      out.push_back(even[i]);
-      ca.swap(cb);
-    }
-    return out;
-  }
-
-  // Chaikin corner cutting: each interior vertex V is replaced by two points a quarter of the way
-  // toward its neighbours, joined by a certified chord (a shorter cut is tried when that one is
-  // not clear). Every cut splits the vertex's turning angle in two.
-  std::vector<VecX> round_corners(std::vector<VecX> p, int iterations) const {
-    std::vector<double> cl, cr;
-    for (int it = 0; it < iterations && p.size() > 2; ++it) {
-      std::vector<VecX> out{p.front()};
-      for (size_t i = 1; i + 1 < p.size(); ++i) {
-        const VecX& v = p[i];
-        const double margin = std::min(margin_, 0.5 * min_clearance(v));
-        bool cut = false;
-        for (double ratio : {0.25, 0.125, 0.0625}) {
-          const VecX left = v + ratio * (p[i - 1] - v);
-          const VecX right = v + ratio * (p[i + 1] - v);
-          if (clear(left, cl, margin) && clear(right, cr, margin) && straight(left, cl, right, cr, margin)) {
-            out.push_back(left);
-            out.push_back(right);
-            cut = true;
-            break;
-          }
-        }
-        if (!cut) out.push_back(v);
-      }
-      out.push_back(p.back());
-      p.swap(out);
-    }
+  Pose pose(const VecX& q) const {
+    Pose p{q, {}};
+    checker_.energy().evaluate(q, &p.c);
     return p;
   }
 
-  // Spreads what sharp corners remain after resampling: frames turning by more than
-  // `threshold` (and their neighbours) move toward their neighbours' midpoint, a move kept only
-  // when both adjoining steps stay certified above the frame's margin (fixed from its clearance
-  // before relaxing, so repeated moves cannot ratchet the clearance down).
-  void relax_corners(std::vector<VecX>& p, double threshold_deg, int iterations) const {
-    const double cos_threshold = std::cos(threshold_deg * kDegToRad);
-    std::vector<std::vector<double>> c(p.size());
-    std::vector<double> margin(p.size());
-    for (size_t i = 0; i < p.size(); ++i) {
-      clear(p[i], c[i]);
-      margin[i] = std::min(margin_, 0.5 * *std::min_element(c[i].begin(), c[i].end()));
-    }
-    std::vector<double> cc;
-    for (int it = 0; it < iterations; ++it) {
-      std::vector<bool> pick(p.size(), false);
-      bool any = false;
-      for (size_t i = 1; i + 1 < p.size(); ++i) {
-        const VecX a = p[i] - p[i - 1], b = p[i + 1] - p[i];
-        const double na = a.norm(), nb = b.norm();
-        if (na > 0.0 && nb > 0.0 && a.dot(b) < cos_threshold * na * nb) pick[i - 1] = pick[i] = pick[i + 1] = any = true;
-      }
-      if (!any) return;
-      bool moved = false;
-      for (size_t i = 1; i + 1 < p.size(); ++i) {
-        if (!pick[i]) continue;
-        // Toward the midpoint, plus a push down the energy so the band can bulge away from the
-        // obstacle it bends around instead of cutting into it.
-        const VecX pull = 0.5 * (p[i - 1] + p[i + 1]) - p[i];
-        VecX gradient;
-        checker_.energy().evaluate_with_gradient(p[i], gradient);
-        const VecX push = gradient.norm() > 0.0 ? VecX(-gradient * (pull.norm() / gradient.norm())) : VecX(VecX::Zero(p[i].size()));
-        for (double rate : {0.5, 0.25}) {
-          const VecX candidate = p[i] + rate * (pull + push);
-          if (!clear(candidate, cc, margin[i])) continue;
-          if (straight(p[i - 1], c[i - 1], candidate, cc, margin[i]) &&
-              straight(candidate, cc, p[i + 1], c[i + 1], margin[i])) {
-            p[i] = candidate;
-            c[i].swap(cc);
-            moved = true;
-            break;
-          }
-        }
-      }
-      if (!moved) return;
-    }
+  bool holds_pins(const VecX& q) const {
+    return pins_.empty() || worst_pin_drift(skeleton_, q, pins_, pin_frames_) <= pin_tolerance_;
   }
 
+  // A straight step certified above `margin` that keeps the pins. Long steps are sampled first
+  // (a quick rejection); with pins every step is, since pins drift along any straight step.
+  bool straight(const Pose& a, const Pose& b, double margin) const {
+    const VecX d = b.q - a.q;
+    const bool coarse = d.norm() > kCoarseLength;
+    if (coarse || !pins_.empty()) {
+      for (int i = 1; i < kCoarseSamples; ++i) {
+        const VecX x = a.q + d * (static_cast<double>(i) / kCoarseSamples);
+        if (!holds_pins(x)) return false;
+        if (coarse && checker_.energy().evaluate(x).min_clearance <= margin) return false;
+      }
+    }
+    return checker_.step_clear(a.q, a.c, b.q, b.c, margin);
+  }
+
+  std::vector<Pose> shortcut(const std::vector<VecX>& path) const;
+  std::vector<Pose> round_corners(std::vector<Pose> p, int iterations) const;
+  std::vector<Pose> resample(const std::vector<Pose>& path, int count) const;
+  void relax_corners(std::vector<Pose>& p, double threshold_deg, int iterations) const;
+  void certify_relaxed(std::vector<Pose>& p, const std::vector<Pose>& original, const std::vector<double>& margin) const;
+
  private:
+  const rig::Skeleton& skeleton_;
   MotionChecker checker_;
   double margin_;
+  std::vector<rig::Pin> pins_;
+  double pin_tolerance_;
+  mutable rig::JointFrames pin_frames_;
 };
+
+// Greedy: from each kept pose, jump to a far later pose in reach. The first jump tried is the whole
+// rest of the path, later ones twice the last jump (jumps grow while they are certified and halve
+// while they are not). A shortcut keeps the margin, or 90% of the least clearance the raw path had
+// over the run it replaces.
+std::vector<Pose> Smoother::shortcut(const std::vector<VecX>& path) const {
+  const int last = static_cast<int>(path.size()) - 1;
+  std::vector<double> sampled;  // min clearance of path[kRawStride * s]
+  for (int k = 0; k <= last; k += kRawStride) sampled.push_back(checker_.energy().evaluate(path[k]).min_clearance);
+  std::vector<Pose> out{pose(path.front())};
+  auto fits = [&](int i, const Pose& to, int j) {
+    double least = std::min(least_of(out.back().c), least_of(to.c));
+    for (int s = (i + kRawStride - 1) / kRawStride; s * kRawStride <= j; ++s) least = std::min(least, sampled[s]);
+    return straight(out.back(), to, std::min(margin_, 0.9 * least));
+  };
+  int i = 0, reach = last;
+  while (i < last) {
+    int jump = std::min(reach, last - i);
+    const int first_try = jump;
+    Pose to = pose(path[i + jump]);
+    while (jump > 1 && !fits(i, to, i + jump)) {
+      jump /= 2;
+      to = pose(path[i + jump]);
+    }
+    // A jump certified at the first try may reach further.
+    while (jump == first_try && jump < last - i) {
+      const int longer = std::min(2 * jump, last - i);
+      Pose further = pose(path[i + longer]);
+      if (!fits(i, further, i + longer)) break;
+      jump = longer;
+      to = std::move(further);
+    }
+    i += jump;
+    out.push_back(std::move(to));
+    reach = 2 * jump;
+  }
+  return out;
+}
+
+// Chaikin corner cutting: each interior vertex V is replaced by two points a quarter of the way
+// toward its neighbours, joined by a certified chord (a shorter cut is tried when that one is not
+// clear). Every cut splits the vertex's turning angle in two; flat vertices are left as they are.
+std::vector<Pose> Smoother::round_corners(std::vector<Pose> p, int iterations) const {
+  for (int it = 0; it < iterations && p.size() > 2; ++it) {
+    std::vector<Pose> out{p.front()};
+    for (size_t i = 1; i + 1 < p.size(); ++i) {
+      const Pose& v = p[i];
+      bool cut = false;
+      if (turn_deg(p[i - 1].q, v.q, p[i + 1].q) >= kFlatCornerDeg) {
+        const double margin = std::min(margin_, 0.5 * least_of(v.c));
+        for (double ratio : {0.25, 0.125, 0.0625}) {
+          const VecX left_q = v.q + ratio * (p[i - 1].q - v.q);
+          const VecX right_q = v.q + ratio * (p[i + 1].q - v.q);
+          if (!holds_pins(left_q) || !holds_pins(right_q)) continue;
+          Pose left = pose(left_q);
+          if (least_of(left.c) <= margin) continue;
+          Pose right = pose(right_q);
+          if (least_of(right.c) <= margin || !straight(left, right, margin)) continue;
+          out.push_back(std::move(left));
+          out.push_back(std::move(right));
+          cut = true;
+          break;
+        }
+      }
+      if (!cut) out.push_back(v);
+    }
+    out.push_back(p.back());
+    p.swap(out);
+  }
+  return p;
+}
+
+// Evenly spaced poses along a certified polyline. A chord that cuts one of the polyline's corners
+// is kept only if it is certified too; otherwise the corner poses are put back.
+std::vector<Pose> Smoother::resample(const std::vector<Pose>& path, int count) const {
+  std::vector<int> piece;
+  const std::vector<VecX> even = resample_along(poses_of(path), count, &piece);
+  std::vector<Pose> out{path.front()};
+  Pose previous = path.front();
+  for (size_t i = 1; i < even.size(); ++i) {
+    Pose next = i + 1 == even.size() ? path.back() : pose(even[i]);
+    if (piece[i] != piece[i - 1] && !checker_.step_clear(previous.q, previous.c, next.q, next.c, 0.0))
+      for (int k = piece[i - 1]; k < piece[i]; ++k) out.push_back(path[k]);
+    out.push_back(next);
+    previous = std::move(next);
+  }
+  return out;
+}
+
+// Spreads what sharp corners remain after resampling: frames turning by more than `threshold`
+// (and their neighbours) move toward their neighbours' midpoint, plus a push down the energy so the
+// band can bulge away from the obstacle it bends around instead of cutting into it. A move is kept
+// when the frame stays clear above its margin (fixed from its clearance before relaxing, so
+// repeated moves cannot ratchet the clearance down); the steps are certified once, after the sweeps
+// (certify_relaxed), not after every move. A frame whose move was refused waits until a neighbour
+// moves; sweeps stop when the sharpest corner stops coming down.
+void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int iterations) const {
+  const size_t n = p.size();
+  if (n < 3) return;
+  std::vector<double> margin(n);
+  for (size_t i = 0; i < n; ++i) margin[i] = std::min(margin_, 0.5 * least_of(p[i].c));
+  const std::vector<Pose> original = p;
+  std::vector<VecX> gradient(n);
+  std::vector<bool> waiting(n, false);
+  double best_worst = std::numeric_limits<double>::infinity();
+  int best_sweep = 0;
+  for (int it = 0; it < iterations; ++it) {
+    std::vector<bool> pick(n, false);
+    double worst = 0.0;
+    for (size_t i = 1; i + 1 < n; ++i) {
+      const double turn = turn_deg(p[i - 1].q, p[i].q, p[i + 1].q);
+      worst = std::max(worst, turn);
+      if (turn > threshold_deg) pick[i - 1] = pick[i] = pick[i + 1] = true;
+    }
+    if (worst <= threshold_deg) return;
+    if (worst < best_worst - kRelaxProgressDeg) {
+      best_worst = worst;
+      best_sweep = it;
+    } else if (it - best_sweep >= kRelaxPatience) {
+      return;
+    }
+    bool moved = false;
+    for (size_t i = 1; i + 1 < n; ++i) {
+      if (!pick[i] || waiting[i]) continue;
+      if (gradient[i].size() == 0) checker_.energy().evaluate_with_gradient(p[i].q, gradient[i]);
+      const VecX pull = 0.5 * (p[i - 1].q + p[i + 1].q) - p[i].q;
+      const double g = gradient[i].norm();
+      const VecX push = g > 0.0 ? VecX(-gradient[i] * (pull.norm() / g)) : VecX(VecX::Zero(pull.size()));
+      waiting[i] = true;
+      for (double rate : {kRelaxRate, 0.5 * kRelaxRate}) {
+        const VecX moved_q = p[i].q + rate * (pull + push);
+        const VecX q = pins_.empty() ? rig::clamp_to_limits(skeleton_, moved_q) : hold_pins(skeleton_, moved_q, pins_);
+        if (!holds_pins(q)) continue;
+        Pose candidate{q, {}};
+        VecX candidate_gradient;
+        if (checker_.energy().evaluate_with_gradient(q, candidate_gradient, &candidate.c).min_clearance <= margin[i])
+          continue;
+        p[i] = std::move(candidate);
+        gradient[i] = std::move(candidate_gradient);
+        waiting[i - 1] = waiting[i] = waiting[i + 1] = false;
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) break;
+  }
+  certify_relaxed(p, original, margin);
+}
+
+// Every step of the relaxed frames certified above its frames' margins: a frame beside a step that
+// is not goes back to where it was before relaxing (those steps were certified), until all are.
+void Smoother::certify_relaxed(std::vector<Pose>& p, const std::vector<Pose>& original,
+                               const std::vector<double>& margin) const {
+  const size_t n = p.size();
+  std::vector<bool> moved(n), certified(n - 1, false);
+  for (size_t i = 0; i < n; ++i) moved[i] = p[i].q != original[i].q;
+  for (bool reverted = true; reverted;) {
+    reverted = false;
+    for (size_t k = 0; k + 1 < n; ++k) {
+      if (certified[k] || (!moved[k] && !moved[k + 1])) continue;
+      if (straight(p[k], p[k + 1], std::min(margin[k], margin[k + 1]))) {
+        certified[k] = true;
+        continue;
+      }
+      for (size_t i : {k, k + 1}) {
+        if (!moved[i]) continue;
+        p[i] = original[i];
+        moved[i] = false;
+        if (i > 0) certified[i - 1] = false;
+        if (i + 1 < n) certified[i] = false;
+      }
+      reverted = true;
+    }
+  }
+}
 
 }  // namespace
 
@@ -203,17 +324,21 @@ std::vector<VecX> resample_path(const std::vector<VecX>& path, int count) {
   return resample_along(path, count, nullptr);
 }
 
-
 std::vector<VecX> smooth_path(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& path,
                               double spacing, const SmoothOptions& options) {
   if (path.size() < 3) return path;
-  const Smoother smoother(skeleton, body, options.margin);
+  // Smoothed poses may let the pins drift as far as the solver's own steps did.
+  double pin_tolerance = kPinSlack;
+  rig::JointFrames frames;
+  if (!options.pins.empty())
+    for (const VecX& q : path) pin_tolerance = std::max(pin_tolerance, worst_pin_drift(skeleton, q, options.pins, frames));
+  const Smoother smoother(skeleton, body, options.margin, options.pins, pin_tolerance);
 
-  const std::vector<VecX> straightened = smoother.shortcut(path);
-  const std::vector<VecX> rounded = smoother.round_corners(straightened, options.corner_cuts);
-  std::vector<VecX> frames = smoother.resample(rounded, frames_for_spacing(rounded, spacing));
-  smoother.relax_corners(frames, options.corner_threshold_deg, options.relax_iterations);
-  return frames;
+  const std::vector<Pose> straightened = smoother.shortcut(path);
+  const std::vector<Pose> rounded = smoother.round_corners(straightened, options.corner_cuts);
+  std::vector<Pose> frames_out = smoother.resample(rounded, frames_for_spacing(poses_of(rounded), spacing));
+  smoother.relax_corners(frames_out, options.corner_threshold_deg, options.relax_iterations);
+  return poses_of(frames_out);
 }
 
 }  // namespace untangle::solver

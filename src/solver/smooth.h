@@ -5,12 +5,13 @@
 //   2. round the corners that leaves by certified Chaikin cuts;
 //   3. resample at the output spacing (a chord that is not certified keeps the corner poses).
 // The result's poses are the output frames: every step between them is certified, and poses stay
-// within the joint limits (each lies on a straight step between poses that are).
+// within the joint limits (each lies on a straight step between poses that are, or is clamped).
 #include <vector>
 
 #include "core/types.h"
 #include "rig/body.h"
 #include "rig/motion.h"
+#include "rig/pin.h"
 #include "rig/skeleton.h"
 
 namespace untangle::solver {
@@ -20,6 +21,9 @@ struct SmoothOptions {
   int corner_cuts = 5;   // Chaikin rounds
   double corner_threshold_deg = 5.0;  // frames turning more than this are relaxed afterwards
   int relax_iterations = 150;
+  // Pinned joints stay on their targets (within 1 mm, or as closely as the raw path held them):
+  // every smoothed pose and sampled step is checked, and relaxed poses are corrected back onto them.
+  std::vector<rig::Pin> pins;
 };
 
 // Poses about `spacing` radians apart (joint-coordinate norm); endpoints kept exactly.

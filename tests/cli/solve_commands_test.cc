@@ -214,7 +214,7 @@ TEST(SolveCommands, PinnedFootStaysOnItsSpot) {
     drift = std::max(drift, (rig::joint_positions(s, q)[foot] - start).norm());
   }
   EXPECT_LT(drift, 0.005);
-  EXPECT_FALSE(run.summary["smoothed"].get<bool>());
+  EXPECT_TRUE(run.summary["smoothed"].get<bool>());  // pinned runs are smoothed too, the pin held
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "solver/certify.h"
 #include "solver/interpolate.h"
 #include "solver/path_metrics.h"
+#include "solver/unfold.h"
 #include "support/test_rig.h"
 
 namespace untangle::solver {
@@ -26,6 +27,37 @@ TEST(Smooth, SmoothedPathStaysCertifiedEndsOnTheSamePosesAndIsNoLonger) {
   EXPECT_TRUE(check_path(skeleton, body, smooth).intersection_free);
   EXPECT_LE(measure_path(skeleton, smooth).length, measure_path(skeleton, raw.path).length + 1e-9);
   for (size_t k = 1; k < smooth.size(); ++k) EXPECT_LT((smooth[k] - smooth[k - 1]).norm(), 0.2);
+}
+
+// Both feet pinned: the smoothed frames keep the feet where the raw path kept them (within 1 mm, or
+// the raw path's own drift), stay certified, and turn less sharply than the raw path resampled.
+TEST(Smooth, PinnedRunsAreSmoothedWithThePinsHeld) {
+  const rig::Skeleton skeleton = testing::make_humanoid();
+  const rig::Body body = rig::build_body(skeleton);
+  std::mt19937 rng(7);
+  const VecX start = testing::random_clear_pose(skeleton, body, rng, 0.005, 1.0);
+  const std::vector<Vec3> at = rig::joint_positions(skeleton, start);
+  UnfoldOptions options;
+  for (const char* foot : {"LeftFoot", "RightFoot"}) options.pins.push_back({skeleton.find(foot), at[skeleton.find(foot)]});
+  const UnfoldResult raw = unfold(skeleton, body, start, options);
+  ASSERT_GT(raw.path.size(), 10u);
+  auto worst_drift = [&](const std::vector<VecX>& path) {
+    double worst = 0.0;
+    for (const VecX& q : path) {
+      const std::vector<Vec3> p = rig::joint_positions(skeleton, q);
+      for (const rig::Pin& pin : options.pins) worst = std::max(worst, (p[pin.joint] - pin.target).norm());
+    }
+    return worst;
+  };
+  SmoothOptions smoothing;
+  smoothing.pins = options.pins;
+  const std::vector<VecX> smooth = smooth_path(skeleton, body, raw.path, 0.05, smoothing);
+  const std::vector<VecX> plain = resample_path(raw.path, frames_for_spacing(raw.path, 0.05));
+  EXPECT_LE(worst_drift(smooth), std::max(1e-3, worst_drift(raw.path)) + 1e-9);
+  EXPECT_TRUE(check_path(skeleton, body, smooth).intersection_free);
+  EXPECT_LT(measure_path(skeleton, smooth).sharpest_corner, measure_path(skeleton, plain).sharpest_corner);
+  // Without the pins the same smoothing walks the feet away: the pins are what holds them.
+  EXPECT_GT(worst_drift(smooth_path(skeleton, body, raw.path, 0.05)), 2e-3);
 }
 
 TEST(Smooth, ResampleSpacesPosesEvenlyAndKeepsTheEnds) {
