@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "cli/interpolate_run.h"
 #include "cli/motion_output.h"
 #include "cli/report.h"
 #include "io/atomic_file.h"
@@ -99,31 +100,46 @@ int run_unfold(const Options& options) {
   return report(s, human.str(), options.json, kExitOk);
 }
 
-int run_interpolate(const Options& options) {
-  if (Status s = require_output(options, 2); !s.is_ok()) return report_error(s, options.json);
-  const auto start = std::chrono::steady_clock::now();
+StatusOr<InterpolateRun> interpolate_and_write(const Options& options, std::chrono::steady_clock::time_point start) {
+  if (Status s = require_output(options, 2); !s.is_ok()) return s;
   StatusOr<LoadedPose> a = load_pose(options.inputs[0], options);
-  if (!a.is_ok()) return report_error(a.status(), options.json);
+  if (!a.is_ok()) return a.status();
   StatusOr<io::Character> b = load_character_with_limits(options.inputs[1], options);
-  if (!b.is_ok()) return report_error(b.status(), options.json);
+  if (!b.is_ok()) return b.status();
   // Both poses are judged on A's capsules. Only once B is known to be A's character (so that A's
   // body is B's too) may a contact of B's pose on that body be blamed on B; a different character
   // is the error, whatever its pose.
   StatusOr<VecX> qb = io::match_pose(a->character, *b);
-  if (!qb.is_ok()) return report_error(qb.status(), options.json);
-  if (Status clear = require_clear_start(*a); !clear.is_ok()) return report_error(clear, options.json);
-  if (Status clear = require_clear(*a, *qb, options.inputs[1]); !clear.is_ok()) return report_error(clear, options.json);
+  if (!qb.is_ok()) return qb.status();
+  if (Status clear = require_clear_start(*a); !clear.is_ok()) return clear;
+  if (Status clear = require_clear(*a, *qb, options.inputs[1]); !clear.is_ok()) return clear;
 
   solver::InterpolateOptions interpolate_options;
   if (options.max_steps > 0) interpolate_options.max_iterations = options.max_steps;
   StatusOr<std::vector<solver::Pin>> pins = pins_from_names(*a, options.pins, a->character.pose);
-  if (!pins.is_ok()) return report_error(pins.status(), options.json);
+  if (!pins.is_ok()) return pins.status();
   interpolate_options.pins = *pins;
   interpolate_options.keep_going = within_time_limit(options, start);
 
-  const solver::InterpolateResult result =
-      solver::interpolate(a->character.skeleton, a->body, a->character.pose, *qb, interpolate_options);
-  const double solve_seconds = seconds_since(start);
+  InterpolateRun run;
+  run.result = solver::interpolate(a->character.skeleton, a->body, a->character.pose, *qb, interpolate_options);
+  run.solve_seconds = seconds_since(start);
+  run.has_pins = !interpolate_options.pins.empty();
+  if (!run.result.success) return run;
+  StatusOr<WrittenMotion> written = write_motion(*a, run.result.path, options, run.has_pins, "interpolate");
+  if (!written.is_ok()) return written.status();
+  run.written = *written;
+  const solver::RepulsiveEnergy energy(a->character.skeleton, a->body);
+  run.energy_first = energy.evaluate(a->character.pose).energy;
+  run.energy_last = energy.evaluate(*qb).energy;
+  return run;
+}
+
+int run_interpolate(const Options& options) {
+  const auto start = std::chrono::steady_clock::now();
+  StatusOr<InterpolateRun> run = interpolate_and_write(options, start);
+  if (!run.is_ok()) return report_error(run.status(), options.json);
+  const solver::InterpolateResult& result = run->result;
   Summary s;
   s.set("command", std::string("interpolate"));
   s.set("steps", result.iterations);
@@ -131,7 +147,7 @@ int run_interpolate(const Options& options) {
   s.set("detail", result.detail);
   if (!result.success) {
     s.set("ok", false);
-    s.set("seconds", solve_seconds);
+    s.set("seconds", run->solve_seconds);
     s.set("gap", result.gap);
     const std::string m = options.inputs[0] + " -> " + options.inputs[1] + ": no collision-free motion found: " +
                           (result.stopped ? time_limit_words(options) + " after " + std::to_string(result.iterations) +
@@ -142,20 +158,18 @@ int run_interpolate(const Options& options) {
     std::fprintf(stderr, "untangle-cli: %s\n", m.c_str());
     return report(s, m, options.json, kExitSolverFailed);
   }
-  StatusOr<WrittenMotion> written = write_motion(*a, result.path, options, !interpolate_options.pins.empty(), "interpolate");
-  if (!written.is_ok()) return report_error(written.status(), options.json);
-  const solver::RepulsiveEnergy energy(a->character.skeleton, a->body);
+  const WrittenMotion& written = run->written;
   s.set("ok", true);
   s.set("seconds", seconds_since(start));
-  s.set("solver_seconds", solve_seconds);
-  s.set("energy_first", energy.evaluate(a->character.pose).energy);
-  s.set("energy_last", energy.evaluate(*qb).energy);
-  describe_motion(s, *written);
+  s.set("solver_seconds", run->solve_seconds);
+  s.set("energy_first", run->energy_first);
+  s.set("energy_last", run->energy_last);
+  describe_motion(s, written);
   std::ostringstream human;
   human << "interpolated " << options.inputs[0] << " -> " << options.inputs[1] << " (" << solver::route_name(result.route)
-        << ", " << result.iterations << " iterations): " << written->frames << " frames, path "
-        << written->metrics.length << " rad, sharpest corner " << written->metrics.sharpest_corner
-        << " deg, min clearance " << written->min_clearance * 1000.0 << " mm; wrote " << options.output;
+        << ", " << result.iterations << " iterations): " << written.frames << " frames, path "
+        << written.metrics.length << " rad, sharpest corner " << written.metrics.sharpest_corner
+        << " deg, min clearance " << written.min_clearance * 1000.0 << " mm; wrote " << options.output;
   return report(s, human.str(), options.json, kExitOk);
 }
 
