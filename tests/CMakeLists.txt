@@ -115,6 +115,11 @@ target_compile_definitions(app_flow_tests PRIVATE UNTANGLE_EDITOR="$<TARGET_FILE
 add_dependencies(app_flow_tests untangle)
 
 
+# --- the benchmark's peer planner (src/bench/rrt_peer.*, OMPL's RRT-Connect) on one real pair ---
+untangle_test_module(bench_tests
+  SOURCES bench/rrt_peer_test.cc
+  LIBS untangle_rrt_peer untangle_io)
+
 # --- the module map: includes that would point up or leak heavy headers fail this test ---
 add_test(NAME ModuleMap.IncludesFollowTheMap
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.sh ${PROJECT_SOURCE_DIR}/src)

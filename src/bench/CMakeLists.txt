@@ -1,3 +1,14 @@
+# The peer planner (OMPL's RRT-Connect) in one library of one translation unit: OMPL and its Boost
+# headers are compiled there only, and only untangle-bench and its test link it.
+find_package(ompl REQUIRED)
+# libompl itself only: OMPL_LIBRARIES also names Boost's development links (libboost_serialization.so,
+# ...), which Debian's libompl-dev does not install. libompl.so pulls in its Boost and ODE at load time.
+find_library(UNTANGLE_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
+add_library(untangle_rrt_peer STATIC rrt_peer.cc)
+target_include_directories(untangle_rrt_peer SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(untangle_rrt_peer PUBLIC untangle_solver PRIVATE ${UNTANGLE_OMPL_LIBRARY})
+target_compile_options(untangle_rrt_peer PRIVATE ${UNTANGLE_WARNINGS})
+
 add_executable(untangle-bench untangle_bench.cc)
 target_link_libraries(untangle-bench PRIVATE untangle_io untangle_solver)
 target_compile_options(untangle-bench PRIVATE ${UNTANGLE_WARNINGS})

@@ -47,5 +47,13 @@ for h in $(find "$src" -name '*.h'); do
   fi
 done
 
+# OMPL (and the Boost headers it brings) in one translation unit only: the benchmark's peer planner.
+hits=$(grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"](ompl/|boost/)' "$src" | grep -v "^$src/bench/rrt_peer.cc:")
+if [ -n "$hits" ]; then
+  echo "only src/bench/rrt_peer.cc may include OMPL or Boost:"
+  echo "$hits" | sed 's/^/  /'
+  status=1
+fi
+
 [ $status -eq 0 ] && echo "module includes follow the map"
 exit $status
