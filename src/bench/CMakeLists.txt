@@ -9,10 +9,13 @@ target_include_directories(untangle_rrt_peer SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS}
 target_link_libraries(untangle_rrt_peer PUBLIC untangle_solver PRIVATE ${UNTANGLE_OMPL_LIBRARY})
 target_compile_options(untangle_rrt_peer PRIVATE ${UNTANGLE_WARNINGS})
 
-add_executable(untangle-bench untangle_bench.cc)
-target_link_libraries(untangle-bench PRIVATE untangle_io untangle_solver)
+# --peers times untangle-cli's own interpolate pipeline (cli/interpolate_run.h), in process and as
+# the built executable.
+add_executable(untangle-bench untangle_bench.cc bench_util.cc peers_bench.cc run_command.cc)
+target_link_libraries(untangle-bench PRIVATE untangle_io untangle_solver untangle_rrt_peer untangle_cli_commands)
 target_compile_options(untangle-bench PRIVATE ${UNTANGLE_WARNINGS})
 set_target_properties(untangle-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_dependencies(untangle-bench untangle-cli)
 
 # The editor's frame loop under load (headless); links the app, so it lives beside the solver bench.
 add_executable(untangle-bench-editor editor_bench.cc)

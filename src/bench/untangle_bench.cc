@@ -1,12 +1,13 @@
 // untangle-bench: the speed and quality figures of the solver on ../shared/bench, as a table.
-// Not a test: targets are printed beside the measurements, never asserted.
-//   untangle-bench [BENCH_DIR]    (default ../shared/bench, from the project root)
+// Not a test: targets are printed beside the measurements, never asserted. See kUsage below.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "bench/bench_util.h"
+#include "bench/peers_bench.h"
 #include "io/character.h"
 #include "rig/body.h"
 #include "rig/motion.h"
@@ -17,31 +18,22 @@
 #include "solver/unfold.h"
 
 using namespace untangle;
+using namespace untangle::bench;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
-}
-
-io::Character load_or_die(const std::string& path) {
-  StatusOr<io::Character> c = io::load_character(path);
-  if (!c.is_ok()) {
-    std::fprintf(stderr, "untangle-bench: %s\n", c.status().message().c_str());
-    std::exit(2);
-  }
-  return std::move(c.value());
-}
-
-std::string pose_file(const std::string& dir, const char* folder, int i) {
-  char name[64];
-  std::snprintf(name, sizeof name, "/%s/pose_%03d.glb", folder, i);
-  return dir + name;
-}
+const char* kUsage =
+    "usage: untangle-bench [BENCH_DIR]\n"
+    "       untangle-bench --peers [--seed N] [--time-limit S] [--cli PATH] [BENCH_DIR]\n"
+    "\n"
+    "Without --peers: energy + gradient cost, then unfold and interpolate on every benchmark case\n"
+    "(solve and smooth times, clearance, path length, sharpest corner), with the targets beside.\n"
+    "--peers: each benchmark pair by untangle-cli interpolate end to end (in process and as the built\n"
+    "command) against OMPL's RRT-Connect + path simplifier on the same capsules, and the time ratios.\n"
+    "  --seed N        RRT-Connect's and the simplifier's random seed (default 1)\n"
+    "  --time-limit S  seconds RRT-Connect may plan a pair before it counts as failed (default 5)\n"
+    "  --cli PATH      the untangle-cli to time (default: the one beside untangle-bench)\n"
+    "BENCH_DIR defaults to ../shared/bench (run from the project root).\n";
 
 struct Row {
   int steps = 0;
@@ -69,10 +61,7 @@ void print_row(const char* label, const Row& r, const char* route) {
               r.clearance * 1000.0, r.length, r.corner, r.verified ? "yes" : "NO", route);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const std::string dir = argc > 1 ? argv[1] : "../shared/bench";
+int run_solver_table(const std::string& dir) {
   const io::Character rig_file = load_or_die(dir + "/rig.glb");
   const rig::Skeleton& skeleton = rig_file.skeleton;
   const rig::Body body = rig::build_body(skeleton);
@@ -153,4 +142,59 @@ int main(int argc, char** argv) {
                 *std::max_element(pair_length.begin(), pair_length.end()),
                 *std::max_element(pair_corner.begin(), pair_corner.end()));
   return 0;
+}
+
+// The value after argv[i], or exit 2 naming the flag.
+const char* value_of(int argc, char** argv, int& i) {
+  if (i + 1 >= argc) {
+    std::fprintf(stderr, "untangle-bench: %s needs a value\n%s", argv[i], kUsage);
+    std::exit(2);
+  }
+  return argv[++i];
+}
+
+// A number for the flag argv[i] in [lo, hi], or exit 2 naming the flag and the word.
+double number_of(int argc, char** argv, int& i, double lo, double hi) {
+  const char* flag = argv[i];
+  const char* word = value_of(argc, argv, i);
+  char* end = nullptr;
+  const double x = std::strtod(word, &end);
+  if (end == word || *end != '\0' || !(x >= lo && x <= hi)) {
+    std::fprintf(stderr, "untangle-bench: %s takes a number in [%.10g, %.10g], not '%s'\n", flag, lo, hi, word);
+    std::exit(2);
+  }
+  return x;
+}
+
+// Largest seed OMPL's generators take (std::uint_fast32_t holds at least 32 bits).
+constexpr double kMaxSeed = 4294967295.0;
+// Longest --time-limit: a planner that needs an hour for one pair has failed it.
+constexpr double kMaxPlanSeconds = 3600.0;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool peers = false;
+  PeersOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--help" || word == "-h") {
+      std::printf("%s", kUsage);
+      return 0;
+    } else if (word == "--peers") {
+      peers = true;
+    } else if (word == "--seed") {
+      options.seed = static_cast<unsigned>(number_of(argc, argv, i, 1, kMaxSeed));
+    } else if (word == "--time-limit") {
+      options.time_limit = number_of(argc, argv, i, 0.001, kMaxPlanSeconds);
+    } else if (word == "--cli") {
+      options.cli = value_of(argc, argv, i);
+    } else if (word.rfind("-", 0) == 0) {
+      std::fprintf(stderr, "untangle-bench: unknown option '%s'\n%s", word.c_str(), kUsage);
+      return 2;
+    } else {
+      options.bench_dir = word;
+    }
+  }
+  return peers ? run_peers(options) : run_solver_table(options.bench_dir);
 }

@@ -1,0 +1,31 @@
+#include "bench/bench_util.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+namespace untangle::bench {
+
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+}
+
+io::Character load_or_die(const std::string& path) {
+  StatusOr<io::Character> c = io::load_character(path);
+  if (!c.is_ok()) {
+    std::fprintf(stderr, "untangle-bench: %s\n", c.status().message().c_str());
+    std::exit(2);
+  }
+  return std::move(c.value());
+}
+
+std::string pose_file(const std::string& dir, const char* folder, int i) {
+  char name[64];
+  std::snprintf(name, sizeof name, "/%s/pose_%03d.glb", folder, i);
+  return dir + name;
+}
+
+}  // namespace untangle::bench
