@@ -25,7 +25,7 @@ namespace og = ompl::geometric;
 
 // A free coordinate without limits still needs a finite box to sample in: one full turn either
 // way covers every rotation an Euler coordinate can describe.
-constexpr double kUnlimitedHalfRange = M_PI;
+constexpr double kUnlimitedHalfRange = 3.14159265358979323846;
 
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
