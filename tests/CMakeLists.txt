@@ -35,9 +35,9 @@ untangle_test_module(rig_tests
 
 untangle_test_module(solver_tests
   SOURCES solver/certify_test.cc solver/constraints_test.cc solver/energy_test.cc solver/interpolate_test.cc
-          solver/path_metrics_test.cc solver/pose_drag_test.cc solver/repair_test.cc solver/separate_test.cc solver/smooth_test.cc
-          solver/unfold_test.cc
-  LIBS untangle_solver untangle_test_support)
+          solver/interpolation_route_test.cc solver/path_metrics_test.cc solver/pose_drag_test.cc solver/repair_test.cc
+          solver/separate_test.cc solver/smooth_test.cc solver/unfold_test.cc
+  LIBS untangle_solver untangle_test_support untangle_io)
 
 # --- io (glTF) tests: block owned by the io work ---
 untangle_test_module(mesh_tests

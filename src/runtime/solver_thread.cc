@@ -5,6 +5,7 @@
 #include <exception>
 #include <stdexcept>
 
+#include "solver/interpolation_route.h"
 #include "solver/output_motion.h"
 
 namespace untangle::runtime {
@@ -34,7 +35,7 @@ struct SolverThread::Run {
   Mode mode = Mode::kIdle;
   RunState state = RunState::kIdle;
   std::unique_ptr<solver::Unfolder> unfolder;
-  std::unique_ptr<solver::Interpolator> interpolator;
+  std::unique_ptr<solver::InterpolationRoute> route;  // the CLI's route, stepped here
   std::vector<VecX> path;
   VecX a, b;
   solver::InterpolateOptions interpolate_options;
@@ -150,9 +151,9 @@ void SolverThread::apply(const Command& command, Run& run) {
       run.pins = command.pins;
       run.a = command.a;
       run.b = command.b;
-      run.interpolator = std::make_unique<solver::Interpolator>(skeleton, body, command.a, command.b, run.interpolate_options);
+      run.route = std::make_unique<solver::InterpolationRoute>(skeleton, body, command.a, command.b, run.interpolate_options);
       run.state = command.paused ? RunState::kPaused : RunState::kRunning;
-      if (run.interpolator->stuck()) {
+      if (run.route->touching_start()) {
         run.state = RunState::kFailed;
         const bool a_touches = solver::RepulsiveEnergy(skeleton_, body_).evaluate(command.a).min_clearance <= 0.0;
         run.status = std::string("pose ") + (a_touches ? "A" : "B") + " already intersects (" +
@@ -216,23 +217,15 @@ void SolverThread::loop() {
             if (!std::isfinite(e)) throw std::runtime_error("the energy became " + std::to_string(e));
             pending.push_back({run.unfolder->steps(), e, run.unfolder->min_clearance()});
           } else if (run.mode == Mode::kInterpolate) {
-            if (!run.interpolator->step()) {
-              if (run.interpolator->met()) {
-                run.path = run.interpolator->joined_path();
-                solver::blend_fixed_coordinates(skeleton_, run.a, run.b, run.path);
-                run.state = RunState::kFinished;
-                run.status = "interpolate: the fronts met after " + std::to_string(run.interpolator->iterations()) + " iterations";
-              } else {
-                // Stuck: the fallback route through both unfolded poses, run to the end here.
-                const solver::InterpolateResult r = solver::interpolate(skeleton_, body_, run.a, run.b, run.interpolate_options);
-                run.state = r.success ? RunState::kFinished : RunState::kFailed;
-                run.path = r.path;
-                run.status = std::string("interpolate: ") + solver::route_name(r.route) + ": " + r.detail;
-              }
+            // A stalled walk goes on to its fallback stages inside the route, streamed like the walk.
+            if (!run.route->step()) {
+              const solver::InterpolateResult r = run.route->result();
+              run.state = r.success ? RunState::kFinished : RunState::kFailed;
+              run.path = r.path;
+              run.status = std::string("interpolate: ") + solver::route_name(r.route) + ": " + r.detail;
             }
-            pending.push_back({run.interpolator->iterations(),
-                               std::max(run.interpolator->energy(0), run.interpolator->energy(1)),
-                               run.interpolator->min_clearance()});
+            pending.push_back({run.route->iterations(), std::max(run.route->energy(0), run.route->energy(1)),
+                               run.route->min_clearance()});
           }
           if (run.state == RunState::kPaused) break;  // step once: one step
         }
@@ -268,11 +261,11 @@ void SolverThread::publish(const Run& run, std::vector<Sample>& pending) {
     next.min_clearance = run.unfolder->min_clearance();
     next.step = run.unfolder->steps();
   } else if (run.mode == Mode::kInterpolate) {
-    next.pose = run.interpolator->front(0);
-    next.other = run.interpolator->front(1);
-    next.energy = std::max(run.interpolator->energy(0), run.interpolator->energy(1));
-    next.min_clearance = run.interpolator->min_clearance();
-    next.step = run.interpolator->iterations();
+    next.pose = run.route->front(0);
+    next.other = run.route->front(1);
+    next.energy = std::max(run.route->energy(0), run.route->energy(1));
+    next.min_clearance = run.route->min_clearance();
+    next.step = run.route->iterations();
   }
   if (run.state == RunState::kFinished) {
     if (!run.published_path) {

@@ -3,6 +3,7 @@ add_library(untangle_solver STATIC
   constraints.cc
   energy.cc
   interpolate.cc
+  interpolation_route.cc
   output_motion.cc
   path_metrics.cc
   pin_hold.cc

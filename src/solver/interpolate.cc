@@ -1,7 +1,8 @@
 #include "solver/interpolate.h"
 
 #include <cmath>
-#include <sstream>
+
+#include "solver/interpolation_route.h"
 
 namespace untangle::solver {
 
@@ -106,64 +107,13 @@ void blend_fixed_coordinates(const rig::Skeleton& skeleton, const VecX& a, const
   path.back() = b;
 }
 
-namespace {
-
-InterpolateResult run_direct(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& a, const VecX& b,
-                             const InterpolateOptions& options) {
-  Interpolator walk(skeleton, body, a, b, options);
-  bool stopped = false;
-  while (!(stopped = options.keep_going && !options.keep_going()) && walk.step()) {
-  }
-  InterpolateResult result;
-  result.stopped = stopped && !walk.met();
-  result.iterations = walk.iterations();
-  result.gap = walk.gap();
-  result.success = walk.met();
-  result.route = walk.met() ? Route::kDirect : Route::kFailed;
-  if (walk.met()) result.path = walk.joined_path();
-  return result;
-}
-
-}  // namespace
-
 InterpolateResult interpolate(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& a, const VecX& b,
                               const InterpolateOptions& options) {
-  InterpolateResult result = run_direct(skeleton, body, a, b, options);
-  std::ostringstream detail;
-  if (result.stopped) {
-    detail << "stopped by its caller " << result.gap << " rad apart after " << result.iterations << " iterations";
-  } else if (!result.success && options.allow_fallback) {
-    detail << "the direct walk stalled " << result.gap << " rad apart after " << result.iterations
-           << " iterations; ";
-    UnfoldOptions unfold_options = options.unfold;
-    unfold_options.pins = options.pins;
-    unfold_options.keep_going = options.keep_going;
-    const UnfoldResult ua = unfold(skeleton, body, a, unfold_options);
-    const UnfoldResult ub = unfold(skeleton, body, b, unfold_options);
-    InterpolateOptions inner = options;
-    inner.allow_fallback = false;
-    InterpolateResult middle = run_direct(skeleton, body, ua.path.back(), ub.path.back(), inner);
-    result.iterations += middle.iterations;
-    result.stopped = ua.reason == StopReason::kStopped || ub.reason == StopReason::kStopped || middle.stopped;
-    if (middle.success) {
-      result.path = ua.path;
-      result.path.insert(result.path.end(), middle.path.begin() + 1, middle.path.end() - 1);
-      result.path.insert(result.path.end(), ub.path.rbegin(), ub.path.rend());
-      result.route = Route::kThroughUnfolded;
-      result.success = true;
-      detail << "went through both unfolded poses (" << ua.path.size() + ub.path.size() << " unfolding steps)";
-    } else {
-      result.gap = middle.gap;
-      detail << "the unfolded poses could not be joined either (" << middle.gap << " rad apart)";
-    }
-  } else if (result.success) {
-    detail << "the fronts met after " << result.iterations << " iterations";
-  } else {
-    detail << "the walk stalled " << result.gap << " rad apart after " << result.iterations << " iterations";
+  InterpolationRoute route(skeleton, body, a, b, options);
+  bool stopped = false;
+  while (!(stopped = options.keep_going && !options.keep_going()) && route.step()) {
   }
-  if (result.success) blend_fixed_coordinates(skeleton, a, b, result.path);
-  result.detail = detail.str();
-  return result;
+  return route.result(stopped);
 }
 
 }  // namespace untangle::solver

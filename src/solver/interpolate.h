@@ -4,8 +4,8 @@
 // would raise its energy, re-projected (eq. 6-8); when no such direction exists it descends the
 // energy instead. Every step is certified. The motion is A's trajectory followed by B's reversed.
 //
-// When the fronts stop getting closer, the walk is stuck: the fallback unfolds both poses and
-// interpolates between the unfolded forms, so the route goes A -> unfold(A) -> unfold(B) -> B.
+// When the fronts stop getting closer, the walk is stuck: the fallback unfolds both fronts from where
+// they stopped and joins the unfolded forms (interpolation_route.h, the route the editor steps too).
 #include <functional>
 #include <string>
 #include <vector>
@@ -52,6 +52,7 @@ class Interpolator {
   int iterations() const { return iterations_; }
   double gap() const;  // joint-coordinate distance between the fronts (free coordinates)
   const VecX& front(int i) const { return fronts_[i].trajectory.back(); }
+  const std::vector<VecX>& trajectory(int i) const { return fronts_[i].trajectory; }
   double energy(int i) const { return fronts_[i].sample.energy; }
   double min_clearance() const;
   // A's trajectory then B's reversed (complete once met()).

@@ -7,6 +7,7 @@
 #include <random>
 #include <thread>
 
+#include "io/character.h"
 #include "solver/certify.h"
 #include "solver/energy.h"
 #include "support/test_rig.h"
@@ -101,6 +102,35 @@ TEST_F(SolverThreadTest, InterpolationJoinsBothPoses) {
   EXPECT_TRUE((snapshot_.path->front().array() == a.array()).all());
   EXPECT_TRUE((snapshot_.path->back().array() == b.array()).all());
   EXPECT_EQ(snapshot_.other.size(), b.size());
+}
+
+// The editor runs the CLI's route: a walk that stalls goes on through both unfolded poses on the
+// solver thread, its steps streamed as they happen (no silent re-run of the whole walk at the end).
+TEST_F(SolverThreadTest, AStalledInterpolationStreamsItsFallbackAndFinishes) {
+  const io::Character rig = *io::load_character(UNTANGLE_BENCH_DIR "/rig.glb");
+  const rig::Body body = rig::build_body(rig.skeleton);
+  const VecX a = *io::match_pose(rig, *io::load_character(UNTANGLE_BENCH_DIR "/unfold/pose_000.glb"));
+  const VecX b = *io::match_pose(rig, *io::load_character(UNTANGLE_BENCH_DIR "/unfold/pose_004.glb"));
+  const solver::InterpolateResult direct_only = [&] {
+    solver::InterpolateOptions o;
+    o.allow_fallback = false;
+    return solver::interpolate(rig.skeleton, body, a, b, o);
+  }();
+  ASSERT_FALSE(direct_only.success);
+  SolverThread thread(rig.skeleton, body);
+  thread.set_steps_per_batch(200);
+  thread.start_interpolate(a, b, {});
+  int published_past_the_walk = 0;
+  ASSERT_TRUE(pump(thread, [&](const Snapshot& s) {
+    if (s.state == RunState::kRunning && s.step > direct_only.iterations) ++published_past_the_walk;
+    return s.state == RunState::kFinished || s.state == RunState::kFailed;
+  })) << snapshot_.status;
+  ASSERT_EQ(snapshot_.state, RunState::kFinished) << snapshot_.status;
+  EXPECT_NE(snapshot_.status.find("through unfolded poses"), std::string::npos) << snapshot_.status;
+  EXPECT_GT(published_past_the_walk, 1);  // the fallback's progress was shown, not only its end
+  ASSERT_TRUE(snapshot_.path);
+  EXPECT_TRUE((snapshot_.path->back().array() == b.array()).all());
+  EXPECT_TRUE(solver::check_path(rig.skeleton, body, *snapshot_.path).intersection_free);
 }
 
 TEST_F(SolverThreadTest, IntersectingStartBecomesAStatusNotACrash) {
