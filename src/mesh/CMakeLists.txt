@@ -1,12 +1,12 @@
-# Mesh processing on the skin: capsule fitting (the area-weighted fit builds an OpenMesh TriMesh).
+# The light half of mesh: capsule fitting from a skin, capsule skins, the character model. Plain
+# Eigen, no OpenMesh or VTK: io reads characters through it, so every command that loads a file
+# links it, and the solve and inspect commands of untangle-cli must start without mesh libraries.
 add_library(untangle_mesh STATIC
   capsule_fit.cc
   capsule_fit_area.cc
   capsule_mesh.cc
   character_model.cc)
 target_link_libraries(untangle_mesh PUBLIC untangle_rig)
-# OpenMesh only inside capsule_fit_area.cc (the one-ring areas of the area-weighted fit).
-target_link_libraries(untangle_mesh PRIVATE OpenMeshCore)
 target_compile_options(untangle_mesh PRIVATE ${UNTANGLE_WARNINGS})
 
 # The fuzz build reads characters, it never generates them: no VTK.

@@ -59,12 +59,12 @@ std::vector<double> fit_capsule_radii_weighted(const rig::Skeleton& skeleton, co
                                                const std::vector<double>& vertex_weight,
                                                std::vector<std::string>* notes);
 
-// Each vertex's one-ring area (a third of the area of every triangle around it), computed on an
-// OpenMesh TriMesh built from the skin's positions and triangles; 0 for vertices on no triangle.
-// Empty when the skin has no usable triangle. Triangles the TriMesh refuses because they would
-// make it non-manifold (a third face on an edge, a complex vertex) add no area; `refused_faces`
-// (optional) receives how many there were, and OpenMesh prints nothing about them. Degenerate
-// triangles and triangles with an index out of range are skipped before OpenMesh and not counted.
+// Each vertex's one-ring area (a third of the area of every triangle around it) over the skin's
+// triangles, taken in order; 0 for vertices on no triangle. Empty when the skin has no usable
+// triangle. Triangles that would make the surface non-manifold (a third face on an edge, a face
+// against its neighbour's orientation, a corner already closed all round) add no area;
+// `refused_faces` (optional) receives how many there were, and nothing is printed about them.
+// Degenerate triangles and triangles with an index out of range are skipped and not counted.
 std::vector<double> vertex_ring_areas(const rig::SkinMesh& skin, int* refused_faces = nullptr);
 
 // fit_capsule_radii weighted by one-ring areas; a skin without triangles is fitted unweighted.

@@ -4,8 +4,6 @@
 
 #include <cmath>
 
-#include <OpenMesh/Core/System/omstream.hh>
-
 #include "rig/forward_kinematics.h"
 
 namespace untangle::mesh {
@@ -185,8 +183,8 @@ TEST(CapsuleFit, RingAreasOfATubeSumToItsSurface) {
 }
 
 TEST(CapsuleFit, NonManifoldSkinIsCountedNotPrinted) {
-  // Three triangles on the edge 0-1: the TriMesh takes two (one on each side of the edge) and
-  // refuses the third, which OpenMesh would report on stderr as a "complex edge".
+  // Three triangles on the edge 0-1: the surface takes two (one on each side of the edge) and
+  // refuses the third (a "complex edge", which a mesh library would report on stderr).
   rig::SkinMesh skin;
   skin.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0), Vec3(0.5, -1, 0), Vec3(0.5, 0, 1)};
   for (size_t v = 0; v < skin.positions.size(); ++v) {
@@ -213,11 +211,72 @@ TEST(CapsuleFit, NonManifoldSkinIsCountedNotPrinted) {
   skin.triangles.pop_back();
   vertex_ring_areas(skin, &refused);
   EXPECT_EQ(refused, 0);
+}
 
-  // OpenMesh's error stream speaks again afterwards: only the refusals were silenced.
-  testing::internal::CaptureStderr();
-  omerr() << "still heard" << std::endl;
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("still heard"), std::string::npos);
+// Five unit-ish vertices: 0 at the centre of a square fan over 1..4, and 5 off to the side.
+rig::SkinMesh square_fan() {
+  rig::SkinMesh skin;
+  skin.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, 1)};
+  for (size_t v = 0; v < skin.positions.size(); ++v) {
+    skin.joints.push_back({0, 0, 0, 0});
+    skin.weights.push_back(Vec4(1, 0, 0, 0));
+  }
+  return skin;
+}
+
+TEST(CapsuleFit, AFaceAgainstItsNeighboursOrientationIsRefused) {
+  // {0, 1, 2} runs 0->1; {0, 1, 4} runs 0->1 too, so it faces the other way across the shared edge.
+  rig::SkinMesh skin = square_fan();
+  skin.triangles = {{0, 1, 2}, {0, 1, 4}};
+  int refused = -1;
+  const std::vector<double> area = vertex_ring_areas(skin, &refused);
+  EXPECT_EQ(refused, 1);
+  ASSERT_EQ(area.size(), skin.positions.size());
+  EXPECT_EQ(area[4], 0.0);
+  // Turned round it is the neighbour on the other side, and is taken.
+  skin.triangles = {{0, 1, 2}, {1, 0, 4}};
+  vertex_ring_areas(skin, &refused);
+  EXPECT_EQ(refused, 0);
+}
+
+TEST(CapsuleFit, AFaceAtACornerClosedAllRoundIsRefused) {
+  // Four triangles close the fan round vertex 0; a fifth at 0 (to the vertex off the fan) would
+  // pinch the surface there, and adds no area. Before the fan closes the same face is taken.
+  rig::SkinMesh skin = square_fan();
+  skin.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}, {0, 5, 1}};
+  int refused = -1;
+  std::vector<double> area = vertex_ring_areas(skin, &refused);
+  EXPECT_EQ(refused, 1);
+  ASSERT_EQ(area.size(), skin.positions.size());
+  EXPECT_EQ(area[5], 0.0);
+  EXPECT_NEAR(area[0], 4.0 * 0.5 / 3.0, 1e-12) << "a third of each of the fan's four half-unit triangles";
+  skin.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 5, 4}};
+  area = vertex_ring_areas(skin, &refused);
+  EXPECT_EQ(refused, 0);
+  EXPECT_GT(area[5], 0.0);
+}
+
+TEST(CapsuleFit, AFaceThatWouldPinchTwoFansIntoAnHourglassIsRefused) {
+  // A fan of three triangles round vertex 0 (1-2-3-4) and a lone triangle 0-5-6 at the same vertex:
+  // two open fans meet at 0, which a half-edge surface holds. Closing the first fan (0-4-1) would
+  // leave a closed cone and the lone triangle pinched together at 0; joining the fans is fine.
+  rig::SkinMesh skin = square_fan();
+  skin.positions.push_back(Vec3(0, 0, -1));
+  skin.joints.push_back({0, 0, 0, 0});
+  skin.weights.push_back(Vec4(1, 0, 0, 0));
+  skin.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 5, 6}, {0, 4, 1}};
+  int refused = -1;
+  std::vector<double> area = vertex_ring_areas(skin, &refused);
+  EXPECT_EQ(refused, 1);
+  EXPECT_NEAR(area[1], 0.5 / 3.0, 1e-12) << "only {0, 1, 2} weighs on vertex 1";
+  // Without the lone triangle the same face closes the only fan, and is taken.
+  skin.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}};
+  vertex_ring_areas(skin, &refused);
+  EXPECT_EQ(refused, 0);
+  // Joining the lone triangle's fan to the first one (edge 0-4 to edge 0-5) is taken.
+  skin.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 5, 6}, {0, 4, 5}};
+  vertex_ring_areas(skin, &refused);
+  EXPECT_EQ(refused, 0);
 }
 
 TEST(CapsuleFit, AreaWeightingIsNotFooledByDenseTessellation) {
