@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "cli/commands.h"
+#include "cli/mesh_commands.h"
 #include "cli/motion_output.h"
 #include "cli/report.h"
 #include "mesh/vtk_export.h"

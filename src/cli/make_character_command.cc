@@ -1,7 +1,7 @@
 // untangle-cli make-character: generates the default character (mesh/default_character.h).
 #include <sstream>
 
-#include "cli/make_commands.h"
+#include "cli/mesh_commands.h"
 #include "cli/report.h"
 #include "io/character_write.h"
 #include "mesh/default_character.h"

@@ -1,10 +1,10 @@
 #pragma once
-// Subcommands that generate assets: the default character and the library of tangled poses.
+// The subcommand that generates the library of tangled poses (make-character, which generates the
+// default character, needs the mesh libraries: mesh_commands.h).
 #include "cli/options.h"
 
 namespace untangle::cli {
 
-int run_make_character(const Options& options);  // make-character -o FILE
 int run_make_poses(const Options& options);      // make-poses CHARACTER.glb -o DIR
 
 }  // namespace untangle::cli

@@ -6,7 +6,8 @@ set -u
 src="${1:?usage: check_includes.sh SRC_DIR}"
 status=0
 
-# forbid MODULE REGEX WHY: no file of src/MODULE may have an #include line matching REGEX.
+# forbid PATH REGEX WHY: no file of src/PATH (a module's directory or one file) may have an #include
+# line matching REGEX.
 forbid() {
   local module="$1" pattern="$2" why="$3"
   local hits
@@ -32,6 +33,20 @@ forbid render "solver/|runtime/|ui/|app/|cli/|GLFW/|imgui|backends/|vtk|OpenMesh
 forbid ui "solver/|app/|cli/|GL/|GLFW/|backends/|vtk|OpenMesh/|tiny_gltf" \
   "the solver (it goes through runtime: the solver thread and runtime/pose_tools.h), the app, GL or file-format libraries"
 forbid cli "ui/|app/|runtime/|GLFW/|imgui|backends/" "the editor, GLFW or ImGui"
+
+# Loading a character must not load a mesh library: io, and the light half of mesh it reads through
+# (untangle_mesh: capsule fitting, capsule skins, the character model), stay plain Eigen; only
+# untangle_mesh_gen (character generation, VTK exports) and the two commands of untangle-cli-mesh
+# see it (src/cli/mesh_helper.h).
+mesh_gen_headers='mesh/(body_surface|default_character|humanoid|skin_weights|vtk_export)\.h'
+forbid io "$mesh_gen_headers" "character generation (untangle_mesh_gen: VTK and OpenMesh)"
+for light in capsule_fit.h capsule_fit.cc capsule_fit_area.cc capsule_mesh.h capsule_mesh.cc character_model.h character_model.cc; do
+  forbid "mesh/$light" "OpenMesh/|vtk|$mesh_gen_headers" "OpenMesh, VTK or character generation (it is in untangle_mesh, which io links)"
+done
+for f in "$src"/cli/*; do
+  case "${f##*/}" in export_vtk_command.cc|make_character_command.cc|mesh_main.cc) continue ;; esac
+  forbid "cli/${f##*/}" "$mesh_gen_headers" "character generation or VTK exports (those commands run in untangle-cli-mesh)"
+done
 
 # Heavy headers never in headers (one TU per heavy header keeps two-core builds fast); tinygltf
 # only in io's private headers.
