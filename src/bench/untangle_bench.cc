@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/startup_figures.h"
 #include "io/character.h"
 #include "rig/body.h"
 #include "rig/motion.h"
@@ -152,5 +153,6 @@ int main(int argc, char** argv) {
                 *std::min_element(pair_length.begin(), pair_length.end()),
                 *std::max_element(pair_length.begin(), pair_length.end()),
                 *std::max_element(pair_corner.begin(), pair_corner.end()));
+  bench::print_startup_figures();
   return 0;
 }
