@@ -37,7 +37,8 @@ if(UNTANGLE_FUZZ)
   add_subdirectory(tests/fuzz)
   return()
 endif()
-find_package(TinyGLTF REQUIRED)
+# tinygltf: only its header is used; src/io compiles it (tinygltf_library.cc).
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Character generation (src/mesh): VTK builds surfaces, OpenMesh (found above) works on them.

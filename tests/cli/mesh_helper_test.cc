@@ -49,10 +49,9 @@ std::string helper_path() {
 
 TEST(MeshHelper, TheSolveAndInspectBinaryLoadsNoMeshGlOrWindowLibrary) {
   const std::vector<std::string> objects = loaded_objects(UNTANGLE_CLI);
-  // It does load what it uses: glTF goes through tinygltf, so the list is read, not empty.
-  ASSERT_FALSE(objects.empty());
-  EXPECT_TRUE(std::any_of(objects.begin(), objects.end(),
-                          [](const std::string& o) { return o.find("libtinygltf") != std::string::npos; }));
+  // The list is read, not empty: the C++ runtime is on it.
+  ASSERT_TRUE(std::any_of(objects.begin(), objects.end(),
+                          [](const std::string& o) { return o.find("libstdc++") != std::string::npos; }));
   const std::vector<std::string> found = heavy(objects);
   EXPECT_TRUE(found.empty()) << "untangle-cli loads " << found.front()
                              << ": a dependency of the mesh commands belongs in untangle-cli-mesh (src/cli/mesh_helper.h)";
