@@ -1,7 +1,7 @@
 // untangle-bench-editor: frame time of the editor's frame loop (UI + skinned drawing, headless on
 // OSMesa/llvmpipe) while the solver thread runs, solver steps per second, and how long each side
-// held the channel's lock. On the bench rig and on a 60-joint rig (the default character with
-// five three-link fingers per hand and four toes per foot). Figures are printed, never asserted.
+// held the channel's lock. On the bench rig and on the 65-joint character with skinned fingers that
+// `untangle-cli make-character --fingers` writes. Figures are printed, never asserted.
 //   untangle-bench-editor [BENCH_DIR] [FRAMES]   (defaults ../shared/bench, 300)
 #include <algorithm>
 #include <chrono>
@@ -19,35 +19,11 @@ using namespace untangle;
 
 namespace {
 
-// The default character plus fingers and toes: 22 + 30 + 8 = 60 joints.
-std::string write_sixty_joint_rig(const std::string& path) {
-  mesh::CharacterModel m = mesh::make_default_character();
-  auto find = [&](const std::string& name) {
-    for (size_t j = 0; j < m.joints.size(); ++j)
-      if (m.joints[j].name == name) return static_cast<int>(j);
-    return -1;
-  };
-  auto add = [&](const std::string& name, int parent, const Vec3& offset) {
-    rig::Joint j;
-    j.name = name;
-    j.parent = parent;
-    j.offset = offset;
-    m.joints.push_back(j);
-    return static_cast<int>(m.joints.size()) - 1;
-  };
-  for (const char* side : {"Left", "Right"}) {
-    const double sx = std::string(side) == "Left" ? 1.0 : -1.0;
-    int hand = find(std::string(side) + "HandEnd");
-    for (int f = 0; f < 5; ++f) {
-      int parent = hand;
-      for (int link = 0; link < 3; ++link)
-        parent = add(std::string(side) + "Finger" + std::to_string(f) + "_" + std::to_string(link), parent,
-                     link == 0 ? Vec3(sx * 0.02, 0.0, 0.012 * (f - 2)) : Vec3(sx * 0.018, 0.0, 0.0));
-    }
-    int toe = find(std::string(side) + "ToeEnd");
-    for (int t = 0; t < 4; ++t) add(std::string(side) + "Toe" + std::to_string(t), toe, Vec3(0.01 * (t - 1.5), 0.0, 0.02));
-  }
-  const Status s = io::save_character_model(m, path);
+// The character `make-character --fingers` writes: 65 joints in Mixamo's layout, fingers skinned.
+std::string write_fingered_character(const std::string& path) {
+  mesh::CharacterShape shape;
+  shape.fingers = true;
+  const Status s = io::save_character_model(mesh::make_default_character(nullptr, shape), path);
   if (!s.is_ok()) std::fprintf(stderr, "untangle-bench-editor: %s\n", s.message().c_str());
   return path;
 }
@@ -114,13 +90,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "untangle-bench-editor: %s\n", app.status().message().c_str());
     return 3;
   }
-  const std::string sixty = (std::filesystem::temp_directory_path() / "untangle_bench_60_joints.glb").string();
+  const std::string fingered = (std::filesystem::temp_directory_path() / "untangle_bench_65_joints.glb").string();
   std::printf("editor frame loop, headless 1280x800 on OSMesa (llvmpipe), solver running at 4 steps per frame, %d frames (the first 10 not counted)\n",
               frames);
   std::printf("%-22s %6s %10s %10s %10s %12s %13s %11s\n", "rig", "joints", "median ms", "p95 ms", "worst ms",
               "solver st/s", "publish ms*", "fetch ms*");
   for (const auto& [label, file] : {std::pair<std::string, std::string>{"bench unfold/pose_000", bench + "/unfold/pose_000.glb"},
-                                    {"60-joint rig", write_sixty_joint_rig(sixty)}}) {
+                                    {"65 joints, fingers", write_fingered_character(fingered)}}) {
     const Figures f = run(**app, gl, file, frames);
     std::printf("%-22s %6d %10.2f %10.2f %10.2f %12.0f %13.3f %11.3f\n", label.c_str(), f.joints, f.median_ms, f.p95_ms,
                 f.worst_ms, f.steps_per_second, f.publish_ms, f.fetch_ms);

@@ -99,7 +99,8 @@ const char* usage() {
          "  export-vtk MOTION.glb -o DIR              each frame's capsules and skinned surface as .vtp, plus DIR/motion.pvd\n"
          "  repair CLIP.glb -o FIXED.glb              remove self-penetration from a clip with the smallest change\n"
          "  import-bvh TAKE.bvh -o CHARACTER.glb      a motion-capture take as a character with capsules, the take as its animation\n"
-         "  make-character -o FILE.glb                generate the default character (mesh, skin, capsules, limits)\n"
+         "  make-character -o FILE.glb [--fingers]    generate the default character (mesh, skin, capsules, limits);\n"
+         "                                            --fingers: 65 joints in Mixamo's layout, skinned fingers, human limits\n"
          "  make-poses CHARACTER.glb SCRIPT.txt -o DIR walk each pose of the script; write the tangled ones as DIR/NAME.glb\n"
          "options:\n"
          "  -o, --output FILE   where to write (replaced atomically; nothing is written on failure)\n"
@@ -218,6 +219,8 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
       if (!real_in(o.scale, kMinScale, kMaxScale, "(metres per unit)")) return std::nullopt;
     } else if (word == "--radius-scale") {
       if (!real_in(o.radius_scale, kMinRadiusScale, kMaxRadiusScale, "(times the human radii)")) return std::nullopt;
+    } else if (word == "--fingers") {
+      o.fingers = true;
     } else if (word == "--like") {
       const auto v = value("a character file");
       if (!v) return std::nullopt;

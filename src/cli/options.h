@@ -32,6 +32,7 @@ struct Options {
   double scale = 0.0;               // --scale S: import-bvh, metres per file unit (0: from the height)
   double radius_scale = 1.0;        // --radius-scale R: import-bvh, every capsule radius times R
   std::string like;                 // --like CHARACTER.glb: import-bvh, radii from its same-named joints
+  bool fingers = false;             // --fingers: make-character, the 65-joint Mixamo layout with fingers
 };
 
 // Parses argv; on a bad word returns nullopt and fills `error` with a sentence.

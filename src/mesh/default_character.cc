@@ -12,10 +12,10 @@ std::vector<Capsule> rest_capsules(const std::vector<rig::Joint>& joints) {
   return capsules;
 }
 
-CharacterModel make_default_character(DefaultCharacterReport* report) {
+CharacterModel make_default_character(DefaultCharacterReport* report, const CharacterShape& shape) {
   CharacterModel model;
-  model.name = "Untangle";
-  model.joints = humanoid_joints();
+  model.name = shape.fingers ? "Untangle with fingers" : "Untangle";
+  model.joints = shape.fingers ? humanoid_joints_with_fingers() : humanoid_joints();
   const SurfaceMesh surface = capsule_surface(rest_capsules(model.joints));
   const SkinningReport skinning = skin_surface(surface, model);
   if (report) {

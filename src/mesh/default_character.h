@@ -15,7 +15,11 @@ struct DefaultCharacterReport {
   SkinningReport skinning;
 };
 
-CharacterModel make_default_character(DefaultCharacterReport* report = nullptr);
+struct CharacterShape {
+  bool fingers = false;  // the 65-joint Mixamo layout with skinned fingers (humanoid_joints_with_fingers)
+};
+
+CharacterModel make_default_character(DefaultCharacterReport* report = nullptr, const CharacterShape& shape = {});
 
 // The capsules of a joint list at rest (segment parent(c) -> c, radius of c).
 std::vector<Capsule> rest_capsules(const std::vector<rig::Joint>& joints);

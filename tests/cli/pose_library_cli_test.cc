@@ -2,11 +2,13 @@
 // assets, and unfold untangles every pose of the library (its motion passes verify).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "cli/cli_runner.h"
 #include "io/character.h"
 #include "io/glb_edit.h"
+#include "rig/body.h"
 
 namespace untangle::test {
 namespace {
@@ -57,6 +59,40 @@ TEST(PoseLibraryCli, MakeCharacterWritesALoadableCharacter) {
   EXPECT_EQ(c.skin.triangles.size(), static_cast<size_t>(run.summary["triangles"].get<int>()));
   const CliRun bad = run_cli("make-character");
   EXPECT_EQ(bad.exit_code, 2);
+}
+
+// A finger's first joint moves at least this many vertices by at least this weight (the generated
+// mitten gives each 13-44 at weights up to 0.2-0.3; the hand's own weight rules the palm).
+constexpr double kFingerWeight = 0.1;
+constexpr int kFingerVertices = 10;
+
+TEST(PoseLibraryCli, MakeCharacterWithFingersWritesTheSixtyFiveJointLayoutWithSkinnedFingers) {
+  TempDir dir("make_character_fingers");
+  const CliRun run = run_cli("make-character --fingers -o '" + dir.path + "/c.glb' --json");
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_EQ(run.summary["joints"], 65);
+  EXPECT_EQ(run.summary["fingers"], true);
+  const io::Character c = load_ok(dir.path + "/c.glb");
+  ASSERT_EQ(c.skeleton.joint_count(), 65);
+  EXPECT_GE(rig::build_body(c.skeleton).pairs.size(), 600u) << "a real character's pair count";
+  // Every finger moves skin (the surface's voxels fuse the fingers into a mitten, so each finger
+  // joint shares its vertices with the hand and its neighbours), and the loader gives it human
+  // finger limits by its Mixamo name.
+  for (const std::string side : {"Left", "Right"})
+    for (const std::string finger : {"Thumb", "Index", "Middle", "Ring", "Pinky"}) {
+      const std::string name = side + "Hand" + finger + "1";
+      int joint = -1;
+      for (int j = 0; j < c.skeleton.joint_count(); ++j)
+        if (c.skeleton.joint(j).name == name) joint = j;
+      ASSERT_GE(joint, 0) << name;
+      int moved = 0;
+      for (size_t v = 0; v < c.skin.joints.size(); ++v)
+        for (int k = 0; k < 4; ++k) moved += c.skin.joints[v][k] == joint && c.skin.weights[v][k] >= kFingerWeight;
+      EXPECT_GE(moved, kFingerVertices) << name << " moves too little skin";
+      EXPECT_TRUE(std::any_of(c.limit_report.begin(), c.limit_report.end(), [&](const std::string& line) {
+        return line.rfind(name + ": finger limits", 0) == 0;
+      })) << name;
+    }
 }
 
 }  // namespace
