@@ -91,7 +91,7 @@ constexpr int kStopSignalCount = sizeof(kStopSignals) / sizeof(kStopSignals[0]);
 struct TempSlot {
   std::atomic<bool> taken{false};      // owned by a write
   std::atomic<bool> published{false};  // `path` is complete and may be unlinked
-  char path[kTempPathBytes];
+  char path[kTempPathBytes] = {};  // initialised so that g_slots is zero-initialised data, not set up at start-up
 };
 TempSlot g_slots[kTempSlots];
 
