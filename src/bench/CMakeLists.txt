@@ -11,11 +11,18 @@ target_compile_options(untangle_rrt_peer PRIVATE ${UNTANGLE_WARNINGS})
 
 # --peers times untangle-cli's own interpolate pipeline (cli/interpolate_run.h), in process and as
 # the built executable.
-add_executable(untangle-bench untangle_bench.cc bench_util.cc peers_bench.cc run_command.cc)
+add_executable(untangle-bench untangle_bench.cc bench_util.cc peers_bench.cc run_command.cc startup_figures.cc)
 target_link_libraries(untangle-bench PRIVATE untangle_io untangle_solver untangle_rrt_peer untangle_cli_commands)
 target_compile_options(untangle-bench PRIVATE ${UNTANGLE_WARNINGS})
 set_target_properties(untangle-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-add_dependencies(untangle-bench untangle-cli)
+add_dependencies(untangle-bench untangle-bench-plain untangle-cli)
+# The start-up figures time untangle-cli (and untangle-cli-mesh) against a plain Eigen program of
+# about its size (startup_figures.h), all three next to untangle-bench.
+add_executable(untangle-bench-plain plain_program.cc)
+target_link_libraries(untangle-bench-plain PRIVATE untangle_solver)
+target_link_options(untangle-bench-plain PRIVATE LINKER:--as-needed)
+target_compile_options(untangle-bench-plain PRIVATE ${UNTANGLE_WARNINGS})
+set_target_properties(untangle-bench-plain PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The editor's frame loop under load (headless); links the app, so it lives beside the solver bench.
 add_executable(untangle-bench-editor editor_bench.cc)

@@ -8,6 +8,7 @@
 
 #include "bench/bench_util.h"
 #include "bench/peers_bench.h"
+#include "bench/startup_figures.h"
 #include "io/character.h"
 #include "rig/body.h"
 #include "rig/motion.h"
@@ -141,6 +142,7 @@ int run_solver_table(const std::string& dir) {
                 *std::min_element(pair_length.begin(), pair_length.end()),
                 *std::max_element(pair_length.begin(), pair_length.end()),
                 *std::max_element(pair_corner.begin(), pair_corner.end()));
+  bench::print_startup_figures();
   return 0;
 }
 
