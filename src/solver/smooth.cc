@@ -15,7 +15,7 @@ namespace {
 // Raw solver paths are dense (steps of a few milliradians near obstacles). The least clearance
 // over a run only sets how much margin a shortcut may give up there, so it is read from every
 // kRawStride-th pose rather than from all of them.
-constexpr int kRawStride = 4;
+constexpr int kRawStride = 16;
 // Corners flatter than this (degrees) are not cut: what a cut would gain no player shows.
 constexpr double kFlatCornerDeg = 1.0;
 // Relaxation moves a frame this far toward its neighbours' midpoint (or half as far when that is not
