@@ -16,6 +16,8 @@ inline void turn_columns(Mat3& m, int a, int b, double angle) {
   m.col(a) = c * ca + s * cb;
   m.col(b) = c * cb - s * ca;
 }
+
+inline bool is_identity(const Quat& r) { return r.x() == 0.0 && r.y() == 0.0 && r.z() == 0.0 && r.w() == 1.0; }
 }  // namespace
 
 void forward_kinematics(const Skeleton& skeleton, const VecX& q, JointFrames& out) {
@@ -28,13 +30,14 @@ void forward_kinematics(const Skeleton& skeleton, const VecX& q, JointFrames& ou
   for (int j = 0; j < n; ++j) {
     const Joint& joint = skeleton.joint(j);
     const double x = q[3 * j], y = q[3 * j + 1], z = q[3 * j + 2];
-    const Mat3 parent_rotation = joint.parent < 0 ? frame_rotation : out.rotation[joint.parent];
+    const Mat3& parent_rotation = joint.parent < 0 ? frame_rotation : out.rotation[joint.parent];
     out.position[j] = joint.parent < 0 ? Vec3(frame_origin + frame_rotation * joint.offset)
                                        : Vec3(out.position[joint.parent] + parent_rotation * joint.offset);
     // Turn the frame about its z, then y, then x axis: each turn mixes two columns, which is
     // cheaper than building and multiplying three rotation matrices. With turned axes the turns
     // happen in parent · rest · axes, and axes⁻¹ takes the result back to the joint's own frame.
-    Mat3 m = parent_rotation * joint.rest.toRotationMatrix();
+    // (An identity rest, as in most rigs, multiplies by 1 and 0 only: skipping it changes no bit.)
+    Mat3 m = is_identity(joint.rest) ? parent_rotation : Mat3(parent_rotation * joint.rest.toRotationMatrix());
     const bool turned = skeleton.has_turned_axes(j);
     Mat3 axes;
     if (turned) {

@@ -21,6 +21,10 @@ ClosestPoints closest_points(const Vec3& p1, const Vec3& q1, const Vec3& p2, con
 // Minimises |p1 + s d1 - p2 - t d2|^2 over the unit square: solve the unconstrained 2x2 system,
 // clamp s, recompute the best t for that s, clamp it, and recompute s for that t. For convex
 // quadratics on a box this two-pass clamp finds the minimiser.
+// The common case (neither segment a point) has no data-dependent branch: whether t needs its
+// clamp is a coin toss per pair, and a mispredicted branch costs more than the division the
+// select wastes. (b * 0 - c) and (b * 1 - c) are exactly -c and b - c, so the bits are those of
+// the branching form.
 inline void closest_parameters(const Vec3& p1, const Vec3& d1, double a, const Vec3& p2, const Vec3& d2, double e,
                                double& s, double& t, Vec3& separation) {
   constexpr double kTiny = 1e-14;
@@ -40,14 +44,10 @@ inline void closest_parameters(const Vec3& p1, const Vec3& d1, double a, const V
       const double b = d1.dot(d2);
       const double denom = a * e - b * b;  // >= 0; 0 when parallel
       s = denom > kTiny * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
+      const double t_free = (b * s + f) / e;
+      t = std::clamp(t_free, 0.0, 1.0);
+      const double s_clamped = std::clamp((b * t - c) / a, 0.0, 1.0);
+      s = t == t_free ? s : s_clamped;
     }
   }
   separation = r + s * d1 - t * d2;

@@ -1,4 +1,5 @@
 add_library(untangle_solver STATIC
+  broad_phase.cc
   certify.cc
   constraints.cc
   energy.cc

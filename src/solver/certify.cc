@@ -64,8 +64,9 @@ double certified_fraction(const ClearanceBound& bound, const rig::Skeleton& skel
   double s = 1.0;
   for (int p = 0; p < bound.pair_count(); ++p) {
     const double b = bound.pair_bound(p, turn);
-    if (b <= 0.0) continue;
-    s = std::min(s, std::max(0.0, keep * clearances[p]) / b);
+    // Divide only for the pairs that shorten the step (few): room / b < s  <=>  room < s * b.
+    const double room = std::max(0.0, keep * clearances[p]);
+    if (b > 0.0 && room < s * b) s = std::min(s, room / b);
   }
   return s;
 }

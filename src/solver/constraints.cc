@@ -70,13 +70,14 @@ Projection project_step(const rig::Skeleton& skeleton, const rig::JointFrames& f
   };
   // Without pins the projection is one row at most: closed form, no matrices (the interpolation's
   // hot path).
+  VecX g;  // the unpinned energy row, reused across rounds
   auto solve_unpinned = [&](const VecX& start, bool with_energy_row) {
     VecX x = start;
     for (int round = 0; round < 8; ++round) {
       for (int k = 0; k < n; ++k)
         if (held[k]) x[k] = 0.0;
       if (with_energy_row) {
-        VecX g = *gradient;
+        g = *gradient;
         for (int k = 0; k < n; ++k)
           if (held[k]) g[k] = 0.0;
         const double gg = g.squaredNorm();

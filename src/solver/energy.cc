@@ -1,14 +1,24 @@
 #include "solver/energy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "rig/segment_distance.h"
+#include "solver/energy_terms.h"
 
 namespace untangle::solver {
 
-RepulsiveEnergy::RepulsiveEnergy(const rig::Skeleton& skeleton, const rig::Body& body)
-    : skeleton_(skeleton), body_(body) {}
+RepulsiveEnergy::RepulsiveEnergy(const rig::Skeleton& skeleton, const rig::Body& body, BroadPhase broad_phase)
+    : skeleton_(skeleton), body_(body), broad_(broad_phase) {
+  pairs_.reserve(body.pairs.size());
+  for (const rig::SegmentPair& p : body.pairs) {
+    const rig::Segment& sa = body.segments[p.a];
+    const rig::Segment& sb = body.segments[p.b];
+    pairs_.push_back({p.a, p.b, sa.joint, sb.joint, sa.radius, sb.radius});
+  }
+  for (int k = 3; k < skeleton.coordinate_count(); ++k)
+    if (skeleton.is_free(k)) free_coordinates_.push_back(k);
+}
 
 EnergySample RepulsiveEnergy::evaluate(const VecX& q, std::vector<double>* clearances) const {
   return accumulate(q, false, clearances);
@@ -26,14 +36,19 @@ EnergySample RepulsiveEnergy::evaluate_with_gradient(const VecX& q, VecX& gradie
     force_[p] += force_[j];
     torque_[p] += torque_[j];
   }
-  for (int j = 1; j < n; ++j) {
-    const Vec3 moment = torque_[j] - frames_.position[j].cross(force_[j]);
-    for (int a = 0; a < 3; ++a)
-      if (skeleton_.is_free(3 * j + a)) gradient[3 * j + a] = frames_.axes[j].col(a).dot(moment);
+  // Only coordinates that move get a component (the root and locked axes stay 0).
+  int last_joint = -1;
+  Vec3 moment = Vec3::Zero();
+  for (int k : free_coordinates_) {
+    const int j = k / 3;
+    if (j != last_joint) {
+      moment = torque_[j] - frames_.position[j].cross(force_[j]);
+      last_joint = j;
+    }
+    gradient[k] = frames_.axes[j].col(k % 3).dot(moment);
   }
   return sample;
 }
-
 
 void RepulsiveEnergy::place_segments(const VecX& q) const {
   rig::forward_kinematics(skeleton_, q, frames_);
@@ -49,31 +64,65 @@ void RepulsiveEnergy::place_segments(const VecX& q) const {
   }
 }
 
-// Clearance of one pair at the placed segments; separation and s locate its closest points.
-double RepulsiveEnergy::pair_clearance(int pair, Vec3& separation, double& s) const {
-  const int ia = body_.pairs[pair].a, ib = body_.pairs[pair].b;
-  double t;
-  rig::closest_parameters(start_[ia], axis_[ia], length2_[ia], start_[ib], axis_[ib], length2_[ib], s, t, separation);
-  return separation.norm() - body_.segments[ia].radius - body_.segments[ib].radius;
+void RepulsiveEnergy::exact_pairs(Sums& sums) const {
+  if (sums.with_gradient) exact_loop<true>(sums);
+  else exact_loop<false>(sums);
+}
+
+// The hot loop of the exact energy, written out (no Term in between) so that the compiler keeps
+// one pair's values in registers and can overlap consecutive pairs' divisions and square roots.
+template <bool kGradient>
+void RepulsiveEnergy::exact_loop(Sums& sums) const {
+  double* const clearances = sums.clearances ? sums.clearances->data() : nullptr;
+  // Raw pointers: the force stores below would otherwise make the compiler reload each vector's
+  // data pointer for every pair.
+  const Vec3* const start = start_.data();
+  const Vec3* const axis = axis_.data();
+  const double* const length2 = length2_.data();
+  Vec3* const force = force_.data();
+  Vec3* const torque = torque_.data();
+  EnergySample& sample = sums.sample;
+  const int count = static_cast<int>(pairs_.size());
+  for (int i = 0; i < count; ++i) {
+    const PairData& p = pairs_[i];
+    double s, distance;
+    Vec3 separation;
+    const double d = pair_geometry(start, axis, length2, p.a, p.b, p.radius_a, p.radius_b, s, separation, distance);
+    if (clearances) clearances[i] = d;
+    if (d < sample.min_clearance) {
+      sample.min_clearance = d;
+      sample.closest_pair = i;
+    }
+    if (d <= 0.0) {
+      sample.energy = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    sample.energy += 1.0 / d;
+    if (kGradient && distance > 0.0) {
+      // As pair_term (energy_terms.h).
+      const Vec3 g = (-1.0 / (d * d * distance)) * separation;
+      const Vec3 moment = (start[p.a] + s * axis[p.a]).cross(g);
+      force[p.joint_a] += g;
+      torque[p.joint_a] += moment;
+      force[p.joint_b] -= g;
+      torque[p.joint_b] -= moment;
+    }
+  }
 }
 
 EnergySample RepulsiveEnergy::clearances_of(const VecX& q, const std::vector<int>& pairs,
                                             std::vector<double>& clearances) const {
   place_segments(q);
   clearances.resize(body_.pairs.size());
-  EnergySample sample;
-  sample.min_clearance = std::numeric_limits<double>::infinity();
-  Vec3 separation;
-  double s;
+  Sums sums;
+  sums.sample.min_clearance = std::numeric_limits<double>::infinity();
+  sums.clearances = &clearances;
+  Term term;
   for (int p : pairs) {
-    const double d = pair_clearance(p, separation, s);
-    clearances[p] = d;
-    if (d < sample.min_clearance) {
-      sample.min_clearance = d;
-      sample.closest_pair = p;
-    }
+    pair_term(p, false, term);
+    note_clearance(p, term.clearance, sums);
   }
-  return sample;
+  return sums.sample;
 }
 
 EnergySample RepulsiveEnergy::accumulate(const VecX& q, bool with_gradient,
@@ -85,40 +134,14 @@ EnergySample RepulsiveEnergy::accumulate(const VecX& q, bool with_gradient,
     torque_.assign(n, Vec3::Zero());
   }
   if (clearances) clearances->resize(body_.pairs.size());
-  EnergySample sample;
-  sample.min_clearance = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < body_.pairs.size(); ++i) {
-    Vec3 separation;
-    double s;
-    const double d = pair_clearance(static_cast<int>(i), separation, s);
-    const double distance = separation.norm();
-    const int ia = body_.pairs[i].a;
-    const rig::Segment& sa = body_.segments[ia];
-    const rig::Segment& sb = body_.segments[body_.pairs[i].b];
-    if (clearances) (*clearances)[i] = d;
-    if (d < sample.min_clearance) {
-      sample.min_clearance = d;
-      sample.closest_pair = static_cast<int>(i);
-    }
-    if (d <= 0.0) {
-      sample.energy = std::numeric_limits<double>::infinity();
-      continue;
-    }
-    sample.energy += 1.0 / d;
-    if (with_gradient && distance > 0.0) {
-      // dE/dD = -1/D^2 along the unit separation on the first closest point, opposite on the
-      // second. The second point is on1 - separation and separation x g = 0, so both torques
-      // about the origin are on1 x g.
-      const Vec3 g = (-1.0 / (d * d * distance)) * separation;
-      const Vec3 on1 = start_[ia] + s * axis_[ia];
-      const Vec3 moment = on1.cross(g);
-      force_[sa.joint] += g;
-      torque_[sa.joint] += moment;
-      force_[sb.joint] -= g;
-      torque_[sb.joint] -= moment;
-    }
-  }
-  return sample;
+  Sums sums;
+  sums.sample.min_clearance = std::numeric_limits<double>::infinity();
+  sums.with_gradient = with_gradient;
+  sums.clearances = clearances;
+  if (!broad_.enabled) exact_pairs(sums);
+  else if (snapshots_ == 0) take_snapshot(sums);
+  else reuse_snapshot(sums);
+  return sums.sample;
 }
 
 }  // namespace untangle::solver

@@ -7,6 +7,18 @@
 // and torques are summed up the tree (children into parents); coordinate k of joint j with world
 // axis w at the joint origin o then has dG/dq_k = w . (T_j - o x F_j), where F_j, T_j are the force
 // and torque (about the world origin) on the subtree of j. Cost: O(#pairs + #joints).
+//
+// Broad phase (optional, BroadPhase::enabled): far pairs are evaluated exactly only now and then.
+// At a snapshot (a full exact evaluation) every pair with clearance c >= far_clearance becomes
+// "far"; its 1/c and its force are summed once. Later, a segment whose axis ends have moved by m
+// (world, since the snapshot) carries every point of its axis at most m from where it was, so a far
+// pair's clearance D satisfies |D - c| <= m_a + m_b. While m_a + m_b <= epsilon * c the pair is
+// reused: its energy term 1/c is within epsilon / (1 - epsilon) of the true 1/D (relative), its
+// gradient term is the snapshot's, and its reported clearance is the valid LOWER bound
+// c - m_a - m_b (so certification stays sound). A far pair past that bound is evaluated exactly;
+// when more than refresh_fraction of the far pairs are past it, the evaluation takes a new snapshot.
+// Near pairs are always exact. The energy is then a function of the pose and the snapshot: callers
+// that compare energies (Unfolder) compare only values of one snapshot (snapshots()).
 #include <vector>
 
 #include "core/types.h"
@@ -18,14 +30,22 @@ namespace untangle::solver {
 
 struct EnergySample {
   double energy = 0.0;         // +inf when a pair touches or overlaps
-  double min_clearance = 0.0;  // metres
+  double min_clearance = 0.0;  // metres (a lower bound for far pairs under the broad phase)
   int closest_pair = -1;       // index into Body::pairs
 };
 
-// Evaluates G and its gradient. Holds scratch buffers: one instance per thread.
+struct BroadPhase {
+  bool enabled = false;         // false: every pair exact at every evaluation
+  double far_clearance = 0.15;  // metres: pairs at least this clear at a snapshot are far
+  double epsilon = 0.1;         // reuse a far pair while its clearance may have changed by <= epsilon of it
+  double refresh_fraction = 0.25;  // a new snapshot once more far pairs than this fraction are past the bound
+};
+
+// Evaluates G and its gradient. Holds scratch buffers (and the broad phase's snapshot): one
+// instance per thread, and per walk when the broad phase is on.
 class RepulsiveEnergy {
  public:
-  RepulsiveEnergy(const rig::Skeleton& skeleton, const rig::Body& body);
+  RepulsiveEnergy(const rig::Skeleton& skeleton, const rig::Body& body, BroadPhase broad_phase = {});
 
   // q  #coordinates pose. Fills clearances (#pairs) when given.
   EnergySample evaluate(const VecX& q, std::vector<double>* clearances = nullptr) const;
@@ -35,25 +55,68 @@ class RepulsiveEnergy {
 
   // Clearances of the listed pairs only (#pairs entries; the others keep their values), for
   // checks that have already ruled the rest out. Returns the smallest of them and its pair;
-  // energy is left 0 (a partial sum means nothing).
+  // energy is left 0 (a partial sum means nothing). Always exact.
   EnergySample clearances_of(const VecX& q, const std::vector<int>& pairs, std::vector<double>& clearances) const;
 
   // Frames of the last evaluation (valid until the next call).
   const rig::JointFrames& frames() const { return frames_; }
   const rig::Skeleton& skeleton() const { return skeleton_; }
   const rig::Body& body() const { return body_; }
+  // How many broad-phase snapshots have been taken (energies of one snapshot compare; 0 when off).
+  int snapshots() const { return snapshots_; }
+  // Far pairs of the current snapshot (0 when the broad phase is off).
+  int far_pairs() const { return static_cast<int>(far_.size()); }
 
  private:
+  // What the hot loop reads of a pair, contiguous (Segment carries a name and more).
+  struct PairData {
+    int a, b;              // segments
+    int joint_a, joint_b;  // their carrying joints
+    double radius_a, radius_b;
+  };
+  // One pair's term at the placed segments.
+  struct Term {
+    double clearance = 0.0;
+    Vec3 force = Vec3::Zero(), moment = Vec3::Zero();  // on the first segment's joint (the second gets minus)
+  };
+  // Running sums of one evaluation.
+  struct Sums {
+    EnergySample sample;
+    bool with_gradient = false;
+    std::vector<double>* clearances = nullptr;
+  };
+
   EnergySample accumulate(const VecX& q, bool with_gradient, std::vector<double>* clearances) const;
   void place_segments(const VecX& q) const;  // FK, then each segment's start and axis
-  double pair_clearance(int pair, Vec3& separation, double& s) const;
+  // Clearance of pair i and, when with_gradient, its force and moment; forces only when clear.
+  void pair_term(int i, bool with_gradient, Term& term) const;
+  void add_term(int i, const Term& term, double sign, Sums& sums) const;  // into energy, force_, torque_
+  void note_clearance(int i, double d, Sums& sums) const;
+  void exact_pairs(Sums& sums) const;
+  template <bool kGradient>
+  void exact_loop(Sums& sums) const;
+  // Broad phase: a full exact evaluation that becomes the new snapshot, or the reuse of the last.
+  void take_snapshot(Sums& sums) const;
+  void reuse_snapshot(Sums& sums) const;
 
   const rig::Skeleton& skeleton_;
   const rig::Body& body_;
+  const BroadPhase broad_;
+  std::vector<PairData> pairs_;
+  std::vector<int> free_coordinates_;  // coordinates the gradient fills
   mutable rig::JointFrames frames_;
   mutable std::vector<Vec3> force_, torque_;
   mutable std::vector<Vec3> start_, axis_;  // per segment, of the last evaluation
   mutable std::vector<double> length2_;
+  // Broad-phase snapshot.
+  mutable int snapshots_ = 0;
+  mutable std::vector<Vec3> snap_start_, snap_end_;  // per segment
+  mutable std::vector<Term> snap_terms_;             // per pair
+  mutable std::vector<int> near_, far_;
+  mutable std::vector<Vec3> far_force_, far_torque_;  // per joint, summed over the far pairs
+  mutable double far_energy_ = 0.0, far_least_ = 0.0;
+  mutable int far_least_pair_ = -1;
+  mutable std::vector<double> moved_;  // per segment, since the snapshot
 };
 
 }  // namespace untangle::solver

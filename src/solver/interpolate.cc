@@ -16,28 +16,31 @@ const char* route_name(Route route) {
 
 Interpolator::Interpolator(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& a, const VecX& b,
                            InterpolateOptions options)
-    : skeleton_(skeleton), body_(body), energy_(skeleton, body), bound_(skeleton, body), options_(std::move(options)) {
+    : skeleton_(skeleton),
+      energies_{RepulsiveEnergy(skeleton, body, options.broad_phase), RepulsiveEnergy(skeleton, body, options.broad_phase)},
+      bound_(skeleton, body),
+      checker_(skeleton, body),
+      options_(std::move(options)) {
+  for (int k = 0; k < skeleton.coordinate_count(); ++k)
+    if (!skeleton.is_free(k)) held_.push_back(k);
   fronts_[0].trajectory.push_back(a);
   fronts_[1].trajectory.push_back(b);
-  evaluate(fronts_[0]);
-  evaluate(fronts_[1]);
+  evaluate(0);
+  evaluate(1);
   best_gap_ = gap();
   if (!std::isfinite(fronts_[0].sample.energy) || !std::isfinite(fronts_[1].sample.energy)) stuck_ = true;
 }
 
-void Interpolator::evaluate(Front& f) {
-  f.sample = energy_.evaluate_with_gradient(f.trajectory.back(), f.gradient, &f.clearances);
-  f.frames = energy_.frames();
+void Interpolator::evaluate(int front) {
+  Front& f = fronts_[front];
+  f.sample = energies_[front].evaluate_with_gradient(f.trajectory.back(), f.gradient, &f.clearances);
 }
 
-VecX Interpolator::free_part(const VecX& v) const {
-  VecX out = v;
-  for (int k = 0; k < skeleton_.coordinate_count(); ++k)
-    if (!skeleton_.is_free(k)) out[k] = 0.0;
-  return out;
+double Interpolator::gap() const {
+  gap_ = front(1) - front(0);
+  for (int k : held_) gap_[k] = 0.0;
+  return gap_.norm();
 }
-
-double Interpolator::gap() const { return free_part(front(1) - front(0)).norm(); }
 
 double Interpolator::min_clearance() const {
   return std::min(fronts_[0].sample.min_clearance, fronts_[1].sample.min_clearance);
@@ -52,28 +55,33 @@ bool Interpolator::step() {
   ++iterations_;
   const int h = fronts_[0].sample.energy > fronts_[1].sample.energy ? 0 : 1;
   Front& mover = fronts_[h];
-  const VecX& target = front(1 - h);
+  const Front& other = fronts_[1 - h];
+  const VecX& target = other.trajectory.back();
   const VecX& q = mover.trajectory.back();
-  const VecX delta = free_part(target - q);
-  const double distance = delta.norm();
+  delta_ = target - q;
+  for (int k : held_) delta_[k] = 0.0;
+  const double distance = delta_.norm();
 
-  // Close enough: join by one straight step if it is certified.
-  if (distance < 1e-12 || (distance < options_.meet_tolerance && check_path(skeleton_, body_, {q, target}).intersection_free)) {
+  // Close enough: join by one straight step if it is certified. Both ends' clearances are known
+  // (exact, or lower bounds under the broad phase): only the step between them is checked.
+  if (distance < 1e-12 ||
+      (distance < options_.meet_tolerance && checker_.step_clear(q, mover.clearances, target, other.clearances, 0.0))) {
     met_ = true;
     return false;
   }
 
-  Projection projected = project_step(skeleton_, mover.frames, q, delta, options_.pins, &mover.gradient, options_.projection);
+  const rig::JointFrames& frames = energies_[h].frames();  // of the mover's last evaluation
+  Projection projected = project_step(skeleton_, frames, q, delta_, options_.pins, &mover.gradient, options_.projection);
   if (projected.energy_row_singular || projected.step.norm() < 1e-12)
-    projected = project_step(skeleton_, mover.frames, q, -mover.gradient, options_.pins, nullptr, options_.projection);
+    projected = project_step(skeleton_, frames, q, -mover.gradient, options_.pins, nullptr, options_.projection);
   const double norm = projected.step.norm();
   if (norm > 1e-12) {
-    VecX dq = projected.step * (std::min(options_.step, distance) / norm);
-    dq *= limit_fraction(skeleton_, q, dq);
-    dq *= certified_fraction(bound_, skeleton_, mover.clearances, dq, options_.keep_clearance);
-    if (dq.norm() > 0.0) {
-      mover.trajectory.push_back(q + dq);
-      evaluate(mover);
+    dq_ = projected.step * (std::min(options_.step, distance) / norm);
+    dq_ *= limit_fraction(skeleton_, q, dq_);
+    dq_ *= certified_fraction(bound_, skeleton_, mover.clearances, dq_, options_.keep_clearance);
+    if (dq_.norm() > 0.0) {
+      mover.trajectory.push_back(q + dq_);
+      evaluate(h);
     }
   }
   const double g = gap();

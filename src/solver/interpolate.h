@@ -29,6 +29,7 @@ struct InterpolateOptions {
   bool allow_fallback = true;
   std::vector<Pin> pins;
   ProjectionOptions projection;
+  BroadPhase broad_phase;  // per front (energy.h); the fallback's unfolding has its own in `unfold`
   UnfoldOptions unfold;  // for the fallback route
   // Asked before each iteration (and passed to the fallback's unfolding); false stops the search,
   // which then fails with InterpolateResult::stopped set. See UnfoldOptions::keep_going.
@@ -63,17 +64,19 @@ class Interpolator {
     EnergySample sample;
     VecX gradient;
     std::vector<double> clearances;
-    rig::JointFrames frames;
   };
-  void evaluate(Front& f);
-  VecX free_part(const VecX& v) const;
+  void evaluate(int front);
 
   const rig::Skeleton& skeleton_;
-  const rig::Body& body_;
-  RepulsiveEnergy energy_;
+  // One energy per front: its frames() are that front's, and a broad phase's snapshot follows one walk.
+  RepulsiveEnergy energies_[2];
   ClearanceBound bound_;
+  MotionChecker checker_;  // for the meeting step
   InterpolateOptions options_;
+  std::vector<int> held_;  // coordinates that never move
   Front fronts_[2];
+  mutable VecX gap_;       // scratch of gap()
+  VecX delta_, dq_;        // scratch of step()
   int iterations_ = 0;
   bool met_ = false;
   bool stuck_ = false;

@@ -48,12 +48,13 @@ bool Unfolder::clear_enough() {
 
 Unfolder::Unfolder(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& start, UnfoldOptions options)
     : skeleton_(skeleton),
-      energy_(skeleton, body),
+      energy_(skeleton, body, options.broad_phase),
       bound_(skeleton, body),
       options_(std::move(options)),
       q_(start),
       step_length_(options_.step) {
   sample_ = energy_.evaluate_with_gradient(q_, gradient_, &clearances_);
+  snapshot_ = energy_.snapshots();
   if (!std::isfinite(sample_.energy)) reason_ = StopReason::kTouching;
   else clear_enough();
   history_.push_back(sample_.energy);
@@ -76,17 +77,24 @@ bool Unfolder::step() {
   // Try the current step length; halve until the energy drops (the step is always certified).
   const RepulsiveEnergy& e = energy_;
   for (;;) {
-    VecX dq = projected.step * (step_length_ / norm);
-    dq *= limit_fraction(skeleton_, q_, dq);
-    dq *= certified_fraction(bound_, skeleton_, clearances_, dq, options_.keep_clearance);
-    const VecX candidate = q_ + dq;
-    VecX gradient;
-    std::vector<double> clearances;
-    const EnergySample trial = e.evaluate_with_gradient(candidate, gradient, &clearances);
-    if (trial.energy < sample_.energy && dq.norm() > 0.0) {
-      q_ = candidate;
-      clearances_.swap(clearances);
-      gradient_.swap(gradient);
+    dq_ = projected.step * (step_length_ / norm);
+    dq_ *= limit_fraction(skeleton_, q_, dq_);
+    dq_ *= certified_fraction(bound_, skeleton_, clearances_, dq_, options_.keep_clearance);
+    candidate_ = q_ + dq_;
+    EnergySample trial = e.evaluate_with_gradient(candidate_, trial_gradient_, &trial_clearances_);
+    if (e.snapshots() != snapshot_) {
+      // Under the broad phase a new snapshot changed the far pairs' terms: the energy to beat is
+      // the current pose's under it (energies compare within one snapshot), and the candidate is
+      // evaluated once more so that frames() are its own. A further snapshot in between is let
+      // be: the two then differ by at most the broad phase's stated error.
+      sample_.energy = e.evaluate(q_).energy;
+      trial = e.evaluate_with_gradient(candidate_, trial_gradient_, &trial_clearances_);
+      snapshot_ = e.snapshots();
+    }
+    if (trial.energy < sample_.energy && dq_.norm() > 0.0) {
+      q_.swap(candidate_);
+      clearances_.swap(trial_clearances_);
+      gradient_.swap(trial_gradient_);
       sample_ = trial;
       step_length_ = std::min(options_.step, step_length_ * 1.25);
       break;

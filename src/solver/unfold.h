@@ -29,6 +29,8 @@ struct UnfoldOptions {
   double until_clear = 0.0;
   std::vector<Pin> pins;
   ProjectionOptions projection;
+  // Off: the exact energy at every step. On: far pairs reuse their last exact term (energy.h).
+  BroadPhase broad_phase;
   // Asked before each step of unfold(); false stops the walk (kStopped). How the caller bounds
   // the walk beyond max_steps, such as untangle-cli's wall-time limit (the solver keeps no clock).
   std::function<bool()> keep_going;
@@ -78,6 +80,9 @@ class Unfolder {
   VecX q_, gradient_;
   EnergySample sample_;
   std::vector<double> clearances_;
+  VecX dq_, candidate_, trial_gradient_;  // scratch of step(), kept to spare allocations
+  std::vector<double> trial_clearances_;
+  int snapshot_ = 0;  // the broad phase's snapshot sample_ was computed under
   std::vector<double> history_;  // energy per accepted step
   double step_length_;
   int steps_ = 0;
