@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/scaling_bench.h"
 #include "io/character.h"
 #include "rig/body.h"
 #include "rig/motion.h"
@@ -152,5 +153,13 @@ int main(int argc, char** argv) {
                 *std::min_element(pair_length.begin(), pair_length.end()),
                 *std::max_element(pair_length.begin(), pair_length.end()),
                 *std::max_element(pair_corner.begin(), pair_corner.end()));
+  // Larger rigs, built from this one (scaling_bench.h).
+  bench::ScalingInput scaling{&skeleton, {}, {}};
+  for (int i = 0; i < 12; ++i) scaling.unfold_poses.push_back(*io::match_pose(rig_file, load_or_die(pose_file(dir, "unfold", i))));
+  for (int i = 0; i < 6; ++i)
+    scaling.pairs.emplace_back(*io::match_pose(rig_file, load_or_die(pose_file(dir, "pairs", 2 * i))),
+                               *io::match_pose(rig_file, load_or_die(pose_file(dir, "pairs", 2 * i + 1))));
+  std::printf("\n");
+  bench::print_scaling_table(scaling);
   return 0;
 }
