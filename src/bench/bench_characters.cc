@@ -8,9 +8,10 @@ namespace {
 
 constexpr double kDeg = kDegToRad;
 // Finger proportions (metres): a knuckle row in front of the hand joint, three phalanges each
-// longer than the body's 2% segment floor (shorter ones would get no capsule).
+// longer than the body's 2% segment floor (shorter ones would get no capsule), also when three
+// characters one behind the other make the rest extent, which sets that floor, 2.25 m.
 constexpr double kKnuckleReach = 0.09;
-constexpr double kPhalanx[3] = {0.045, 0.04, 0.037};
+constexpr double kPhalanx[3] = {0.05, 0.048, 0.046};
 constexpr double kPhalanxRadius[3] = {0.011, 0.01, 0.009};
 constexpr double kFingerSpread = 0.022;  // between neighbouring fingers across the palm
 
@@ -74,24 +75,24 @@ rig::Skeleton with_fingers(const rig::Skeleton& skeleton) {
   return rig::Skeleton(joints, skeleton.root_frame());
 }
 
-rig::Skeleton side_by_side(const rig::Skeleton& skeleton, int copies, double spacing) {
+rig::Skeleton side_by_side(const std::vector<const rig::Skeleton*>& characters, double spacing) {
   std::vector<rig::Joint> joints;
   rig::Joint root;
   root.name = "Pair";
   root.fixed = true;
   root.limits = {kLocked, kLocked, kLocked};
   joints.push_back(root);
-  const int n = skeleton.joint_count();
-  for (int c = 0; c < copies; ++c) {
-    for (int j = 0; j < n; ++j) {
-      rig::Joint joint = skeleton.joint(j);
+  for (size_t c = 0; c < characters.size(); ++c) {
+    const int first = static_cast<int>(joints.size());
+    for (const rig::Joint& original : characters[c]->joints()) {
+      rig::Joint joint = original;
       joint.name = "C" + std::to_string(c + 1) + joint.name;
-      joint.parent = joint.parent < 0 ? 0 : joint.parent + 1 + c * n;
-      if (j == 0) joint.offset += Vec3(0, 0, c * spacing);
+      joint.parent = joint.parent < 0 ? 0 : joint.parent + first;
+      if (original.parent < 0) joint.offset += Vec3(0, 0, static_cast<double>(c) * spacing);
       joints.push_back(joint);
     }
   }
-  return rig::Skeleton(joints, skeleton.root_frame());
+  return rig::Skeleton(joints, characters.front()->root_frame());
 }
 
 VecX padded_pose(const VecX& q, const rig::Skeleton& skeleton) {

@@ -14,9 +14,9 @@ namespace untangle::bench {
 // old ones, so a pose of the old skeleton extends by zeros (fingers straight, as at rest).
 rig::Skeleton with_fingers(const rig::Skeleton& skeleton);
 
-// `copies` copies of the skeleton under a new fixed root, the i-th shifted by i * spacing along
-// the root frame's z (front to back). A pose of the copies is 3 zeros, then one pose per copy.
-rig::Skeleton side_by_side(const rig::Skeleton& skeleton, int copies, double spacing);
+// The characters under a new fixed root, the i-th shifted by i * spacing along the root frame's z
+// (one behind the other). A pose of the whole is 3 zeros, then one pose per character.
+rig::Skeleton side_by_side(const std::vector<const rig::Skeleton*>& characters, double spacing);
 
 // q of the old skeleton padded with zeros to `skeleton` (with_fingers), or repeated per copy.
 VecX padded_pose(const VecX& q, const rig::Skeleton& skeleton);

@@ -1,7 +1,6 @@
 #include "bench/scaling_bench.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -18,8 +17,6 @@ namespace untangle::bench {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 // The machine is shared: figures are this thread's CPU time (time spent waiting for a core is not
 // the solver's), and the best of several batches is the one least disturbed by cache sharing.
 constexpr int kBatches = 7;
@@ -31,8 +28,9 @@ double cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 // Spacing of characters placed one behind the other (metres): close enough for their limbs to
-// reach each other, far enough that the tangled postures do not already interpenetrate.
-constexpr double kContactSpacing = 0.7;
+// reach each other (the closest pair is 17 mm apart), far enough that the tangled postures do
+// not already interpenetrate (at 0.9 m they do).
+constexpr double kContactSpacing = 1.0;
 
 // Best microseconds per call of `work` (which reports how many calls one run made).
 double best_us_per_call(const std::function<int()>& work) {
@@ -85,11 +83,28 @@ double energy_us(const Rig& rig, const std::vector<VecX>& poses, bool broad) {
   });
 }
 
-void print_energy_row(const Rig& rig, const VecX& start) {
-  const std::vector<VecX> poses = walk_poses(rig, start);
-  const double exact = energy_us(rig, poses, false), broad = energy_us(rig, poses, true);
-  std::printf("%-34s %6d %6zu %9.2f %9.2f %8.3f\n", rig.name.c_str(), rig.skeleton.joint_count(),
-              rig.body.pairs.size(), exact, broad, 1000.0 * broad / rig.body.pairs.size());
+// One row: the exact energy and the broad phase along the walk of every character at once, and
+// (for several characters) along the walk of the first while the others stand still.
+void print_energy_row(const Rig& rig, const std::vector<VecX>& all_move, const std::vector<VecX>& one_moves) {
+  const double exact = energy_us(rig, all_move, false), broad = energy_us(rig, all_move, true);
+  std::printf("%-30s %6d %6zu %6zu %8.2f %8.2f", rig.name.c_str(), rig.skeleton.joint_count(), rig.body.pairs.size(),
+              all_move.size(), exact, broad);
+  if (one_moves.empty()) {
+    std::printf(" %6s %8s %8s\n", "-", "-", "-");
+    return;
+  }
+  std::printf(" %6zu %8.2f %8.2f\n", one_moves.size(), energy_us(rig, one_moves, false), energy_us(rig, one_moves, true));
+}
+
+// The first character walks (its own unfold), the others hold their postures.
+std::vector<VecX> first_walks(const Rig& first, const VecX& start, const std::vector<VecX>& others) {
+  std::vector<VecX> poses;
+  for (const VecX& q : walk_poses(first, start)) {
+    std::vector<VecX> per_character{q};
+    per_character.insert(per_character.end(), others.begin(), others.end());
+    poses.push_back(repeated_pose(per_character));
+  }
+  return poses;
 }
 
 // Milliseconds and steps of each walk, for the exact energy and the broad phase.
@@ -104,11 +119,11 @@ WalkTimes time_unfolds(const Rig& rig, bool broad) {
   solver::UnfoldOptions options;
   options.broad_phase.enabled = broad;
   for (const VecX& q : rig.unfold_poses) {
-    const auto t = Clock::now();
+    const double t = cpu_seconds();
     const solver::UnfoldResult r = solver::unfold(rig.skeleton, rig.body, q, options);
-    w.ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
+    w.ms.push_back(1000.0 * (cpu_seconds() - t));
     w.steps += static_cast<int>(r.path.size()) - 1;
-    w.failed += r.reason == solver::StopReason::kTouching ? 1 : 0;
+    w.failed += r.reason == solver::StopReason::kTouching ? 1 : 0;  // a finger already in the body
   }
   return w;
 }
@@ -119,9 +134,9 @@ WalkTimes time_interpolations(const Rig& rig, bool broad) {
   options.broad_phase.enabled = broad;
   options.unfold.broad_phase.enabled = broad;
   for (size_t i = 0; i < rig.pair_a.size(); ++i) {
-    const auto t = Clock::now();
+    const double t = cpu_seconds();
     const solver::InterpolateResult r = solver::interpolate(rig.skeleton, rig.body, rig.pair_a[i], rig.pair_b[i], options);
-    w.ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
+    w.ms.push_back(1000.0 * (cpu_seconds() - t));
     w.steps += r.iterations;
     w.failed += r.success ? 0 : 1;
   }
@@ -131,7 +146,7 @@ WalkTimes time_interpolations(const Rig& rig, bool broad) {
 void print_walk_row(const char* what, const WalkTimes& w, bool broad) {
   double total = 0.0;
   for (double ms : w.ms) total += ms;
-  std::printf("  %-12s %-6s median %8.2f ms, %6.2f us/step over %d steps, %d failed\n", what, broad ? "broad" : "exact",
+  std::printf("  %-12s %-6s median %8.2f ms, %6.2f us/step over %d steps, %d not started or failed\n", what, broad ? "broad" : "exact",
               median(w.ms), w.steps ? 1000.0 * total / w.steps : 0.0, w.steps, w.failed);
 }
 
@@ -175,19 +190,25 @@ void print_scaling_table(const ScalingInput& input) {
   const VecX& q0 = bench.unfold_poses[0];
   const VecX& q1 = bench.unfold_poses[1];
   const VecX& q2 = bench.unfold_poses[2];
-  Rig two = make_rig("2 characters in contact", side_by_side(base, 2, kContactSpacing));
-  Rig three = make_rig("3 characters in contact", side_by_side(base, 3, kContactSpacing));
-  Rig two_fingered = make_rig("2 fingered characters in contact", side_by_side(fingers.skeleton, 2, kContactSpacing));
+  const VecX& f0 = fingers.unfold_poses[0];
+  const VecX& f1 = fingers.unfold_poses[1];
+  Rig two = make_rig("2 characters in contact", side_by_side({&base, &base}, kContactSpacing));
+  Rig three = make_rig("3 characters in contact", side_by_side({&base, &base, &base}, kContactSpacing));
+  Rig mixed = make_rig("3 in contact, 2 with fingers",
+                       side_by_side({&fingers.skeleton, &fingers.skeleton, &base}, kContactSpacing));
 
   print_step_costs(bench);
-  std::printf("\nscaling: us per energy + gradient along an unfold walk (best of %d batches)\n", kBatches);
-  std::printf("%-34s %6s %6s %9s %9s %8s\n", "rig", "joints", "pairs", "exact us", "broad us", "ns/pair");
-  print_energy_row(bench, q0);
-  print_energy_row(fingers, fingers.unfold_poses[0]);
-  print_energy_row(two, repeated_pose({q0, q1}));
-  print_energy_row(three, repeated_pose({q0, q1, q2}));
-  print_energy_row(two_fingered, repeated_pose({fingers.unfold_poses[0], fingers.unfold_poses[1]}));
-  std::printf("\n%s (%d joints, %zu pairs): the %zu benchmark postures and pairs, fingers straight\n",
+  std::printf("\nscaling: us per energy + gradient along unfold walks, best of %d batches of thread CPU time\n",
+              kBatches);
+  std::printf("%-30s %6s %6s %24s %24s\n", "", "", "", "all walk: poses, us", "the first walks: poses, us");
+  std::printf("%-30s %6s %6s %6s %8s %8s %6s %8s %8s\n", "rig", "joints", "pairs", "", "exact", "broad", "", "exact",
+              "broad");
+  print_energy_row(bench, walk_poses(bench, q0), {});
+  print_energy_row(fingers, walk_poses(fingers, f0), {});
+  print_energy_row(two, walk_poses(two, repeated_pose({q0, q1})), first_walks(bench, q0, {q1}));
+  print_energy_row(three, walk_poses(three, repeated_pose({q0, q1, q2})), first_walks(bench, q0, {q1, q2}));
+  print_energy_row(mixed, walk_poses(mixed, repeated_pose({f0, f1, q2})), first_walks(fingers, f0, {f1, q2}));
+  std::printf("\n%s (%d joints, %zu pairs): the %zu benchmark postures and pairs, fingers straight (CPU time)\n",
               fingers.name.c_str(), fingers.skeleton.joint_count(), fingers.body.pairs.size(),
               fingers.unfold_poses.size());
   for (bool broad : {false, true}) {

@@ -9,6 +9,8 @@ namespace untangle::solver {
 
 void RepulsiveEnergy::take_snapshot(Sums& sums) const {
   ++snapshots_;
+  reuses_ = 0;
+  snapshot_stale_ = false;
   const int n = skeleton_.joint_count();
   const int pairs = static_cast<int>(pairs_.size());
   snap_terms_.resize(pairs);
@@ -69,16 +71,20 @@ void RepulsiveEnergy::reuse_snapshot(Sums& sums) const {
   if (!all_within) {
     const auto past = std::count_if(far_.begin(), far_.end(), past_bound);
     if (static_cast<double>(past) > broad_.refresh_fraction * static_cast<double>(far_.size())) {
+      if (reuses_ < kMinReuses) {
+        // The motion outruns the bounds: snapshots would cost more than they save for a while.
+        ++snapshots_;  // exact values from here on: a new basis to compare within
+        exact_left_ = kBackOff;
+        exact_pairs(sums);
+        return;
+      }
       take_snapshot(sums);
       return;
     }
   }
+  ++reuses_;
+  exact_pairs(sums, &near_);
   Term term;
-  for (int i : near_) {
-    pair_term(i, sums.with_gradient, term);
-    note_clearance(i, term.clearance, sums);
-    add_term(i, term, 1.0, sums);
-  }
   sums.sample.energy += far_energy_;
   if (sums.with_gradient)
     for (int j = 0; j < skeleton_.joint_count(); ++j) {

@@ -64,15 +64,17 @@ void RepulsiveEnergy::place_segments(const VecX& q) const {
   }
 }
 
-void RepulsiveEnergy::exact_pairs(Sums& sums) const {
-  if (sums.with_gradient) exact_loop<true>(sums);
-  else exact_loop<false>(sums);
+void RepulsiveEnergy::exact_pairs(Sums& sums, const std::vector<int>* only) const {
+  const int* list = only ? only->data() : nullptr;
+  const int count = static_cast<int>(only ? only->size() : pairs_.size());
+  if (sums.with_gradient) exact_loop<true>(sums, list, count);
+  else exact_loop<false>(sums, list, count);
 }
 
 // The hot loop of the exact energy, written out (no Term in between) so that the compiler keeps
 // one pair's values in registers and can overlap consecutive pairs' divisions and square roots.
 template <bool kGradient>
-void RepulsiveEnergy::exact_loop(Sums& sums) const {
+void RepulsiveEnergy::exact_loop(Sums& sums, const int* only, int count) const {
   double* const clearances = sums.clearances ? sums.clearances->data() : nullptr;
   // Raw pointers: the force stores below would otherwise make the compiler reload each vector's
   // data pointer for every pair.
@@ -82,8 +84,8 @@ void RepulsiveEnergy::exact_loop(Sums& sums) const {
   Vec3* const force = force_.data();
   Vec3* const torque = torque_.data();
   EnergySample& sample = sums.sample;
-  const int count = static_cast<int>(pairs_.size());
-  for (int i = 0; i < count; ++i) {
+  for (int k = 0; k < count; ++k) {
+    const int i = only ? only[k] : k;
     const PairData& p = pairs_[i];
     double s, distance;
     Vec3 separation;
@@ -138,9 +140,17 @@ EnergySample RepulsiveEnergy::accumulate(const VecX& q, bool with_gradient,
   sums.sample.min_clearance = std::numeric_limits<double>::infinity();
   sums.with_gradient = with_gradient;
   sums.clearances = clearances;
-  if (!broad_.enabled) exact_pairs(sums);
-  else if (snapshots_ == 0) take_snapshot(sums);
-  else reuse_snapshot(sums);
+  if (!broad_.enabled) {
+    exact_pairs(sums);
+  } else if (exact_left_ > 0) {
+    --exact_left_;
+    exact_pairs(sums);
+    if (exact_left_ == 0) snapshot_stale_ = true;
+  } else if (snapshots_ == 0 || snapshot_stale_) {
+    take_snapshot(sums);
+  } else {
+    reuse_snapshot(sums);
+  }
   return sums.sample;
 }
 

@@ -19,6 +19,8 @@
 // when more than refresh_fraction of the far pairs are past it, the evaluation takes a new snapshot.
 // Near pairs are always exact. The energy is then a function of the pose and the snapshot: callers
 // that compare energies (Unfolder) compare only values of one snapshot (snapshots()).
+// When the motion outruns the bounds (a snapshot reused fewer than kMinReuses times), the next
+// kBackOff evaluations are plain exact ones: then the broad phase costs no more than the exact path.
 #include <vector>
 
 #include "core/types.h"
@@ -38,8 +40,13 @@ struct BroadPhase {
   bool enabled = false;         // false: every pair exact at every evaluation
   double far_clearance = 0.15;  // metres: pairs at least this clear at a snapshot are far
   double epsilon = 0.1;         // reuse a far pair while its clearance may have changed by <= epsilon of it
-  double refresh_fraction = 0.25;  // a new snapshot once more far pairs than this fraction are past the bound
+  double refresh_fraction = 0.1;   // a new snapshot once more far pairs than this fraction are past the bound
 };
+
+// A snapshot reused fewer times than this before it needs renewing did not pay for itself...
+constexpr int kMinReuses = 4;
+// ... and then this many evaluations go exact before the next snapshot is tried.
+constexpr int kBackOff = 8;
 
 // Evaluates G and its gradient. Holds scratch buffers (and the broad phase's snapshot): one
 // instance per thread, and per walk when the broad phase is on.
@@ -62,7 +69,8 @@ class RepulsiveEnergy {
   const rig::JointFrames& frames() const { return frames_; }
   const rig::Skeleton& skeleton() const { return skeleton_; }
   const rig::Body& body() const { return body_; }
-  // How many broad-phase snapshots have been taken (energies of one snapshot compare; 0 when off).
+  // How many times the broad phase changed what far pairs contribute: a new snapshot, or a switch
+  // to exact evaluations (energies of one count compare; 0 when off).
   int snapshots() const { return snapshots_; }
   // Far pairs of the current snapshot (0 when the broad phase is off).
   int far_pairs() const { return static_cast<int>(far_.size()); }
@@ -92,9 +100,10 @@ class RepulsiveEnergy {
   void pair_term(int i, bool with_gradient, Term& term) const;
   void add_term(int i, const Term& term, double sign, Sums& sums) const;  // into energy, force_, torque_
   void note_clearance(int i, double d, Sums& sums) const;
-  void exact_pairs(Sums& sums) const;
+  // The listed pairs (all when `only` is null), exactly.
+  void exact_pairs(Sums& sums, const std::vector<int>* only = nullptr) const;
   template <bool kGradient>
-  void exact_loop(Sums& sums) const;
+  void exact_loop(Sums& sums, const int* only, int count) const;
   // Broad phase: a full exact evaluation that becomes the new snapshot, or the reuse of the last.
   void take_snapshot(Sums& sums) const;
   void reuse_snapshot(Sums& sums) const;
@@ -117,6 +126,9 @@ class RepulsiveEnergy {
   mutable double far_energy_ = 0.0, far_least_ = 0.0;
   mutable int far_least_pair_ = -1;
   mutable std::vector<double> moved_;  // per segment, since the snapshot
+  mutable int reuses_ = 0;             // of the current snapshot
+  mutable int exact_left_ = 0;         // evaluations to do exactly before the next snapshot
+  mutable bool snapshot_stale_ = false;  // the positions moved on during a back-off
 };
 
 }  // namespace untangle::solver

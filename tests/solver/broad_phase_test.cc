@@ -71,7 +71,7 @@ TEST_F(BroadPhaseTest, ReusedFarPairsStayWithinTheStatedErrorAndReportLowerBound
   EXPECT_GT(reused, 10) << "small moves should reuse the snapshot";
 }
 
-TEST_F(BroadPhaseTest, AMoveBeyondTheBoundTakesANewExactSnapshot) {
+TEST_F(BroadPhaseTest, AMoveBeyondTheBoundIsEvaluatedExactly) {
   const RepulsiveEnergy exact(skeleton_, body_), broad(skeleton_, body_, options_);
   broad.evaluate(start_);
   std::mt19937 rng(23);
