@@ -11,7 +11,7 @@ target_compile_options(untangle_rrt_peer PRIVATE ${UNTANGLE_WARNINGS})
 
 # --peers times untangle-cli's own interpolate pipeline (cli/interpolate_run.h), in process and as
 # the built executable.
-add_executable(untangle-bench untangle_bench.cc bench_util.cc peers_bench.cc run_command.cc startup_figures.cc)
+add_executable(untangle-bench untangle_bench.cc bench_util.cc peers_bench.cc run_command.cc startup_figures.cc scaling_bench.cc bench_characters.cc)
 target_link_libraries(untangle-bench PRIVATE untangle_io untangle_solver untangle_rrt_peer untangle_cli_commands)
 target_compile_options(untangle-bench PRIVATE ${UNTANGLE_WARNINGS})
 set_target_properties(untangle-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

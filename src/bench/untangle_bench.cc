@@ -8,6 +8,7 @@
 
 #include "bench/bench_util.h"
 #include "bench/peers_bench.h"
+#include "bench/scaling_bench.h"
 #include "bench/startup_figures.h"
 #include "io/character.h"
 #include "rig/body.h"
@@ -142,6 +143,14 @@ int run_solver_table(const std::string& dir) {
                 *std::min_element(pair_length.begin(), pair_length.end()),
                 *std::max_element(pair_length.begin(), pair_length.end()),
                 *std::max_element(pair_corner.begin(), pair_corner.end()));
+  // Larger rigs, built from this one (scaling_bench.h).
+  bench::ScalingInput scaling{&skeleton, {}, {}};
+  for (int i = 0; i < 12; ++i) scaling.unfold_poses.push_back(*io::match_pose(rig_file, load_or_die(pose_file(dir, "unfold", i))));
+  for (int i = 0; i < 6; ++i)
+    scaling.pairs.emplace_back(*io::match_pose(rig_file, load_or_die(pose_file(dir, "pairs", 2 * i))),
+                               *io::match_pose(rig_file, load_or_die(pose_file(dir, "pairs", 2 * i + 1))));
+  std::printf("\n");
+  bench::print_scaling_table(scaling);
   bench::print_startup_figures();
   return 0;
 }
