@@ -34,7 +34,7 @@ untangle_test_module(rig_tests
   LIBS untangle_rig untangle_test_support)
 
 untangle_test_module(solver_tests
-  SOURCES solver/certify_test.cc solver/constraints_test.cc solver/energy_test.cc solver/interpolate_test.cc
+  SOURCES solver/certify_test.cc solver/clip_smoothness_test.cc solver/constraints_test.cc solver/energy_test.cc solver/interpolate_test.cc
           solver/path_metrics_test.cc solver/pose_drag_test.cc solver/repair_test.cc solver/separate_test.cc solver/smooth_test.cc
           solver/unfold_test.cc
   LIBS untangle_solver untangle_test_support)

@@ -68,13 +68,20 @@ void describe_clip(const rig::Body& body, const std::string& name, const solver:
     item.set("max_joint_change_deg", span.max_joint_change * kDegreesPerRadian);
     item.set("max_displacement_mm", span.max_displacement * 1000.0);
     item.set("fixed", span.fixed);
+    item.set("rerouted", span.rerouted);
+    item.set("sharpest_corner_before", span.smoothness_before.sharpest_corner);
+    item.set("sharpest_corner_after", span.smoothness_after.sharpest_corner);
+    item.set("jitter_before", span.smoothness_before.jitter);
+    item.set("jitter_after", span.smoothness_after.jitter);
     clip.append("spans", item);
     human << "  '" << name << "' " << span.begin << "-" << span.end << " s: ";
     const std::vector<std::string> names = pair_names(body, span.pairs);
     for (size_t i = 0; i < names.size(); ++i) human << (i ? ", " : "") << names[i];
     human << "; " << span.keys_changed << " keys changed, largest joint change " << span.max_joint_change * kDegreesPerRadian
-          << " deg, largest move " << span.max_displacement * 1000.0 << " mm" << (span.fixed ? "" : " — NOT FIXED")
-          << "\n";
+          << " deg, largest move " << span.max_displacement * 1000.0 << " mm, sharpest corner "
+          << span.smoothness_before.sharpest_corner << " -> " << span.smoothness_after.sharpest_corner
+          << " rad/s, jitter " << span.smoothness_before.jitter << " -> " << span.smoothness_after.jitter
+          << (span.rerouted ? " (rerouted)" : "") << (span.fixed ? "" : " — NOT FIXED") << "\n";
   }
   json.append("animations", clip);
 }

@@ -1,5 +1,6 @@
 add_library(untangle_solver STATIC
   certify.cc
+  clip_smoothness.cc
   constraints.cc
   energy.cc
   interpolate.cc
@@ -9,6 +10,7 @@ add_library(untangle_solver STATIC
   repair.cc
   repair_keys.cc
   repair_reroute.cc
+  repair_smooth.cc
   separate.cc
   smooth.cc
   unfold.cc)

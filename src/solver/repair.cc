@@ -163,6 +163,28 @@ bool common_holds(const std::vector<std::vector<rig::Pin>>& holds, size_t a, siz
   return true;
 }
 
+// Per key of `motion` (the repaired clip, with keys the repair inserted), the joints held there
+// where the clip has them at that instant: the planted feet of the clip's keys around it and the
+// user's pins.
+std::vector<std::vector<rig::Pin>> holds_at(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip,
+                                            const rig::KeyedMotion& motion, const RepairOptions& options) {
+  const std::vector<std::vector<int>> planted = options.hold_planted_feet
+                                                    ? planted_joints(skeleton, clip)
+                                                    : std::vector<std::vector<int>>(clip.times.size());
+  std::vector<std::vector<rig::Pin>> holds(motion.times.size());
+  for (size_t i = 0; i < motion.times.size(); ++i) {
+    const double t = motion.times[i];
+    const auto after = std::upper_bound(clip.times.begin(), clip.times.end(), t);
+    const size_t k = after == clip.times.begin() ? 0 : static_cast<size_t>(after - clip.times.begin()) - 1;
+    std::set<int> joints(planted[k].begin(), planted[k].end());
+    if (t > clip.times[k] && k + 1 < planted.size()) joints.insert(planted[k + 1].begin(), planted[k + 1].end());
+    joints.insert(options.pins.begin(), options.pins.end());
+    holds[i] = pins_at(skeleton, pose_from_rotations(skeleton, sample_clip(clip, t)),
+                       std::vector<int>(joints.begin(), joints.end()));
+  }
+  return holds;
+}
+
 }  // namespace
 
 RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
@@ -219,6 +241,11 @@ RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, c
 
   std::vector<std::pair<size_t, size_t>> ranges;
   result.spans = report_spans(checker, state, result.motion, options.blend, ranges);
+  // The instants each span's change reaches: the span and its blend windows, within the clip.
+  std::vector<std::pair<double, double>> windows;
+  for (const RepairSpan& span : result.spans)
+    windows.emplace_back(std::max(clip.times.front(), span.begin - options.blend),
+                         std::min(clip.times.back(), span.end + options.blend));
   // A span pushing out could not clear, or cleared by straying further than a route around would,
   // takes the route (from the last span, so that the key indices of the earlier ones stay put).
   for (size_t i = result.spans.size(); i-- > 0;) {
@@ -233,11 +260,20 @@ RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, c
     if (!reroute.ok) continue;
     if (span.fixed && deviation(rerouted, clip, ta, tb) >= deviation(result.motion, clip, ta, tb)) continue;
     result.motion = std::move(rerouted);
+    windows[i] = {std::min(windows[i].first, ta), std::max(windows[i].second, tb)};
     span.fixed = true;
     span.rerouted = true;
     span.keys_changed = reroute.keys;
     span.max_joint_change = reroute.max_joint_change;
     span.max_displacement = reroute.max_displacement;
+  }
+  // Pushing out and routing work key by key; the change they leave is smoothed where it stays clear.
+  const std::vector<std::vector<rig::Pin>> motion_holds = holds_at(skeleton, clip, result.motion, options);
+  for (const auto& [ta, tb] : windows)
+    if (options.smooth) smooth_change(skeleton, checker, clip, ta, tb, options.margin, motion_holds, result.motion);
+  for (size_t i = 0; i < result.spans.size(); ++i) {
+    result.spans[i].smoothness_before = measure_smoothness(clip, windows[i].first, windows[i].second);
+    result.spans[i].smoothness_after = measure_smoothness(result.motion, windows[i].first, windows[i].second);
   }
   const MotionCheck final_check = checker.check_keyed(result.motion, 0.0);
   result.clean = final_check.intersection_free;

@@ -25,6 +25,7 @@
 #include "rig/body.h"
 #include "rig/motion.h"
 #include "rig/skeleton.h"
+#include "solver/clip_smoothness.h"
 
 namespace untangle::solver {
 
@@ -36,6 +37,9 @@ struct RepairOptions {
   std::vector<int> pins;   // joints held where the clip has them, at every key
   bool hold_planted_feet = true;  // joints that rest on the clip's ground are held (planted_joints)
   int max_rounds = 16;
+  // The change pushing out and routing leave is smoothed where it stays clear (repair_keys.h,
+  // smooth_change); off, for comparing, the keys keep what each got on its own.
+  bool smooth = true;
   // Asked before each round with the fraction of max_rounds done (a clip usually settles sooner);
   // false stops the rounds there and the result so far is checked and reported. For the editor's
   // progress bar and Cancel; unset, repair runs to the end.
@@ -50,6 +54,10 @@ struct RepairSpan {
   double max_displacement = 0.0;   // metres: the largest move of a joint's world position
   bool fixed = false;              // every instant of the span is intersection-free after repair
   bool rerouted = false;           // pushing out could not clear it: its keys follow a route around
+  // How smoothly the clip plays over the span and its blend windows (the route's keys for a
+  // rerouted span) before repair and after (clip_smoothness.h): repair aims to add no corner
+  // sharper than the original's and no jitter.
+  ClipSmoothness smoothness_before, smoothness_after;
 };
 
 struct RepairResult {

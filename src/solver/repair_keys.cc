@@ -17,12 +17,14 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kSpacingSlack = 1e-6;
 // Instants at which two clips are compared over a span.
 constexpr int kDeviationSamples = 64;
+// Radians: a rotation stored as floats reads back within this of the coordinates it was written from.
+constexpr double kLimitRounding = 1e-6;
 
-bool within_limits(const rig::Joint& joint, const Vec3& e) {
-  constexpr double kSlack = 1e-9;
-  for (int c = 0; c < 3; ++c)
-    if (e[c] < joint.limits[c].lo - kSlack || e[c] > joint.limits[c].hi + kSlack) return false;
-  return true;
+// How far (radians, summed over the axes) Euler coordinates lie outside the joint's limits.
+double limit_excess(const rig::Joint& joint, const Vec3& e) {
+  double excess = 0.0;
+  for (int c = 0; c < 3; ++c) excess += std::max({0.0, joint.limits[c].lo - e[c], e[c] - joint.limits[c].hi});
+  return excess;
 }
 
 // A key at time t between keys k and k + 1.
@@ -46,16 +48,16 @@ void insert_key(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, siz
 
 }  // namespace
 
-std::vector<Quat> sample_clip(const rig::KeyedMotion& clip, double t) {
-  const std::vector<double>& times = clip.times;
-  if (t <= times.front()) return clip.rotation.front();
-  if (t >= times.back()) return clip.rotation.back();
-  const size_t i = static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
-  if (clip.interpolation == rig::KeyInterpolation::kStep) return clip.rotation[i];
-  const double u = (t - times[i]) / (times[i + 1] - times[i]);
-  std::vector<Quat> out(clip.rotation[i].size());
-  for (size_t j = 0; j < out.size(); ++j) out[j] = clip.rotation[i][j].slerp(u, clip.rotation[i + 1][j]).normalized();
-  return out;
+bool clear_around(const MotionChecker& checker, const std::vector<double>& times,
+                  const std::vector<std::vector<Quat>>& rotations, size_t k, rig::KeyInterpolation interpolation,
+                  double margin) {
+  rig::KeyedMotion around;
+  around.interpolation = interpolation;
+  for (size_t i = k > 0 ? k - 1 : k; i <= std::min(k + 1, times.size() - 1); ++i) {
+    around.times.push_back(times[i]);
+    around.rotation.push_back(rotations[i]);
+  }
+  return checker.check_keyed(around, margin).intersection_free;
 }
 
 VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, const VecX& reference) {
@@ -69,9 +71,14 @@ VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, co
     const Vec3 e = q.segment<3>(3 * j), r = reference.segment<3>(3 * j);
     const Vec3 twin(rig::wrap_angle(e.x() + kPi), rig::wrap_angle(kPi - e.y()), rig::wrap_angle(e.z() + kPi));
     // Within the joint's limits first (as coordinates_from_local_rotation decides), nearest second.
-    const bool e_inside = within_limits(skeleton.joint(j), e), twin_inside = within_limits(skeleton.joint(j), twin);
+    // A key read from a file is rounded to floats, which can leave both triples a hair outside
+    // (a locked axis at 1e-8): then the one nearer the limits, never its twin half a turn out.
+    const double e_out = limit_excess(skeleton.joint(j), e), twin_out = limit_excess(skeleton.joint(j), twin);
+    const bool e_inside = e_out <= kLimitRounding, twin_inside = twin_out <= kLimitRounding;
     if (twin_inside != e_inside) {
       if (twin_inside) q.segment<3>(3 * j) = twin;
+    } else if (!e_inside) {
+      if (twin_out < e_out) q.segment<3>(3 * j) = twin;
     } else if (distance(twin, r) < distance(e, r)) {
       q.segment<3>(3 * j) = twin;
     }

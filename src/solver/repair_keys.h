@@ -9,6 +9,7 @@
 #include "rig/pin.h"
 #include "rig/skeleton.h"
 #include "solver/certify.h"
+#include "solver/clip_smoothness.h"
 #include "solver/key_pose.h"
 
 namespace untangle::solver::repair_detail {
@@ -39,8 +40,6 @@ struct Problems {
 // triples (euler.h), and a clip's keys must agree on which, or a locked axis would read 0 at one
 // key and 180 degrees at the next and the solver could not move between them.
 VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, const VecX& reference);
-// The clip's local rotations at time t, as glTF plays it (slerp or hold between keys).
-std::vector<Quat> sample_clip(const rig::KeyedMotion& clip, double t);
 std::vector<Quat> rotations_of(const rig::Skeleton& skeleton, const VecX& q);
 
 KeyStates initial_states(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, const MotionChecker& checker,
@@ -66,6 +65,25 @@ VecX blended_change(const KeyStates& state, size_t k, double blend);
 // How far `motion` strays from `clip` over [ta, tb]: the mean, over evenly spaced instants, of the
 // summed joint rotation angles between the two (radians).
 double deviation(const rig::KeyedMotion& motion, const rig::KeyedMotion& clip, double ta, double tb);
+
+// Pulled or smoothed keys keep pinned joints within this of their spots (metres).
+constexpr double kPinHold = 1e-3;
+
+// Whether key k of the keys (times, rotations) and both its intervals keep every pair at least
+// `margin` apart (checked at every instant, certify.h).
+bool clear_around(const MotionChecker& checker, const std::vector<double>& times,
+                  const std::vector<std::vector<Quat>>& rotations, size_t k, rig::KeyInterpolation interpolation,
+                  double margin);
+
+// Smooths the change `motion` makes to `clip` over the keys strictly inside (ta, tb), the first
+// and last key of `motion` excepted (clip_smoothness.h says what smooth means). Each pass moves
+// every such key's change toward the change its neighbours' make at its instant (which zeroes the
+// jump of the change's velocity there: no corner, no wobble added) as far as the key and its two
+// intervals stay `margin` clear and its held joints (`holds`, per key of `motion`: where the clip
+// has them) stay within kPinHold, or as close as they were. Keys that stay put keep their values.
+void smooth_change(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
+                   double ta, double tb, double margin, const std::vector<std::vector<rig::Pin>>& holds,
+                   rig::KeyedMotion& motion);
 
 // What replaced one span's keys when pushing out could not clear it.
 struct Reroute {

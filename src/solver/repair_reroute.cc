@@ -21,20 +21,6 @@ constexpr double kPullFractions[] = {1.0, 0.5, 0.25, 0.125};
 constexpr double kGrowths[] = {0.5, 0.25, 0.0};
 // Interpolation step lengths tried for a route (radians; the first is the solver's default).
 constexpr double kRouteSteps[] = {0.05, 0.035, 0.07};
-// Pulled keys keep pinned joints within this of their spots (metres).
-constexpr double kPinHold = 1e-3;
-
-// Whether key k (of the poses at `times`) is clear on the checker's (grown) capsules, with both its intervals.
-bool clear_around(const MotionChecker& checker, const std::vector<double>& times,
-                  const std::vector<std::vector<Quat>>& rotations, size_t k, rig::KeyInterpolation interpolation) {
-  rig::KeyedMotion around;
-  around.interpolation = interpolation;
-  for (size_t i = k > 0 ? k - 1 : k; i <= std::min(k + 1, times.size() - 1); ++i) {
-    around.times.push_back(times[i]);
-    around.rotation.push_back(rotations[i]);
-  }
-  return checker.check_keyed(around, 0.0).intersection_free;
-}
 
 Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
                                 size_t a, size_t b, double growth, const std::vector<rig::Pin>& pins,
@@ -85,7 +71,7 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
   for (size_t i = 1; i < times.size(); ++i)
     if (!(times[i] > times[i - 1])) return out;  // a route too fine for the span's time
   for (size_t i = 1; i + 1 < path.size(); ++i)
-    if (!clear_around(checker, times, rotations, i, motion.interpolation)) return out;
+    if (!clear_around(checker, times, rotations, i, motion.interpolation, 0.0)) return out;
 
   // Pull toward the clip: each new key moves toward the clip's pose at its instant while it and
   // its two intervals stay clear.
@@ -99,7 +85,7 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
         if (!pins_held(trial)) continue;
         const std::vector<Quat> saved = rotations[i];
         rotations[i] = rotations_of(skeleton, trial);
-        if (clear_around(checker, times, rotations, i, motion.interpolation)) {
+        if (clear_around(checker, times, rotations, i, motion.interpolation, 0.0)) {
           path[i] = trial;
           moved = true;
           break;

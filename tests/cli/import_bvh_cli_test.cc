@@ -58,6 +58,12 @@ TEST(ImportBvhCli, ImportedTakeVerifiesFindsTheHandInTheBellyAndRepairs) {
     hand_and_trunk |= name.find("RightHand") != std::string::npos && name.find("Spine") != std::string::npos;
   }
   EXPECT_TRUE(hand_and_trunk) << span["pairs"].dump();
+  // The span reports how smoothly the take plays there before and after (clip_smoothness.h); the
+  // take swings the hand in and out, so it turns there already.
+  EXPECT_GT(span["sharpest_corner_before"].get<double>(), 0.0);
+  EXPECT_GT(span["sharpest_corner_after"].get<double>(), 0.0);
+  EXPECT_GE(span["jitter_before"].get<int>(), 0);
+  EXPECT_GE(span["jitter_after"].get<int>(), 0);
   const CliRun clean = run_cli("verify " + fixed + " --json");
   EXPECT_EQ(clean.exit_code, 0) << clean.out << clean.err;
 }

@@ -74,6 +74,13 @@ TEST_P(RepairBench, RepairsTheSlerpOfAPairWithLessChangeThanInterpolate) {
     EXPECT_TRUE(span["fixed"].get<bool>());
     EXPECT_FALSE(span["pairs"].empty());
     EXPECT_GT(span["max_joint_change_deg"].get<double>(), 0.0);
+    // The slerp turns at its ends (it starts and stops at full speed), so every span has a corner.
+    EXPECT_GT(span["sharpest_corner_before"].get<double>(), 0.0);
+    EXPECT_GT(span["sharpest_corner_after"].get<double>(), 0.0);
+    RecordProperty("sharpest_corner_rad_s", std::to_string(span["sharpest_corner_before"].get<double>()) + " -> " +
+                                                std::to_string(span["sharpest_corner_after"].get<double>()));
+    RecordProperty("jitter", std::to_string(span["jitter_before"].get<int>()) + " -> " +
+                                 std::to_string(span["jitter_after"].get<int>()));
   }
   const CliRun verify = run_cli("verify " + fixed + " --json");
   EXPECT_EQ(verify.exit_code, 0) << verify.out;
@@ -105,15 +112,17 @@ TEST_P(RepairBench, RepairsTheSlerpOfAPairWithLessChangeThanInterpolate) {
   EXPECT_LT(repaired_change, interpolated_change);
 }
 
-// Pair 5 is not repaired yet (RepairCommand.APairItCannotRouteIsRefusedWithItsSpans): the walk
-// between its fronts stalls from the clip's float-rounded first key, where it meets from the pose file's.
-INSTANTIATE_TEST_SUITE_P(Pairs, RepairBench, ::testing::Range(0, 5));
+// Pair 5 included: its route is walked from the clip's float-rounded keys (repair_keys' pose_near
+// reads a hair outside a locked axis as inside, not as the Euler twin half a turn out).
+INSTANTIATE_TEST_SUITE_P(Pairs, RepairBench, ::testing::Range(0, 6));
 
-// Where neither pushing out nor a route around clears a span, repair says which span and writes nothing.
-TEST(RepairCommand, APairItCannotRouteIsRefusedWithItsSpans) {
+// Where neither pushing out nor a route around clears a span, repair says which span and writes
+// nothing: here the penetrating arm is pinned where the clip has it at every key (so it cannot be
+// pushed out, and no route holds the pins, which move with the clip).
+TEST(RepairCommand, ASpanItCannotFixIsRefusedWithItsSpans) {
   const TempDir dir("repair-refused");
   const std::string clip = write_slerp(5, dir.path), fixed = dir.path + "/fixed.glb";
-  const CliRun run = run_cli("repair " + clip + " -o " + fixed + " --json");
+  const CliRun run = run_cli("repair " + clip + " -o " + fixed + " --json --pin LeftHand --pin LeftForeArm --pin LeftArm");
   ASSERT_EQ(run.exit_code, 3) << run.out;
   EXPECT_FALSE(run.summary["ok"].get<bool>());
   bool unfixed = false;

@@ -6,16 +6,23 @@
 
 #include <algorithm>
 
+#include "rig/euler.h"
 #include "rig/forward_kinematics.h"
 #include "solver/certify.h"
 #include "solver/energy.h"
 #include "solver/pose_drag.h"
+#include "solver/repair_keys.h"
 #include "support/test_rig.h"
 
 namespace untangle::solver {
 namespace {
 
 constexpr double kFps = 30.0;
+// Rounding room on "no sharper corner than the clip's" (the measure is a maximum over samples).
+constexpr double kCornerSlack = 1e-3;
+// With a planted foot held, the smoothed change still turns harder than the clip where the foot's
+// hold and the clearance both bind (measured 2.17 against 1.63 rad/s; unsmoothed, over 40).
+constexpr double kPlantedCornerRatio = 1.4;
 
 struct Fixture {
   rig::Skeleton skeleton = testing::make_humanoid();
@@ -187,6 +194,61 @@ TEST(RepairClip, ReportsASpanItCannotFixWithoutMovingAPlantedFoot) {
   RepairOptions free_feet;
   free_feet.hold_planted_feet = false;
   EXPECT_TRUE(repair_clip(f.skeleton, f.body, clip, free_feet).clean);
+}
+
+// As smooth as the original (clip_smoothness.h): the repaired hand turns no harder than the clip
+// already does around the span, and wobbles no more.
+TEST(RepairClip, AddsNoCornerAndNoJitterToAHandThroughTheChest) {
+  const Fixture f;
+  const RepairResult r = repair_clip(f.skeleton, f.body, through_clip(f, hand_in_chest(f)));
+  ASSERT_FALSE(r.spans.empty());
+  for (const RepairSpan& span : r.spans) {
+    EXPECT_GT(span.smoothness_before.sharpest_corner, 0.0) << "the clip's ramps turn";
+    EXPECT_LE(span.smoothness_after.sharpest_corner, span.smoothness_before.sharpest_corner * (1.0 + kCornerSlack));
+    EXPECT_LE(span.smoothness_after.jitter, span.smoothness_before.jitter);
+  }
+}
+
+// Pushing out key by key (each key's separation on its own, the planted foot held) leaves a change
+// that turns hard; smoothing it where it stays clear takes the corners back near the clip's own and
+// keeps the result clear. (Its wobble it does not take out yet: with the foot held, the keys where
+// the hold and the clearance both bind keep about the jitter separation gave them.)
+TEST(RepairClip, SmoothingTakesOutTheCornersOfPushingOutKeyByKey) {
+  const Fixture f;
+  const rig::KeyedMotion clip = through_clip(f, legs_crossed(f));
+  RepairOptions raw;
+  raw.smooth = false;
+  const RepairResult rough = repair_clip(f.skeleton, f.body, clip, raw);
+  const RepairResult smooth = repair_clip(f.skeleton, f.body, clip);
+  ASSERT_TRUE(rough.clean);
+  EXPECT_TRUE(smooth.clean);
+  ASSERT_EQ(smooth.spans.size(), rough.spans.size());
+  for (size_t i = 0; i < smooth.spans.size(); ++i) {
+    const RepairSpan& s = smooth.spans[i];
+    const RepairSpan& r = rough.spans[i];
+    EXPECT_LT(s.smoothness_after.sharpest_corner, 0.25 * r.smoothness_after.sharpest_corner);
+    EXPECT_LE(s.smoothness_after.sharpest_corner, s.smoothness_before.sharpest_corner * kPlantedCornerRatio);
+  }
+}
+
+// A key read from a file is rounded to floats: a locked axis can read 2e-8 rad outside its limit.
+// Its coordinates are still the ones within the limits, not the Euler twin half a turn out that a
+// reference near the twin would pick (from which no route can be walked: the twin is outside).
+TEST(RepairKeys, AFloatRoundedKeyReadsWithinItsLimitsNotAsItsTwin) {
+  const Fixture f;
+  const int j = f.skeleton.find("LeftForeArm");  // z locked at 0
+  const rig::Joint& joint = f.skeleton.joint(j);
+  const Vec3 e(0.5, -1.0, 2e-8);
+  std::vector<Quat> local(f.skeleton.joint_count());
+  for (int i = 0; i < f.skeleton.joint_count(); ++i) local[i] = rig::local_rotation(f.skeleton.joint(i), Vec3::Zero());
+  local[j] = rig::local_rotation(joint, e);
+  VecX reference = VecX::Zero(f.skeleton.coordinate_count());
+  reference.segment<3>(3 * j) = Vec3(rig::wrap_angle(e.x() + kPi), rig::wrap_angle(kPi - e.y()), rig::wrap_angle(e.z() + kPi));
+  const VecX q = repair_detail::pose_near(f.skeleton, local, reference);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_GE(q[3 * j + c], joint.limits[c].lo - 1e-6) << "axis " << c;
+    EXPECT_LE(q[3 * j + c], joint.limits[c].hi + 1e-6) << "axis " << c;
+  }
 }
 
 }  // namespace

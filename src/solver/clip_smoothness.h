@@ -1,0 +1,40 @@
+#pragma once
+// How smoothly a keyed clip plays: the one measure repair is held to ("as smooth as the original:
+// no new corner sharper than the original's, no jitter"), so that the solver, the CLI's report and
+// the tests read the same figures.
+//
+// The clip is sampled as glTF plays it (slerp or hold between keys, held before its first key and
+// after its last) at kSmoothnessRate instants a second, the same instants for any two clips
+// compared, whatever their keys. Per joint, w_i = log(R_i^-1 R_i+1) / h is its angular velocity
+// over sample i (its own frame), and a_i = w_i - w_i-1 the change of that velocity at sample i:
+// - a corner is where the velocity jumps: sharpest_corner is the largest change of any joint's
+//   velocity over one or two samples (|a_i| or |a_i + a_i+1|, rad/s), so that a key falling between
+//   two samples shows its whole jump. A clip keyed at 30 fps turns a little at every key; a pop
+//   turns by its whole jump in speed.
+// - jitter is the velocity changing back and forth: per joint, the times a_i points against the
+//   joint's previous velocity change (an angle over 90 degrees), counting only changes larger than
+//   kJitterFloor (a sway reverses twice a period, a limb swinging round a curve never; a clip that
+//   wobbles around its path reverses at nearly every key).
+#include <vector>
+
+#include "core/types.h"
+#include "rig/motion.h"
+
+namespace untangle::solver {
+
+constexpr double kSmoothnessRate = 120.0;  // samples per second: finer than any display's frames
+constexpr double kJitterFloor = 0.02;      // rad/s: velocity changes below this are noise, not jitter
+
+struct ClipSmoothness {
+  double sharpest_corner = 0.0;  // rad/s: the largest change of one joint's angular velocity between samples
+  int jitter = 0;                // reversals of joints' velocity changes (summed over joints)
+};
+
+// Over [ta, tb] plus one sample either side (so a velocity that jumps at ta or tb counts).
+// floor  rad/s: velocity changes that count as jitter are larger than this.
+ClipSmoothness measure_smoothness(const rig::KeyedMotion& clip, double ta, double tb, double floor = kJitterFloor);
+
+// The clip's local rotations at time t, as glTF plays it (slerp or hold between keys).
+std::vector<Quat> sample_clip(const rig::KeyedMotion& clip, double t);
+
+}  // namespace untangle::solver

@@ -1,0 +1,89 @@
+// The smoothness measure (solver/clip_smoothness.h): a slerp turns only where it starts and stops,
+// the figures do not depend on where the keys lie, a sway reverses twice a period while a wobble
+// reverses at every key, and a pop is a corner as large as the jump in speed.
+#include "solver/clip_smoothness.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace untangle::solver {
+namespace {
+
+constexpr double kAngle = 1.2;  // radians the joint turns over the slerp's second
+constexpr double kFps = 30.0;
+
+Quat about_x(double radians) { return Quat(Eigen::AngleAxisd(radians, Vec3::UnitX())); }
+
+// One joint keyed at `times` with the angle f(t) about x.
+template <typename F>
+rig::KeyedMotion keyed(const std::vector<double>& times, F angle) {
+  rig::KeyedMotion m;
+  for (const double t : times) {
+    m.times.push_back(t);
+    m.rotation.push_back({about_x(angle(t))});
+  }
+  return m;
+}
+
+std::vector<double> frames(double seconds) {
+  std::vector<double> t;
+  for (int i = 0; i <= static_cast<int>(std::lround(seconds * kFps)); ++i) t.push_back(i / kFps);
+  return t;
+}
+
+TEST(ClipSmoothness, ASlerpTurnsOnlyWhereItStartsAndStops) {
+  const rig::KeyedMotion slerp = keyed({0.0, 1.0}, [](double t) { return kAngle * t; });
+  const ClipSmoothness inside = measure_smoothness(slerp, 0.25, 0.75);
+  EXPECT_LT(inside.sharpest_corner, 1e-9);
+  EXPECT_EQ(inside.jitter, 0);
+  // Held before and after: the speed jumps from 0 to kAngle rad/s and back, once each way.
+  const ClipSmoothness whole = measure_smoothness(slerp, 0.0, 1.0);
+  EXPECT_NEAR(whole.sharpest_corner, kAngle, 1e-6);
+  EXPECT_EQ(whole.jitter, 1);
+}
+
+TEST(ClipSmoothness, WhereTheKeysLieDoesNotChangeTheFigures) {
+  auto angle = [](double t) { return kAngle * t; };
+  const rig::KeyedMotion sparse = keyed({0.0, 1.0}, angle), dense = keyed({0.0, 0.37, 0.5, 0.81, 1.0}, angle);
+  const ClipSmoothness a = measure_smoothness(sparse, 0.0, 1.0), b = measure_smoothness(dense, 0.0, 1.0);
+  EXPECT_NEAR(a.sharpest_corner, b.sharpest_corner, 1e-9);
+  EXPECT_EQ(a.jitter, b.jitter);
+}
+
+TEST(ClipSmoothness, AWobbleIsJitterASwayIsNot) {
+  const double pi = 3.14159265358979323846;
+  constexpr double kWobble = 0.005;  // radians (0.3 degrees), alternating from key to key
+  auto sway = [&](double t) { return 0.3 * std::sin(2 * pi * t); };
+  const rig::KeyedMotion smooth = keyed(frames(2.0), sway);
+  const rig::KeyedMotion wobbly = keyed(frames(2.0), [&](double t) {
+    return sway(t) + ((std::lround(t * kFps) % 2) ? kWobble : -kWobble);
+  });
+  // Inside the clip (its start and stop are corners of their own).
+  const double ta = 0.1, tb = 1.9;
+  const ClipSmoothness s = measure_smoothness(smooth, ta, tb), w = measure_smoothness(wobbly, ta, tb);
+  EXPECT_LE(s.jitter, 4) << "the sway reverses twice a period";
+  const int keys_inside = static_cast<int>((tb - ta) * kFps);
+  EXPECT_GE(w.jitter, keys_inside - 2) << "the wobble reverses at every key";
+  // Each key of the wobble turns its velocity by 4 kWobble per key interval.
+  EXPECT_GT(w.sharpest_corner, s.sharpest_corner + 0.9 * 4 * kWobble * kFps);
+}
+
+TEST(ClipSmoothness, APopIsACornerAsLargeAsItsJumpInSpeed) {
+  // Still, then off at 3 rad/s from t = 0.5: the speed jumps by 3 rad/s between two samples.
+  const rig::KeyedMotion pop = keyed({0.0, 0.5, 1.0}, [](double t) { return t <= 0.5 ? 0.0 : 3.0 * (t - 0.5); });
+  EXPECT_NEAR(measure_smoothness(pop, 0.2, 0.8).sharpest_corner, 3.0, 1e-6);
+}
+
+TEST(ClipSmoothness, SamplesTheClipAsGltfPlaysIt) {
+  const rig::KeyedMotion slerp = keyed({0.0, 1.0}, [](double t) { return kAngle * t; });
+  EXPECT_NEAR(Eigen::AngleAxisd(sample_clip(slerp, 0.25)[0]).angle(), 0.25 * kAngle, 1e-12);
+  EXPECT_EQ(sample_clip(slerp, -1.0)[0].coeffs(), slerp.rotation.front()[0].coeffs());
+  EXPECT_EQ(sample_clip(slerp, 2.0)[0].coeffs(), slerp.rotation.back()[0].coeffs());
+  rig::KeyedMotion step = slerp;
+  step.interpolation = rig::KeyInterpolation::kStep;
+  EXPECT_EQ(sample_clip(step, 0.9)[0].coeffs(), slerp.rotation.front()[0].coeffs());
+}
+
+}  // namespace
+}  // namespace untangle::solver
