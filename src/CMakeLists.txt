@@ -16,7 +16,8 @@ add_library(untangle_rig STATIC
   rig/segment_distance.cc
   rig/skin_coverage.cc
   rig/skinning.cc
-  rig/skeleton.cc)
+  rig/skeleton.cc
+  rig/up_axis.cc)
 target_link_libraries(untangle_rig PUBLIC untangle_core)
 target_compile_options(untangle_rig PRIVATE ${UNTANGLE_WARNINGS})
 

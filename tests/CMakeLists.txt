@@ -30,7 +30,7 @@ target_link_libraries(untangle_real_rigs PUBLIC untangle_mesh_gen untangle_io GT
 
 untangle_test_module(rig_tests
   SOURCES rig/body_test.cc rig/euler_test.cc rig/forward_kinematics_test.cc rig/human_limits_test.cc
-          rig/humanoid_names_test.cc rig/segment_distance_test.cc
+          rig/humanoid_names_test.cc rig/segment_distance_test.cc rig/up_axis_test.cc
   LIBS untangle_rig untangle_test_support)
 
 untangle_test_module(solver_tests
@@ -122,9 +122,9 @@ add_test(NAME ModuleMap.IncludesFollowTheMap
 # --- BVH import (src/io/bvh_*): the reader, the import, and import-bvh end to end on a take the
 # project writes (tests/support/bvh_take.h) ---
 untangle_test_module(bvh_tests
-  SOURCES support/bvh_take.cc io/bvh_read_test.cc io/bvh_import_test.cc cli/import_bvh_cli_test.cc cli/cli_runner.cc
-          io/glb_edit.cc
-  LIBS untangle_io nlohmann_json::nlohmann_json)
+  SOURCES support/bvh_take.cc io/bvh_read_test.cc io/bvh_import_test.cc io/bvh_up_axis_test.cc
+          cli/import_bvh_cli_test.cc cli/cli_runner.cc io/glb_edit.cc
+  LIBS untangle_io untangle_solver nlohmann_json::nlohmann_json)
 target_compile_definitions(bvh_tests PRIVATE
   UNTANGLE_CLI="$<TARGET_FILE:untangle-cli>"
   NODE_PROGRAM="${NODE_PROGRAM}"

@@ -7,6 +7,7 @@
 
 #include "rig/euler.h"
 #include "rig/forward_kinematics.h"
+#include "rig/up_axis.h"
 #include "solver/certify.h"
 #include "solver/energy.h"
 #include "solver/repair_keys.h"
@@ -102,11 +103,13 @@ std::vector<std::vector<int>> planted_joints(const rig::Skeleton& skeleton, cons
     for (const int c : skeleton.children(j)) parent_of_leaf = parent_of_leaf || skeleton.children(c).empty();
     if (leaf || parent_of_leaf) extremities.push_back(j);
   }
+  // Heights along the character's own up axis: glTF is y up, a take from a z-up tool is not.
+  const Vec3 up = rig::up_axis(skeleton);
   std::vector<std::vector<Vec3>> at(keys);
   double ground = std::numeric_limits<double>::infinity();
   for (size_t k = 0; k < keys; ++k) {
     at[k] = rig::joint_positions(skeleton, pose_from_rotations(skeleton, motion.rotation[k]));
-    for (const int j : extremities) ground = std::min(ground, at[k][j].y());
+    for (const int j : extremities) ground = std::min(ground, at[k][j].dot(up));
   }
   for (const int j : extremities) {
     // Runs of keys near the ground with the joint still from one key to the next (by speed, so
@@ -114,13 +117,13 @@ std::vector<std::vector<int>> planted_joints(const rig::Skeleton& skeleton, cons
     size_t run_start = 0;
     for (size_t k = 0; k <= keys; ++k) {
       const bool still =
-          k < keys && at[k][j].y() < ground + kPlantedHeight &&
+          k < keys && at[k][j].dot(up) < ground + kPlantedHeight &&
           (k == run_start ||
            (at[k][j] - at[k - 1][j]).norm() < kPlantedSpeed * (motion.times[k] - motion.times[k - 1]));
       if (still) continue;
       if (k > run_start && motion.times[k - 1] - motion.times[run_start] >= kPlantedTime)
         for (size_t i = run_start; i < k; ++i) planted[i].push_back(j);
-      run_start = k < keys && at[k][j].y() < ground + kPlantedHeight ? k : k + 1;
+      run_start = k < keys && at[k][j].dot(up) < ground + kPlantedHeight ? k : k + 1;
     }
   }
   return planted;

@@ -71,9 +71,10 @@ struct RepairResult {
 };
 
 // Joints that stand on the clip's ground: extremities (joints without children, and their parents)
-// within kPlantedHeight of the lowest such point over the clip that stay still (slower than
-// kPlantedSpeed between neighbouring keys) for at least kPlantedTime. Returns per key the joints
-// planted then.
+// within kPlantedHeight of the lowest such point over the clip, heights taken along the
+// character's up axis (rig/up_axis.h: y for glTF, z for a take from a z-up tool), that stay still
+// (slower than kPlantedSpeed between neighbouring keys) for at least kPlantedTime. Returns per key
+// the joints planted then.
 std::vector<std::vector<int>> planted_joints(const rig::Skeleton& skeleton, const rig::KeyedMotion& motion);
 
 RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,

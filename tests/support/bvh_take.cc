@@ -19,6 +19,9 @@ Quat rx(double d) { return Quat(Eigen::AngleAxisd(deg(d), Vec3::UnitX())); }
 Quat ry(double d) { return Quat(Eigen::AngleAxisd(deg(d), Vec3::UnitY())); }
 Quat rz(double d) { return Quat(Eigen::AngleAxisd(deg(d), Vec3::UnitZ())); }
 
+// A z-up take is the y-up one turned so that +y goes to +z (and +z to -y).
+Quat up_turn(const TakeOptions& options) { return options.z_up ? rx(90) : Quat::Identity(); }
+
 int index_of(const std::vector<TakeJoint>& joints, const std::string& name) {
   for (size_t j = 0; j < joints.size(); ++j)
     if (joints[j].name == name) return static_cast<int>(j);
@@ -74,15 +77,17 @@ std::vector<TakeJoint> take_skeleton() {
 
 Vec3 take_root_position(int f, const TakeOptions& options) {
   const double t = f * options.frame_time;
-  const double phase = 2 * kPi * kStepsPerSecond * t;
-  return Vec3(0.02 * std::sin(phase), kHipHeight + 0.015 * std::cos(2 * phase), kWalkSpeed * t);
+  const double phase = options.walk ? 2 * kPi * kStepsPerSecond * t : 0.0;
+  const Vec3 y_up(0.02 * std::sin(phase), kHipHeight + 0.015 * std::cos(2 * phase), options.walk ? kWalkSpeed * t : 0.0);
+  return up_turn(options) * y_up;
 }
 
 std::vector<Quat> take_rotations(int f, const TakeOptions& options) {
   const std::vector<TakeJoint> joints = take_skeleton();
   std::vector<Quat> r(joints.size(), Quat::Identity());
   const double t = f * options.frame_time;
-  const double phase = 2 * kPi * kStepsPerSecond * t;
+  const double wave = 2 * kPi * kStepsPerSecond * t;
+  const double phase = options.walk ? wave : 0.0;  // the gait's
   auto at = [&](const char* name) -> Quat& { return r[index_of(joints, name)]; };
   at("Hips") = ry(6 * std::sin(phase)) * rx(3);
   for (const double side : {1.0, -1.0}) {
@@ -94,11 +99,11 @@ std::vector<Quat> take_rotations(int f, const TakeOptions& options) {
   }
   at("Spine") = ry(-3 * std::sin(phase));
   at("Neck") = rx(5);
-  at("Head") = ry(10 * std::sin(0.5 * phase));
+  at("Head") = ry(10 * std::sin(0.5 * wave));
   // The left arm up, waving at the elbow.
   at("LeftArm") = rz(50) * rx(-10);
-  at("LeftForeArm") = rz(30 + 20 * std::sin(3 * phase)) * ry(-20);
-  at("LeftHand") = rz(10 * std::sin(3 * phase));
+  at("LeftForeArm") = rz(30 + 20 * std::sin(3 * wave)) * ry(-20);
+  at("LeftHand") = rz(10 * std::sin(3 * wave));
   // The right arm: down at the side, elbow bent forward; or (weight 1) elbow forward and forearm
   // turned in through the belly. Set by world directions of the bones, each relative to its parent.
   const double w = options.hand_through_torso ? through_weight(f) : 0.0;
@@ -111,6 +116,9 @@ std::vector<Quat> take_rotations(int f, const TakeOptions& options) {
   at("RightArm") = Quat::FromTwoVectors(rest_axis, parent.conjugate() * upper);
   const Quat arm_world = parent * at("RightArm");
   at("RightForeArm") = Quat::FromTwoVectors(rest_axis, arm_world.conjugate() * fore);
+  // Turned z up, every joint's rotation is seen in the turned frame (its offsets are turned too).
+  const Quat turn = up_turn(options);
+  for (Quat& q : r) q = turn * q * turn.conjugate();
   return r;
 }
 
@@ -121,10 +129,10 @@ std::vector<Vec3> take_world_positions(int f, const TakeOptions& options) {
   std::vector<Quat> w(joints.size());
   for (size_t j = 0; j < joints.size(); ++j) {
     if (joints[j].parent < 0) {
-      p[j] = take_root_position(f, options) + joints[j].offset;
+      p[j] = take_root_position(f, options) + up_turn(options) * joints[j].offset;
       w[j] = local[j];
     } else {
-      p[j] = p[joints[j].parent] + w[joints[j].parent] * joints[j].offset;
+      p[j] = p[joints[j].parent] + w[joints[j].parent] * (up_turn(options) * joints[j].offset);
       w[j] = w[joints[j].parent] * local[j];
     }
   }
@@ -151,7 +159,11 @@ void put_vector(std::ostringstream& out, const Vec3& v) {
 }  // namespace
 
 std::string bvh_text(const TakeOptions& options) {
-  const std::vector<TakeJoint> joints = take_skeleton();
+  std::vector<TakeJoint> joints = take_skeleton();
+  for (TakeJoint& joint : joints) {
+    joint.offset = up_turn(options) * joint.offset;
+    joint.end = up_turn(options) * joint.end;
+  }
   const double u = 1.0 / options.metres_per_unit;
   const std::string rot = std::string() + options.order[0] + "rotation " + options.order[1] + "rotation " +
                           options.order[2] + "rotation";

@@ -25,6 +25,8 @@ struct TakeOptions {
   bool hand_through_torso = true;       // false: the right hand stays at the side
   double metres_per_unit = 0.0254 / 0.45;  // the CMU takes' unit
   bool six_channels = false;            // position channels on every joint (some exporters write them)
+  bool walk = true;                     // false: standing still (feet planted), the left hand still waving
+  bool z_up = false;                    // written z up, as some tools do: the whole take turned +90 degrees about x
 };
 
 // Frames in which the right hand is held fully inside the torso (the swing in and out adds more).
