@@ -7,7 +7,7 @@ namespace untangle::solver {
 
 namespace {
 
-// The rotation from a to b as a rotation vector in a's frame (radians).
+// The rotation from a to b as a rotation vector in a's frame (radians), the short way round.
 Vec3 turn_between(const Quat& a, const Quat& b) {
   Quat d = a.conjugate() * b;
   if (d.w() < 0.0) d.coeffs() = -d.coeffs();  // the short way round

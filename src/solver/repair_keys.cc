@@ -86,6 +86,12 @@ VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, co
   return q;
 }
 
+VecX short_difference(const VecX& a, const VecX& b) {
+  VecX d = a - b;
+  for (Eigen::Index c = 0; c < d.size(); ++c) d[c] = rig::wrap_angle(d[c]);
+  return d;
+}
+
 std::vector<Quat> rotations_of(const rig::Skeleton& skeleton, const VecX& q) {
   std::vector<Quat> local(skeleton.joint_count());
   for (int j = 0; j < skeleton.joint_count(); ++j)

@@ -41,6 +41,9 @@ struct Problems {
 // key and 180 degrees at the next and the solver could not move between them.
 VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, const VecX& reference);
 std::vector<Quat> rotations_of(const rig::Skeleton& skeleton, const VecX& q);
+// a - b coordinate by coordinate, each the short way round (within (-pi, pi]): moving from b by a
+// fraction of it turns each axis the short way, not through the whole circle from 3.1 to -3.1.
+VecX short_difference(const VecX& a, const VecX& b);
 
 KeyStates initial_states(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, const MotionChecker& checker,
                          double margin);

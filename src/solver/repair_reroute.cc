@@ -78,9 +78,9 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
   for (int pass = 0; pass < kPullPasses; ++pass) {
     bool moved = false;
     for (size_t i = 1; i + 1 < path.size(); ++i) {
-      const VecX reference = pose_near(skeleton, sample_clip(clip, times[i]), path[i]);
+      const VecX toward = short_difference(pose_near(skeleton, sample_clip(clip, times[i]), path[i]), path[i]);
       for (const double fraction : kPullFractions) {
-        const VecX trial = path[i] + fraction * (reference - path[i]);
+        const VecX trial = path[i] + fraction * toward;
         if ((trial - path[i]).norm() < 1e-6) break;
         if (!pins_held(trial)) continue;
         const std::vector<Quat> saved = rotations[i];

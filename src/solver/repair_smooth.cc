@@ -2,7 +2,9 @@
 // is clear but made key by key, so it can turn hard and wobble where the clip did not.
 #include <algorithm>
 
+#include "rig/euler.h"
 #include "rig/forward_kinematics.h"
+#include "solver/clip_smoothness.h"
 #include "solver/energy.h"
 #include "solver/repair_keys.h"
 #include "solver/separate.h"
@@ -16,7 +18,7 @@ constexpr int kSmoothPasses = 100;
 constexpr double kSmoothFractions[] = {1.0, 0.5, 0.25, 0.125, 0.0625};
 // A separation target no pair falls below: separation then only brings pins back.
 constexpr double kNoClearanceAsked = -1e9;
-// A move smaller than this (joint-coordinate norm, radians) is not worth a check.
+// A move smaller than this (radians, the most any joint would turn) is not worth a check.
 constexpr double kSmallestMove = 1e-6;
 
 double pin_drift(const rig::Skeleton& skeleton, const VecX& q, const std::vector<rig::Pin>& pins) {
@@ -39,12 +41,10 @@ void smooth_change(const rig::Skeleton& skeleton, const MotionChecker& checker, 
   while (first <= last && times[first] <= ta) ++first;
   while (last >= first && times[last] >= tb) --last;
   if (first > last) return;
-  // Coordinates of the keys from first - 1 to last + 1, each nearest the one before, and of the
-  // clip at the same instants; change = pose - original.
-  std::vector<VecX> pose(keys), original(keys);
+  // Coordinates of the keys from first - 1 to last + 1, each nearest the one before.
+  std::vector<VecX> pose(keys);
   pose[first - 1] = pose_from_rotations(skeleton, motion.rotation[first - 1]);
   for (size_t i = first; i <= last + 1; ++i) pose[i] = pose_near(skeleton, motion.rotation[i], pose[i - 1]);
-  for (size_t i = first - 1; i <= last + 1; ++i) original[i] = pose_near(skeleton, sample_clip(clip, times[i]), pose[i]);
   // A key clear by the margin stays so; one that was clear only of contact stays clear of that.
   std::vector<double> required(keys, margin);
   std::vector<double> allowed_drift(keys, kPinHold);
@@ -52,15 +52,28 @@ void smooth_change(const rig::Skeleton& skeleton, const MotionChecker& checker, 
     if (!clear_around(checker, times, motion.rotation, i, motion.interpolation, margin)) required[i] = 0.0;
     allowed_drift[i] = std::max(kPinHold, pin_drift(skeleton, pose[i], holds[i]));
   }
+  std::vector<std::vector<Quat>> clip_at(keys);
+  for (size_t i = first - 1; i <= last + 1; ++i) clip_at[i] = sample_clip(clip, times[i]);
+  // Joint j's change at key k as a rotation: the clip's, then this.
+  auto change = [&](size_t k, size_t j) { return clip_at[k][j].conjugate() * motion.rotation[k][j]; };
   for (int pass = 0; pass < kSmoothPasses; ++pass) {
     bool moved = false;
     for (size_t i = first; i <= last; ++i) {
+      // The smooth change at key i: its neighbours' changes slerped to its instant, joint by joint
+      // (in rotations, not Euler coordinates: near gimbal lock an average of coordinates can turn a
+      // joint the long way round).
       const double u = (times[i] - times[i - 1]) / (times[i + 1] - times[i - 1]);
-      const VecX smooth = (1.0 - u) * (pose[i - 1] - original[i - 1]) + u * (pose[i + 1] - original[i + 1]);
-      const VecX step = original[i] + smooth - pose[i];
-      if (step.norm() < kSmallestMove) continue;
+      std::vector<Quat> smooth(clip_at[i].size());
+      double distance = 0.0;
+      for (size_t j = 0; j < smooth.size(); ++j) {
+        smooth[j] = (clip_at[i][j] * change(i - 1, j).slerp(u, change(i + 1, j))).normalized();
+        distance = std::max(distance, rig::rotation_angle_between(smooth[j], motion.rotation[i][j]));
+      }
+      if (distance < kSmallestMove) continue;
       for (const double fraction : kSmoothFractions) {
-        VecX trial = pose[i] + fraction * step;
+        std::vector<Quat> toward(smooth.size());
+        for (size_t j = 0; j < smooth.size(); ++j) toward[j] = motion.rotation[i][j].slerp(fraction, smooth[j]).normalized();
+        VecX trial = rig::clamp_to_limits(skeleton, pose_near(skeleton, toward, pose[i]));
         // The step holds pins only to first order: bring them back (no clearance asked).
         if (pin_drift(skeleton, trial, holds[i]) > kPinHold) {
           SeparationOptions back;

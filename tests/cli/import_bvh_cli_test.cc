@@ -64,6 +64,10 @@ TEST(ImportBvhCli, ImportedTakeVerifiesFindsTheHandInTheBellyAndRepairs) {
   EXPECT_GT(span["sharpest_corner_after"].get<double>(), 0.0);
   EXPECT_GE(span["jitter_before"].get<int>(), 0);
   EXPECT_GE(span["jitter_after"].get<int>(), 0);
+  RecordProperty("sharpest_corner_rad_s", std::to_string(span["sharpest_corner_before"].get<double>()) + " -> " +
+                                              std::to_string(span["sharpest_corner_after"].get<double>()));
+  RecordProperty("jitter", std::to_string(span["jitter_before"].get<int>()) + " -> " +
+                               std::to_string(span["jitter_after"].get<int>()));
   const CliRun clean = run_cli("verify " + fixed + " --json");
   EXPECT_EQ(clean.exit_code, 0) << clean.out << clean.err;
 }

@@ -21,7 +21,7 @@ constexpr double kFps = 30.0;
 // Rounding room on "no sharper corner than the clip's" (the measure is a maximum over samples).
 constexpr double kCornerSlack = 1e-3;
 // With a planted foot held, the smoothed change still turns harder than the clip where the foot's
-// hold and the clearance both bind (measured 2.17 against 1.63 rad/s; unsmoothed, over 40).
+// hold and the clearance both bind (measured 2.19 against 1.63 rad/s; unsmoothed, 50).
 constexpr double kPlantedCornerRatio = 1.4;
 
 struct Fixture {
@@ -206,6 +206,9 @@ TEST(RepairClip, AddsNoCornerAndNoJitterToAHandThroughTheChest) {
     EXPECT_GT(span.smoothness_before.sharpest_corner, 0.0) << "the clip's ramps turn";
     EXPECT_LE(span.smoothness_after.sharpest_corner, span.smoothness_before.sharpest_corner * (1.0 + kCornerSlack));
     EXPECT_LE(span.smoothness_after.jitter, span.smoothness_before.jitter);
+    RecordProperty("corner_rad_s", std::to_string(span.smoothness_before.sharpest_corner) + " -> " +
+                                       std::to_string(span.smoothness_after.sharpest_corner));
+    RecordProperty("jitter", std::to_string(span.smoothness_before.jitter) + " -> " + std::to_string(span.smoothness_after.jitter));
   }
 }
 
@@ -228,6 +231,11 @@ TEST(RepairClip, SmoothingTakesOutTheCornersOfPushingOutKeyByKey) {
     const RepairSpan& r = rough.spans[i];
     EXPECT_LT(s.smoothness_after.sharpest_corner, 0.25 * r.smoothness_after.sharpest_corner);
     EXPECT_LE(s.smoothness_after.sharpest_corner, s.smoothness_before.sharpest_corner * kPlantedCornerRatio);
+    RecordProperty("corner_rad_s", std::to_string(s.smoothness_before.sharpest_corner) + " -> " +
+                                       std::to_string(s.smoothness_after.sharpest_corner) + " (unsmoothed " +
+                                       std::to_string(r.smoothness_after.sharpest_corner) + ")");
+    RecordProperty("jitter", std::to_string(s.smoothness_before.jitter) + " -> " + std::to_string(s.smoothness_after.jitter) +
+                                 " (unsmoothed " + std::to_string(r.smoothness_after.jitter) + ")");
   }
 }
 
