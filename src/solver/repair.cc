@@ -188,6 +188,48 @@ std::vector<std::vector<rig::Pin>> holds_at(const rig::Skeleton& skeleton, const
   return holds;
 }
 
+// A span pushing out could not clear, or cleared by straying further than a route around would,
+// takes the route (from the last span, so that the key indices of the earlier ones stay put); its
+// window grows to the route's keys.
+void reroute_spans(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
+                   const RepairOptions& options, const std::vector<std::vector<rig::Pin>>& holds,
+                   const std::vector<std::pair<size_t, size_t>>& ranges, std::vector<std::pair<double, double>>& windows,
+                   RepairResult& result) {
+  for (size_t i = result.spans.size(); i-- > 0;) {
+    RepairSpan& span = result.spans[i];
+    const auto [first, last] = ranges[i];
+    if (first == 0 || last + 1 >= result.motion.times.size()) continue;
+    std::vector<rig::Pin> pins;
+    if (!common_holds(holds, first - 1, last + 1, pins)) continue;
+    const double ta = result.motion.times[first - 1], tb = result.motion.times[last + 1];
+    rig::KeyedMotion rerouted = result.motion;
+    const Reroute reroute = reroute_span(skeleton, body, clip, first - 1, last + 1, options.margin, pins, rerouted);
+    if (!reroute.ok) continue;
+    if (span.fixed && deviation(rerouted, clip, ta, tb) >= deviation(result.motion, clip, ta, tb)) continue;
+    result.motion = std::move(rerouted);
+    windows[i] = {std::min(windows[i].first, ta), std::max(windows[i].second, tb)};
+    span.fixed = true;
+    span.rerouted = true;
+    span.keys_changed = reroute.keys;
+    span.max_joint_change = reroute.max_joint_change;
+    span.max_displacement = reroute.max_displacement;
+  }
+}
+
+// Pushing out and routing work key by key; the change they leave is smoothed where it stays clear,
+// then each span's window is measured before and after (clip_smoothness.h).
+void smooth_and_measure(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
+                        const RepairOptions& options, const std::vector<std::pair<double, double>>& windows,
+                        RepairResult& result) {
+  const std::vector<std::vector<rig::Pin>> holds = holds_at(skeleton, clip, result.motion, options);
+  for (const auto& [ta, tb] : windows)
+    if (options.smooth) smooth_change(skeleton, checker, clip, ta, tb, options.margin, holds, result.motion);
+  for (size_t i = 0; i < result.spans.size(); ++i) {
+    result.spans[i].smoothness_before = measure_smoothness(clip, windows[i].first, windows[i].second);
+    result.spans[i].smoothness_after = measure_smoothness(result.motion, windows[i].first, windows[i].second);
+  }
+}
+
 }  // namespace
 
 RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
@@ -249,35 +291,8 @@ RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, c
   for (const RepairSpan& span : result.spans)
     windows.emplace_back(std::max(clip.times.front(), span.begin - options.blend),
                          std::min(clip.times.back(), span.end + options.blend));
-  // A span pushing out could not clear, or cleared by straying further than a route around would,
-  // takes the route (from the last span, so that the key indices of the earlier ones stay put).
-  for (size_t i = result.spans.size(); i-- > 0;) {
-    RepairSpan& span = result.spans[i];
-    const auto [first, last] = ranges[i];
-    if (first == 0 || last + 1 >= result.motion.times.size()) continue;
-    std::vector<rig::Pin> pins;
-    if (!common_holds(holds, first - 1, last + 1, pins)) continue;
-    const double ta = result.motion.times[first - 1], tb = result.motion.times[last + 1];
-    rig::KeyedMotion rerouted = result.motion;
-    const Reroute reroute = reroute_span(skeleton, body, clip, first - 1, last + 1, options.margin, pins, rerouted);
-    if (!reroute.ok) continue;
-    if (span.fixed && deviation(rerouted, clip, ta, tb) >= deviation(result.motion, clip, ta, tb)) continue;
-    result.motion = std::move(rerouted);
-    windows[i] = {std::min(windows[i].first, ta), std::max(windows[i].second, tb)};
-    span.fixed = true;
-    span.rerouted = true;
-    span.keys_changed = reroute.keys;
-    span.max_joint_change = reroute.max_joint_change;
-    span.max_displacement = reroute.max_displacement;
-  }
-  // Pushing out and routing work key by key; the change they leave is smoothed where it stays clear.
-  const std::vector<std::vector<rig::Pin>> motion_holds = holds_at(skeleton, clip, result.motion, options);
-  for (const auto& [ta, tb] : windows)
-    if (options.smooth) smooth_change(skeleton, checker, clip, ta, tb, options.margin, motion_holds, result.motion);
-  for (size_t i = 0; i < result.spans.size(); ++i) {
-    result.spans[i].smoothness_before = measure_smoothness(clip, windows[i].first, windows[i].second);
-    result.spans[i].smoothness_after = measure_smoothness(result.motion, windows[i].first, windows[i].second);
-  }
+  reroute_spans(skeleton, body, clip, options, holds, ranges, windows, result);
+  smooth_and_measure(skeleton, checker, clip, options, windows, result);
   const MotionCheck final_check = checker.check_keyed(result.motion, 0.0);
   result.clean = final_check.intersection_free;
   result.min_clearance = final_check.min_clearance;
