@@ -19,7 +19,7 @@ constexpr double kSmoothFractions[] = {1.0, 0.5, 0.25, 0.125, 0.0625};
 // A separation target no pair falls below: separation then only brings pins back.
 constexpr double kNoClearanceAsked = -1e9;
 // A move smaller than this (radians, the most any joint would turn) is not worth a check.
-constexpr double kSmallestMove = 1e-6;
+constexpr double kSmallestMove = 1e-4;
 
 double pin_drift(const rig::Skeleton& skeleton, const VecX& q, const std::vector<rig::Pin>& pins) {
   if (pins.empty()) return 0.0;
@@ -56,9 +56,13 @@ void smooth_change(const rig::Skeleton& skeleton, const MotionChecker& checker, 
   for (size_t i = first - 1; i <= last + 1; ++i) clip_at[i] = sample_clip(clip, times[i]);
   // Joint j's change at key k as a rotation: the clip's, then this.
   auto change = [&](size_t k, size_t j) { return clip_at[k][j].conjugate() * motion.rotation[k][j]; };
+  // A key that could not move is tried again only once a neighbour (or itself) has moved.
+  std::vector<bool> moved_last(keys, true), moved_now(keys, false);
   for (int pass = 0; pass < kSmoothPasses; ++pass) {
     bool moved = false;
+    std::fill(moved_now.begin(), moved_now.end(), false);
     for (size_t i = first; i <= last; ++i) {
+      if (!moved_last[i - 1] && !moved_last[i] && !moved_last[i + 1] && !moved_now[i - 1]) continue;
       // The smooth change at key i: its neighbours' changes slerped to its instant, joint by joint
       // (in rotations, not Euler coordinates: near gimbal lock an average of coordinates can turn a
       // joint the long way round).
@@ -86,13 +90,14 @@ void smooth_change(const rig::Skeleton& skeleton, const MotionChecker& checker, 
         motion.rotation[i] = rotations_of(skeleton, trial);
         if (clear_around(checker, times, motion.rotation, i, motion.interpolation, required[i])) {
           pose[i] = trial;
-          moved = true;
+          moved = moved_now[i] = true;
           break;
         }
         motion.rotation[i] = saved;
       }
     }
     if (!moved) break;
+    moved_last.swap(moved_now);
   }
 }
 
