@@ -1,6 +1,7 @@
 add_library(untangle_solver STATIC
   broad_phase.cc
   certify.cc
+  clip_smoothness.cc
   constraints.cc
   energy.cc
   interpolate.cc
@@ -12,6 +13,7 @@ add_library(untangle_solver STATIC
   repair.cc
   repair_keys.cc
   repair_reroute.cc
+  repair_smooth.cc
   separate.cc
   smooth.cc
   unfold.cc)

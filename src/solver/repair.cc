@@ -7,6 +7,7 @@
 
 #include "rig/euler.h"
 #include "rig/forward_kinematics.h"
+#include "rig/up_axis.h"
 #include "solver/certify.h"
 #include "solver/energy.h"
 #include "solver/repair_keys.h"
@@ -102,11 +103,13 @@ std::vector<std::vector<int>> planted_joints(const rig::Skeleton& skeleton, cons
     for (const int c : skeleton.children(j)) parent_of_leaf = parent_of_leaf || skeleton.children(c).empty();
     if (leaf || parent_of_leaf) extremities.push_back(j);
   }
+  // Heights along the character's own up axis: glTF is y up, a take from a z-up tool is not.
+  const Vec3 up = rig::up_axis(skeleton);
   std::vector<std::vector<Vec3>> at(keys);
   double ground = std::numeric_limits<double>::infinity();
   for (size_t k = 0; k < keys; ++k) {
     at[k] = rig::joint_positions(skeleton, pose_from_rotations(skeleton, motion.rotation[k]));
-    for (const int j : extremities) ground = std::min(ground, at[k][j].y());
+    for (const int j : extremities) ground = std::min(ground, at[k][j].dot(up));
   }
   for (const int j : extremities) {
     // Runs of keys near the ground with the joint still from one key to the next (by speed, so
@@ -114,13 +117,13 @@ std::vector<std::vector<int>> planted_joints(const rig::Skeleton& skeleton, cons
     size_t run_start = 0;
     for (size_t k = 0; k <= keys; ++k) {
       const bool still =
-          k < keys && at[k][j].y() < ground + kPlantedHeight &&
+          k < keys && at[k][j].dot(up) < ground + kPlantedHeight &&
           (k == run_start ||
            (at[k][j] - at[k - 1][j]).norm() < kPlantedSpeed * (motion.times[k] - motion.times[k - 1]));
       if (still) continue;
       if (k > run_start && motion.times[k - 1] - motion.times[run_start] >= kPlantedTime)
         for (size_t i = run_start; i < k; ++i) planted[i].push_back(j);
-      run_start = k < keys && at[k][j].y() < ground + kPlantedHeight ? k : k + 1;
+      run_start = k < keys && at[k][j].dot(up) < ground + kPlantedHeight ? k : k + 1;
     }
   }
   return planted;
@@ -161,6 +164,70 @@ bool common_holds(const std::vector<std::vector<rig::Pin>>& holds, size_t a, siz
       if (std::none_of(out.begin(), out.end(), [&](const rig::Pin& kept) { return kept.joint == pin.joint; }))
         return false;
   return true;
+}
+
+// Per key of `motion` (the repaired clip, with keys the repair inserted), the joints held there
+// where the clip has them at that instant: the planted feet of the clip's keys around it and the
+// user's pins.
+std::vector<std::vector<rig::Pin>> holds_at(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip,
+                                            const rig::KeyedMotion& motion, const RepairOptions& options) {
+  const std::vector<std::vector<int>> planted = options.hold_planted_feet
+                                                    ? planted_joints(skeleton, clip)
+                                                    : std::vector<std::vector<int>>(clip.times.size());
+  std::vector<std::vector<rig::Pin>> holds(motion.times.size());
+  for (size_t i = 0; i < motion.times.size(); ++i) {
+    const double t = motion.times[i];
+    const auto after = std::upper_bound(clip.times.begin(), clip.times.end(), t);
+    const size_t k = after == clip.times.begin() ? 0 : static_cast<size_t>(after - clip.times.begin()) - 1;
+    std::set<int> joints(planted[k].begin(), planted[k].end());
+    if (t > clip.times[k] && k + 1 < planted.size()) joints.insert(planted[k + 1].begin(), planted[k + 1].end());
+    joints.insert(options.pins.begin(), options.pins.end());
+    holds[i] = pins_at(skeleton, pose_from_rotations(skeleton, sample_clip(clip, t)),
+                       std::vector<int>(joints.begin(), joints.end()));
+  }
+  return holds;
+}
+
+// A span pushing out could not clear, or cleared by straying further than a route around would,
+// takes the route (from the last span, so that the key indices of the earlier ones stay put); its
+// window grows to the route's keys.
+void reroute_spans(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
+                   const RepairOptions& options, const std::vector<std::vector<rig::Pin>>& holds,
+                   const std::vector<std::pair<size_t, size_t>>& ranges, std::vector<std::pair<double, double>>& windows,
+                   RepairResult& result) {
+  for (size_t i = result.spans.size(); i-- > 0;) {
+    RepairSpan& span = result.spans[i];
+    const auto [first, last] = ranges[i];
+    if (first == 0 || last + 1 >= result.motion.times.size()) continue;
+    std::vector<rig::Pin> pins;
+    if (!common_holds(holds, first - 1, last + 1, pins)) continue;
+    const double ta = result.motion.times[first - 1], tb = result.motion.times[last + 1];
+    rig::KeyedMotion rerouted = result.motion;
+    const Reroute reroute = reroute_span(skeleton, body, clip, first - 1, last + 1, options.margin, pins, rerouted);
+    if (!reroute.ok) continue;
+    if (span.fixed && deviation(rerouted, clip, ta, tb) >= deviation(result.motion, clip, ta, tb)) continue;
+    result.motion = std::move(rerouted);
+    windows[i] = {std::min(windows[i].first, ta), std::max(windows[i].second, tb)};
+    span.fixed = true;
+    span.rerouted = true;
+    span.keys_changed = reroute.keys;
+    span.max_joint_change = reroute.max_joint_change;
+    span.max_displacement = reroute.max_displacement;
+  }
+}
+
+// Pushing out and routing work key by key; the change they leave is smoothed where it stays clear,
+// then each span's window is measured before and after (clip_smoothness.h).
+void smooth_and_measure(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
+                        const RepairOptions& options, const std::vector<std::pair<double, double>>& windows,
+                        RepairResult& result) {
+  const std::vector<std::vector<rig::Pin>> holds = holds_at(skeleton, clip, result.motion, options);
+  for (const auto& [ta, tb] : windows)
+    if (options.smooth) smooth_change(skeleton, checker, clip, ta, tb, options.margin, holds, result.motion);
+  for (size_t i = 0; i < result.spans.size(); ++i) {
+    result.spans[i].smoothness_before = measure_smoothness(clip, windows[i].first, windows[i].second);
+    result.spans[i].smoothness_after = measure_smoothness(result.motion, windows[i].first, windows[i].second);
+  }
 }
 
 }  // namespace
@@ -219,26 +286,13 @@ RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, c
 
   std::vector<std::pair<size_t, size_t>> ranges;
   result.spans = report_spans(checker, state, result.motion, options.blend, ranges);
-  // A span pushing out could not clear, or cleared by straying further than a route around would,
-  // takes the route (from the last span, so that the key indices of the earlier ones stay put).
-  for (size_t i = result.spans.size(); i-- > 0;) {
-    RepairSpan& span = result.spans[i];
-    const auto [first, last] = ranges[i];
-    if (first == 0 || last + 1 >= result.motion.times.size()) continue;
-    std::vector<rig::Pin> pins;
-    if (!common_holds(holds, first - 1, last + 1, pins)) continue;
-    const double ta = result.motion.times[first - 1], tb = result.motion.times[last + 1];
-    rig::KeyedMotion rerouted = result.motion;
-    const Reroute reroute = reroute_span(skeleton, body, clip, first - 1, last + 1, options.margin, pins, rerouted);
-    if (!reroute.ok) continue;
-    if (span.fixed && deviation(rerouted, clip, ta, tb) >= deviation(result.motion, clip, ta, tb)) continue;
-    result.motion = std::move(rerouted);
-    span.fixed = true;
-    span.rerouted = true;
-    span.keys_changed = reroute.keys;
-    span.max_joint_change = reroute.max_joint_change;
-    span.max_displacement = reroute.max_displacement;
-  }
+  // The instants each span's change reaches: the span and its blend windows, within the clip.
+  std::vector<std::pair<double, double>> windows;
+  for (const RepairSpan& span : result.spans)
+    windows.emplace_back(std::max(clip.times.front(), span.begin - options.blend),
+                         std::min(clip.times.back(), span.end + options.blend));
+  reroute_spans(skeleton, body, clip, options, holds, ranges, windows, result);
+  smooth_and_measure(skeleton, checker, clip, options, windows, result);
   const MotionCheck final_check = checker.check_keyed(result.motion, 0.0);
   result.clean = final_check.intersection_free;
   result.min_clearance = final_check.min_clearance;

@@ -21,20 +21,6 @@ constexpr double kPullFractions[] = {1.0, 0.5, 0.25, 0.125};
 constexpr double kGrowths[] = {0.5, 0.25, 0.0};
 // Interpolation step lengths tried for a route (radians; the first is the solver's default).
 constexpr double kRouteSteps[] = {0.05, 0.035, 0.07};
-// Pulled keys keep pinned joints within this of their spots (metres).
-constexpr double kPinHold = 1e-3;
-
-// Whether key k (of the poses at `times`) is clear on the checker's (grown) capsules, with both its intervals.
-bool clear_around(const MotionChecker& checker, const std::vector<double>& times,
-                  const std::vector<std::vector<Quat>>& rotations, size_t k, rig::KeyInterpolation interpolation) {
-  rig::KeyedMotion around;
-  around.interpolation = interpolation;
-  for (size_t i = k > 0 ? k - 1 : k; i <= std::min(k + 1, times.size() - 1); ++i) {
-    around.times.push_back(times[i]);
-    around.rotation.push_back(rotations[i]);
-  }
-  return checker.check_keyed(around, 0.0).intersection_free;
-}
 
 Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
                                 size_t a, size_t b, double growth, const std::vector<rig::Pin>& pins,
@@ -55,10 +41,11 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
     if (route.success) break;
   }
   if (!route.success) return out;
-  // The same motion the CLI and the editor make of a route: smoothed with the pins held, checked
-  // as glTF plays it.
+  // The same motion the CLI and the editor make of a route, checked as glTF plays it. With planted
+  // joints the route is left unsmoothed here: repair holds them to kPinHold, tighter than the
+  // smoothing's slack, and smooths the change itself afterwards (repair_smooth.cc).
   OutputMotionOptions shape;
-  shape.pins = pins;
+  shape.smooth = pins.empty();
   const OutputMotion shaped = make_output_motion(skeleton, grown, route.path, shape);
   if (!shaped.ok || shaped.motion.frames.size() < 2) return out;
   std::vector<VecX> path = shaped.motion.frames;
@@ -85,21 +72,21 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
   for (size_t i = 1; i < times.size(); ++i)
     if (!(times[i] > times[i - 1])) return out;  // a route too fine for the span's time
   for (size_t i = 1; i + 1 < path.size(); ++i)
-    if (!clear_around(checker, times, rotations, i, motion.interpolation)) return out;
+    if (!clear_around(checker, times, rotations, i, motion.interpolation, 0.0)) return out;
 
   // Pull toward the clip: each new key moves toward the clip's pose at its instant while it and
   // its two intervals stay clear.
   for (int pass = 0; pass < kPullPasses; ++pass) {
     bool moved = false;
     for (size_t i = 1; i + 1 < path.size(); ++i) {
-      const VecX reference = pose_near(skeleton, sample_clip(clip, times[i]), path[i]);
+      const VecX toward = short_difference(pose_near(skeleton, sample_clip(clip, times[i]), path[i]), path[i]);
       for (const double fraction : kPullFractions) {
-        const VecX trial = path[i] + fraction * (reference - path[i]);
+        const VecX trial = path[i] + fraction * toward;
         if ((trial - path[i]).norm() < 1e-6) break;
         if (!pins_held(trial)) continue;
         const std::vector<Quat> saved = rotations[i];
         rotations[i] = rotations_of(skeleton, trial);
-        if (clear_around(checker, times, rotations, i, motion.interpolation)) {
+        if (clear_around(checker, times, rotations, i, motion.interpolation, 0.0)) {
           path[i] = trial;
           moved = true;
           break;
