@@ -9,6 +9,7 @@
 #include "solver/interpolate.h"
 #include "solver/repair_keys.h"
 #include "solver/output_motion.h"
+#include "solver/pin_hold.h"
 
 namespace untangle::solver::repair_detail {
 
@@ -42,18 +43,16 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
   }
   if (!route.success) return out;
   // The same motion the CLI and the editor make of a route, checked as glTF plays it. With planted
-  // joints the route is left unsmoothed here: repair holds them to kPinHold, tighter than the
-  // smoothing's slack, and smooths the change itself afterwards (repair_smooth.cc).
+  // joints the route is left unsmoothed here: output smoothing lets pins drift as far as the raw
+  // route did, which can exceed kPinHold; repair smooths the change itself afterwards, pins held
+  // (repair_smooth.cc).
   OutputMotionOptions shape;
   shape.smooth = pins.empty();
   const OutputMotion shaped = make_output_motion(skeleton, grown, route.path, shape);
   if (!shaped.ok || shaped.motion.frames.size() < 2) return out;
   std::vector<VecX> path = shaped.motion.frames;
-  auto pins_held = [&](const VecX& q) {
-    const std::vector<Vec3> at = rig::joint_positions(skeleton, q);
-    return std::all_of(pins.begin(), pins.end(),
-                       [&](const rig::Pin& pin) { return (at[pin.joint] - pin.target).norm() <= kPinHold; });
-  };
+  rig::JointFrames pin_frames;
+  auto pins_held = [&](const VecX& q) { return worst_pin_drift(skeleton, q, pins, pin_frames) <= kPinHold; };
 
   // The route's poses timed evenly by arc length over [t_a, t_b]; the ends are keys a and b.
   const double ta = motion.times[a], tb = motion.times[b];

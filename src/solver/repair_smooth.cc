@@ -6,6 +6,7 @@
 #include "rig/forward_kinematics.h"
 #include "solver/clip_smoothness.h"
 #include "solver/energy.h"
+#include "solver/pin_hold.h"
 #include "solver/repair_keys.h"
 #include "solver/separate.h"
 
@@ -22,11 +23,8 @@ constexpr double kNoClearanceAsked = -1e9;
 constexpr double kSmallestMove = 1e-4;
 
 double pin_drift(const rig::Skeleton& skeleton, const VecX& q, const std::vector<rig::Pin>& pins) {
-  if (pins.empty()) return 0.0;
-  const std::vector<Vec3> at = rig::joint_positions(skeleton, q);
-  double worst = 0.0;
-  for (const rig::Pin& pin : pins) worst = std::max(worst, (at[pin.joint] - pin.target).norm());
-  return worst;
+  rig::JointFrames frames;
+  return worst_pin_drift(skeleton, q, pins, frames);
 }
 
 }  // namespace
