@@ -1,5 +1,6 @@
 #include "solver/output_motion.h"
 
+#include "solver/path_metrics.h"
 #include "solver/smooth.h"
 
 namespace untangle::solver {
@@ -9,11 +10,19 @@ OutputMotion make_output_motion(const rig::Skeleton& skeleton, const rig::Body& 
   OutputMotion out;
   out.motion.fps = options.fps;
   const double spacing = options.speed / options.fps;
+  // What --no-smooth writes: the raw path resampled at the output spacing.
+  const std::vector<VecX> plain = resample_path(raw_path, frames_for_spacing(raw_path, spacing));
   out.smoothed = options.smooth;
   SmoothOptions smoothing;
   smoothing.pins = options.pins;
-  out.motion.frames = out.smoothed ? smooth_path(skeleton, body, raw_path, spacing, smoothing)
-                                   : resample_path(raw_path, frames_for_spacing(raw_path, spacing));
+  out.motion.frames = out.smoothed ? smooth_path(skeleton, body, raw_path, spacing, smoothing) : plain;
+  // Smoothing that leaves a corner sharper than the unsmoothed motion's (pins can hold a shortcut's
+  // end away from where it would round) is no smoothing: the unsmoothed motion is written instead.
+  if (out.smoothed && measure_path(skeleton, out.motion.frames).sharpest_corner >
+                          measure_path(skeleton, plain).sharpest_corner) {
+    out.motion.frames = plain;
+    out.smoothed = false;
+  }
   const MotionChecker checker(skeleton, body);
   out.check = checker.check_keyed(rig::keyed_from_motion(skeleton, out.motion));
   if (!out.check.intersection_free) {

@@ -10,6 +10,10 @@ namespace {
 
 // Keeps the normal equations solvable when pins pull against each other.
 constexpr double kPinDamping = 1e-8;
+// A correction longer than this (radians, joint-coordinate norm) is not a small fix of a nearby
+// pose but a jump across the pins' solution set (near-singular rows): the pose is left uncorrected,
+// and the caller's pin check refuses it.
+constexpr double kMaxPinCorrection = 0.1;
 
 }  // namespace
 
@@ -40,7 +44,9 @@ VecX hold_pins(const rig::Skeleton& skeleton, const VecX& q, const std::vector<r
       if (!skeleton.is_free(k)) J.col(k).setZero();
     MatX normal = J * J.transpose();
     normal.diagonal().array() += kPinDamping;
-    out += J.transpose() * normal.ldlt().solve(residual);
+    const VecX correction = J.transpose() * normal.ldlt().solve(residual);
+    if (correction.norm() > kMaxPinCorrection) return rig::clamp_to_limits(skeleton, q);
+    out += correction;
   }
   return rig::clamp_to_limits(skeleton, out);
 }

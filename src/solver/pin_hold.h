@@ -16,7 +16,8 @@ double worst_pin_drift(const rig::Skeleton& skeleton, const VecX& q, const std::
                        rig::JointFrames& frames);
 
 // q moved by Gauss-Newton iterations of the least-norm change over free coordinates that puts
-// every pinned joint back on its target, then clamped into the joint limits.
+// every pinned joint back on its target, then clamped into the joint limits. A correction that
+// would jump further than a small fix leaves q as it was (clamped): the pins then stay off.
 VecX hold_pins(const rig::Skeleton& skeleton, const VecX& q, const std::vector<rig::Pin>& pins, int iterations = 2);
 
 }  // namespace untangle::solver

@@ -122,6 +122,19 @@ TEST(SolveCommands, StalledInterpolationFallsBackThroughTheUnfoldedPoses) {
   EXPECT_LT(degrees_from(*motion, pose_on(*motion, b), last), 0.01);
 }
 
+// A pinned foot can keep smoothing from rounding what it straightened: the motion written never
+// turns more sharply than the raw solver path (it is then the raw path), and it verifies.
+TEST(SolveCommands, PinnedInterpolationIsNeverSharperThanTheRawPath) {
+  const std::string a = bench("unfold/pose_000.glb"), b = bench("unfold/pose_004.glb");
+  const std::string dir = make_temp_dir("pinned_interp");
+  const CliRun smooth = run_cli("interpolate " + a + " " + b + " -o " + dir + "/s.glb --pin LeftFoot --json");
+  const CliRun raw = run_cli("interpolate " + a + " " + b + " -o " + dir + "/r.glb --pin LeftFoot --no-smooth --json");
+  ASSERT_EQ(smooth.exit_code, 0) << smooth.err;
+  ASSERT_EQ(raw.exit_code, 0) << raw.err;
+  EXPECT_LE(smooth.summary["sharpest_corner_deg"].get<double>(), raw.summary["sharpest_corner_deg"].get<double>() + 1e-9);
+  EXPECT_EQ(run_cli("verify " + dir + "/s.glb").exit_code, 0);
+}
+
 TEST(SolveCommands, SameInputWritesTheSameBytes) {
   const std::string input = bench("unfold/pose_003.glb");
   const std::string dir = make_temp_dir("determinism");
