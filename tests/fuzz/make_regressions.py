@@ -86,6 +86,10 @@ variant("ibm_short.gltf", lambda d: d["accessors"][4].update(count=1))
 variant("joints_wrong_component.gltf", lambda d: d["accessors"][1].update(componentType=5126))
 variant("skin_joint_out_of_range.gltf", lambda d: d["skins"][0].update(joints=[0, 1, 99]))
 variant("skin_joint_negative.gltf", lambda d: d["skins"][0].update(joints=[0, -1, 2]))
+# Without inverse bind matrices the joint list was not range-checked (a fuzzer finding, stop 14).
+def no_ibm_joint_out_of_range(d):
+    d["skins"][0] = {"joints": [0, 1, 99]}
+variant("skin_joint_out_of_range_no_ibm.gltf", no_ibm_joint_out_of_range)
 variant("node_cycle.gltf", lambda d: d["nodes"][2].update(children=[0]))
 variant("node_two_parents.gltf", lambda d: d["nodes"][3].update(children=[2]))
 variant("node_self_child.gltf", lambda d: d["nodes"][1].update(children=[1]))
