@@ -1,9 +1,11 @@
 #include "bench/peers_bench.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <utility>
 
 #include "bench/bench_util.h"
 #include "bench/rrt_peer.h"
@@ -28,6 +30,8 @@ struct OursRow {
   bool ok = false;
   double in_process_ms = 0.0, command_ms = 0.0;
   double length = 0.0, corner = 0.0, clearance = 0.0;
+  // Of the median in-process run: load (both poses, checked), solve, smooth, check, write; ms.
+  double stage_ms[5] = {0, 0, 0, 0, 0};
   std::string failure;
 };
 
@@ -58,6 +62,7 @@ OursRow time_ours(const std::string& cli_path, const std::string& a, const std::
   OursRow row;
   const cli::Options options = interpolate_words(a, b, out);
   std::vector<double> in_process, command;
+  std::vector<std::array<double, 5>> stages;
   for (int run = 0; run < kRuns; ++run) {
     const auto start = Clock::now();
     const StatusOr<cli::InterpolateRun> r = cli::interpolate_and_write(options, start);
@@ -69,7 +74,13 @@ OursRow time_ours(const std::string& cli_path, const std::string& a, const std::
     row.length = r->written.metrics.length;
     row.corner = r->written.metrics.sharpest_corner;
     row.clearance = r->written.min_clearance;
+    const cli::WrittenMotion& w = r->written;
+    stages.push_back({1e3 * r->load_seconds, 1e3 * (r->solve_seconds - r->load_seconds), 1e3 * w.smooth_seconds,
+                      1e3 * w.check_seconds, 1e3 * w.write_seconds});
   }
+  const size_t median_run = static_cast<size_t>(
+      std::find(in_process.begin(), in_process.end(), median(in_process)) - in_process.begin());
+  for (int s = 0; s < 5; ++s) row.stage_ms[s] = stages[std::min(median_run, stages.size() - 1)][s];
   for (int run = 0; run < kRuns; ++run) {
     const CommandRun c = run_command({cli_path, "interpolate", a, b, "-o", out});
     if (!c.started || c.exit_code != 0) {
@@ -192,6 +203,7 @@ int run_peers(const PeersOptions& options) {
 
   print_legend(options);
   std::vector<double> ratio, command_ratio;
+  std::vector<std::pair<std::string, OursRow>> stage_rows;
   for (int i = 0; i < kPairs; ++i) {
     const std::string a = pose_file(options.bench_dir, "pairs", 2 * i);
     const std::string b = pose_file(options.bench_dir, "pairs", 2 * i + 1);
@@ -202,6 +214,7 @@ int run_peers(const PeersOptions& options) {
     std::snprintf(label, sizeof label, "pair %02d", i);
     if (!ours.ok) std::printf("%-7s ours failed: %s\n", label, ours.failure.c_str());
     if (!peer.ok) std::printf("%-7s RRT-Connect failed: %s\n", label, peer.status.c_str());
+    if (ours.ok) stage_rows.emplace_back(label, ours);
     if (!ours.ok || !peer.ok) continue;
     ratio.push_back(ours.in_process_ms / peer.ms);
     command_ratio.push_back(ours.command_ms / peer.ms);
@@ -213,6 +226,12 @@ int run_peers(const PeersOptions& options) {
   std::printf("\n");
   print_summary("ours/RRT (in process)", ratio, kPairs);
   print_summary("cli/RRT  (as a command)", command_ratio, kPairs);
+  // Where our in-process time goes, so that the next change aims at the largest part.
+  std::printf("\nours in process by stage (ms, the median run): load both poses, solve, smooth, check, write\n");
+  std::printf("%-7s %6s %6s %6s %6s %6s\n", "pair", "load", "solve", "smooth", "check", "write");
+  for (const auto& [label, row] : stage_rows)
+    std::printf("%-7s %6.1f %6.1f %6.1f %6.1f %6.1f\n", label.c_str(), row.stage_ms[0], row.stage_ms[1],
+                row.stage_ms[2], row.stage_ms[3], row.stage_ms[4]);
   std::error_code ec;
   std::filesystem::remove_all(temp, ec);
   return 0;

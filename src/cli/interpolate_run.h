@@ -15,6 +15,7 @@ namespace untangle::cli {
 struct InterpolateRun {
   solver::InterpolateResult result;  // result.success false: nothing was written
   double solve_seconds = 0.0;        // from `start` until the solver returned (loading included)
+  double load_seconds = 0.0;         // from `start` until both poses were loaded and checked
   std::vector<solver::Pin> pins;     // held by the solver and by the smoothing
   WrittenMotion written;             // when result.success
   double energy_first = 0.0, energy_last = 0.0;  // of pose A and pose B

@@ -97,7 +97,14 @@ StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector
   output.speed = options.speed;
   output.smooth = options.smooth;
   output.pins = pins;
-  const solver::OutputMotion made = solver::make_output_motion(loaded.character.skeleton, loaded.body, raw_path, output);
+  using Clock = std::chrono::steady_clock;
+  auto seconds_from = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  const Clock::time_point smooth_start = Clock::now();
+  solver::OutputMotion made = solver::shape_output_motion(loaded.character.skeleton, loaded.body, raw_path, output);
+  const double smooth_seconds = seconds_from(smooth_start);
+  const Clock::time_point check_start = Clock::now();
+  solver::check_output_motion(loaded.character.skeleton, loaded.body, raw_path, made);
+  const double check_seconds = seconds_from(check_start);
   // verify reads the file back under the same key limit, so a slow speed at a high frame rate is
   // refused here rather than written unreadable.
   if (made.motion.frames.size() > static_cast<size_t>(options.max_keys))
@@ -114,9 +121,13 @@ StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector
   if (!made.ok)
     return Status(StatusCode::kInternal, "the solver path failed its own check at frame time " +
                                              std::to_string(made.check.first_contact_time) + "; please report this");
+  const Clock::time_point write_start = Clock::now();
   const Status saved = io::save_motion(loaded.character, made.motion, animation_name, options.output);
   if (!saved.is_ok()) return saved;
   WrittenMotion written;
+  written.smooth_seconds = smooth_seconds;
+  written.check_seconds = check_seconds;
+  written.write_seconds = seconds_from(write_start);
   written.frames = static_cast<int>(made.motion.frames.size());
   written.min_clearance = made.check.min_clearance;
   written.smoothed = made.smoothed;

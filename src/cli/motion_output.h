@@ -46,6 +46,7 @@ struct WrittenMotion {
   double min_clearance = 0.0;  // along the written motion, every instant (certified check)
   bool smoothed = false;
   solver::PathMetrics metrics;
+  double smooth_seconds = 0.0, check_seconds = 0.0, write_seconds = 0.0;
 };
 
 // Smooths (unless --no-smooth or pins), checks the motion as it will play, writes it atomically.

@@ -122,6 +122,7 @@ StatusOr<InterpolateRun> interpolate_and_write(const Options& options, std::chro
   interpolate_options.keep_going = within_time_limit(options, start);
 
   InterpolateRun run;
+  run.load_seconds = seconds_since(start);
   run.result = solver::interpolate(a->character.skeleton, a->body, a->character.pose, *qb, interpolate_options);
   run.solve_seconds = seconds_since(start);
   run.pins = interpolate_options.pins;

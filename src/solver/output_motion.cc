@@ -7,6 +7,13 @@ namespace untangle::solver {
 
 OutputMotion make_output_motion(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& raw_path,
                                 const OutputMotionOptions& options) {
+  OutputMotion out = shape_output_motion(skeleton, body, raw_path, options);
+  check_output_motion(skeleton, body, raw_path, out);
+  return out;
+}
+
+OutputMotion shape_output_motion(const rig::Skeleton& skeleton, const rig::Body& body,
+                                 const std::vector<VecX>& raw_path, const OutputMotionOptions& options) {
   OutputMotion out;
   out.motion.fps = options.fps;
   const double spacing = options.speed / options.fps;
@@ -23,6 +30,11 @@ OutputMotion make_output_motion(const rig::Skeleton& skeleton, const rig::Body& 
     out.motion.frames = plain;
     out.smoothed = false;
   }
+  return out;
+}
+
+void check_output_motion(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& raw_path,
+                         OutputMotion& out) {
   const MotionChecker checker(skeleton, body);
   out.check = checker.check_keyed(rig::keyed_from_motion(skeleton, out.motion));
   if (!out.check.intersection_free) {
@@ -32,7 +44,6 @@ OutputMotion make_output_motion(const rig::Skeleton& skeleton, const rig::Body& 
     out.check = checker.check_keyed(rig::keyed_from_motion(skeleton, out.motion));
   }
   out.ok = out.check.intersection_free;
-  return out;
 }
 
 }  // namespace untangle::solver

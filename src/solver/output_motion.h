@@ -31,4 +31,11 @@ struct OutputMotion {
 OutputMotion make_output_motion(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& raw_path,
                                 const OutputMotionOptions& options = {});
 
+// make_output_motion's two halves, for callers that time them (untangle-bench --peers): the frames
+// (smoothed or not, unchecked), then the check, which falls back to the raw states.
+OutputMotion shape_output_motion(const rig::Skeleton& skeleton, const rig::Body& body,
+                                 const std::vector<VecX>& raw_path, const OutputMotionOptions& options = {});
+void check_output_motion(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& raw_path,
+                         OutputMotion& out);
+
 }  // namespace untangle::solver
