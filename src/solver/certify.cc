@@ -71,6 +71,13 @@ double certified_fraction(const ClearanceBound& bound, const rig::Skeleton& skel
   return s;
 }
 
+bool ends_certify(const ClearanceBound& bound, const std::vector<double>& turn, const std::vector<double>& c0,
+                  const std::vector<double>& c1, double margin) {
+  for (int p = 0; p < bound.pair_count(); ++p)
+    if (c0[p] + c1[p] - bound.pair_bound(p, turn) <= 2.0 * margin) return false;
+  return true;
+}
+
 namespace {
 
 // Bisection of one interval [u0, u1] of a motion, given how to pose it at a fraction u and how far
@@ -235,6 +242,30 @@ bool MotionChecker::step_clear(const VecX& a, const std::vector<double>& clearan
   const CheckBudget budget;
   Search search{energy_, bound_, iv, margin, budget, 0, result};
   return bisect(search, 0.0, 1.0, clearance_a, clearance_b, all_pairs(body_));
+}
+
+double certified_step(const RepulsiveEnergy& energy, const MotionChecker& checker, const rig::Skeleton& skeleton,
+                      const VecX& q, const std::vector<double>& clearances, double energy_at_q, const VecX& dq,
+                      double keep, StepEnd& end, LookAhead& look) {
+  const double safe = certified_fraction(checker.bound(), skeleton, clearances, dq, keep);
+  const double grown = std::min(look.most, 2.0 * look.factor);
+  if (safe < 1.0 && look.factor >= 2.0) {
+    const double reach = std::min(1.0, look.factor * safe);
+    end.q = q + reach * dq;
+    end.sample = energy.evaluate_with_gradient(end.q, end.gradient, &end.clearances);
+    bool kept = end.sample.min_clearance > 0.0 && end.sample.energy <= energy_at_q;
+    for (size_t p = 0; p < clearances.size() && kept; ++p) kept = end.clearances[p] >= (1.0 - keep) * clearances[p];
+    if (kept && checker.step_clear(q, clearances, end.q, end.clearances, 0.0)) {
+      look.factor = grown;
+      return reach;
+    }
+    look.factor *= 0.5;
+  } else {
+    look.factor = grown;
+  }
+  end.q = q + safe * dq;
+  end.sample = energy.evaluate_with_gradient(end.q, end.gradient, &end.clearances);
+  return safe;
 }
 
 MotionCheck check_keyed_motion(const rig::Skeleton& skeleton, const rig::Body& body,

@@ -46,6 +46,13 @@ std::vector<double> turn_of_step(const rig::Skeleton& skeleton, const VecX& dq);
 double certified_fraction(const ClearanceBound& bound, const rig::Skeleton& skeleton,
                           const std::vector<double>& clearances, const VecX& dq, double keep = 0.5);
 
+// A straight step whose turn bound is `turn`, with clearances c0 and c1 at its two ends, certified
+// above `margin` by its ends alone: for every pair c0 + c1 - B > 2 * margin (along the step a
+// pair's clearance changes by at most B per unit of the step, so it stays above (c0 + c1 - B) / 2).
+bool ends_certify(const ClearanceBound& bound, const std::vector<double>& turn, const std::vector<double>& c0,
+                  const std::vector<double>& c1, double margin = 0.0);
+
+
 // Why a check ended without deciding: the motion is then neither shown clean nor shown to touch.
 enum class CheckStop {
   kNone,     // decided
@@ -96,6 +103,7 @@ class MotionChecker {
                   const std::vector<double>& clearance_b, double margin) const;
 
   const RepulsiveEnergy& energy() const { return energy_; }
+  const ClearanceBound& bound() const { return bound_; }
 
  private:
   const rig::Skeleton& skeleton_;
@@ -103,6 +111,38 @@ class MotionChecker {
   RepulsiveEnergy energy_;
   ClearanceBound bound_;
 };
+
+// The end of a solver step, evaluated: what the next step starts from.
+struct StepEnd {
+  VecX q;
+  EnergySample sample;
+  VecX gradient;
+  std::vector<double> clearances;
+};
+
+// How many times the fraction certified from the start alone a step first tries (see certified_step).
+constexpr double kLookAhead = 8.0;
+
+// A walk's look-ahead, carried from step to step: doubled (up to `most`) after a step that looked
+// ahead or did not need to, halved after a refused one and skipped below 2, so that a walk pressed
+// into a tight spot stops paying an evaluation for look-aheads that keep being refused.
+struct LookAhead {
+  explicit LookAhead(double most = kLookAhead) : most(most), factor(most) {}
+  double most;
+  double factor;
+};
+
+// The solver's certified step, the one unfolding and interpolation take: from q (its clearances and
+// energy known) along dq. certified_fraction alone is tiny where a limb slides past another (the
+// bound counts all of a step's motion as approach), so the step first looks ahead: look.factor times
+// that fraction (at most all of dq) is taken when `checker` certifies it (step_clear: its two ends,
+// bisected over the pairs they leave open), no pair
+// ends closer than (1 - keep) of its clearance at q, and the energy does not rise; otherwise the
+// fraction certified from q alone is taken. Returns the fraction of dq taken; `end` is its pose,
+// evaluated with `energy` (so that energy.frames() are the end's).
+double certified_step(const RepulsiveEnergy& energy, const MotionChecker& checker, const rig::Skeleton& skeleton,
+                      const VecX& q, const std::vector<double>& clearances, double energy_at_q, const VecX& dq,
+                      double keep, StepEnd& end, LookAhead& look);
 
 // Convenience wrappers that build a MotionChecker.
 MotionCheck check_keyed_motion(const rig::Skeleton& skeleton, const rig::Body& body,

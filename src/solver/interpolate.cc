@@ -19,13 +19,13 @@ Interpolator::Interpolator(const rig::Skeleton& skeleton, const rig::Body& body,
                            InterpolateOptions options)
     : skeleton_(skeleton),
       energies_{RepulsiveEnergy(skeleton, body, options.broad_phase), RepulsiveEnergy(skeleton, body, options.broad_phase)},
-      bound_(skeleton, body),
       checker_(skeleton, body),
       options_(std::move(options)) {
   for (int k = 0; k < skeleton.coordinate_count(); ++k)
     if (!skeleton.is_free(k)) held_.push_back(k);
   fronts_[0].trajectory.push_back(a);
   fronts_[1].trajectory.push_back(b);
+  for (Front& f : fronts_) f.look = LookAhead(options_.look_ahead);
   evaluate(0);
   evaluate(1);
   best_gap_ = gap();
@@ -79,11 +79,14 @@ bool Interpolator::step() {
   if (norm > 1e-12) {
     dq_ = projected.step * (std::min(options_.step, distance) / norm);
     dq_ *= limit_fraction(skeleton_, q, dq_);
-    dq_ *= certified_fraction(bound_, skeleton_, mover.clearances, dq_, options_.keep_clearance);
-    if (dq_.norm() > 0.0) {
-      mover.trajectory.push_back(q + dq_);
-      evaluate(h);
-    }
+    const double taken = certified_step(energies_[h], checker_, skeleton_, q, mover.clearances, mover.sample.energy, dq_,
+                                        options_.keep_clearance, end_, mover.look);
+    if (taken > 0.0 && dq_.norm() > 0.0) {
+      mover.trajectory.push_back(end_.q);
+      mover.sample = end_.sample;
+      mover.gradient.swap(end_.gradient);
+      mover.clearances.swap(end_.clearances);
+    }  // else end_ was q itself: frames() are still the mover's
   }
   const double g = gap();
   if (g < best_gap_ * 0.99) {

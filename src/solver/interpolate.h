@@ -26,6 +26,7 @@ struct InterpolateOptions {
   int max_iterations = 20000;
   int stall_window = 400;        // iterations without the gap shrinking by 1% mean stuck
   double keep_clearance = 0.5;
+  double look_ahead = kLookAhead;  // certified_step's most (LookAhead); 1 takes only what the start certifies
   bool allow_fallback = true;
   std::vector<Pin> pins;
   ProjectionOptions projection;
@@ -65,19 +66,20 @@ class Interpolator {
     EnergySample sample;
     VecX gradient;
     std::vector<double> clearances;
+    LookAhead look;
   };
   void evaluate(int front);
 
   const rig::Skeleton& skeleton_;
   // One energy per front: its frames() are that front's, and a broad phase's snapshot follows one walk.
   RepulsiveEnergy energies_[2];
-  ClearanceBound bound_;
-  MotionChecker checker_;  // for the meeting step
+  MotionChecker checker_;  // certifies the steps and the meeting step
   InterpolateOptions options_;
   std::vector<int> held_;  // coordinates that never move
   Front fronts_[2];
   mutable VecX gap_;       // scratch of gap()
   VecX delta_, dq_;        // scratch of step()
+  StepEnd end_;            // scratch of step()
   int iterations_ = 0;
   bool met_ = false;
   bool stuck_ = false;

@@ -19,14 +19,9 @@ bool PoseDragger::whole_step_keeps_clear(const VecX& q, const VecX& step, const 
                                          double margin) const {
   std::vector<double> after;
   if (!std::isfinite(energy_.evaluate(q + step, &after).energy)) return false;
-  const std::vector<double> turn = turn_of_step(skeleton_, step);
-  for (int p = 0; p < bound_.pair_count(); ++p) {
-    // Along the step a pair's clearance changes by at most B per unit of the step, so it stays
-    // above (before + after - B) / 2 all the way: a certified no-contact, from the two ends.
-    if (before[p] + after[p] - bound_.pair_bound(p, turn) <= 0.0) return false;
+  for (int p = 0; p < bound_.pair_count(); ++p)
     if (after[p] < margin && after[p] < before[p]) return false;  // ends closer, inside the margin
-  }
-  return true;
+  return ends_certify(bound_, turn_of_step(skeleton_, step), before, after);
 }
 
 std::vector<int> drag_chain(const rig::Skeleton& skeleton, int joint, int chain_length) {

@@ -38,6 +38,9 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
     InterpolateOptions options;
     options.pins = pins;
     options.step = step;
+    // A route with planted joints is keyed as walked (below): the walk's own fine, even steps, not
+    // the look-ahead's up-to-kLookAhead-times longer ones, which the clip's smoothness counts as jitter.
+    if (!pins.empty()) options.look_ahead = 1.0;
     route = interpolate(skeleton, grown, qa, qb, options);
     if (route.success) break;
   }

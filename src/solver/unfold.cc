@@ -49,7 +49,7 @@ bool Unfolder::clear_enough() {
 Unfolder::Unfolder(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& start, UnfoldOptions options)
     : skeleton_(skeleton),
       energy_(skeleton, body, options.broad_phase),
-      bound_(skeleton, body),
+      checker_(skeleton, body),
       options_(std::move(options)),
       q_(start),
       step_length_(options_.step) {
@@ -79,9 +79,11 @@ bool Unfolder::step() {
   for (;;) {
     dq_ = projected.step * (step_length_ / norm);
     dq_ *= limit_fraction(skeleton_, q_, dq_);
-    dq_ *= certified_fraction(bound_, skeleton_, clearances_, dq_, options_.keep_clearance);
-    candidate_ = q_ + dq_;
-    EnergySample trial = e.evaluate_with_gradient(candidate_, trial_gradient_, &trial_clearances_);
+    dq_ *= certified_step(e, checker_, skeleton_, q_, clearances_, sample_.energy, dq_, options_.keep_clearance, end_, look_);
+    candidate_.swap(end_.q);
+    trial_gradient_.swap(end_.gradient);
+    trial_clearances_.swap(end_.clearances);
+    EnergySample trial = end_.sample;
     if (e.snapshots() != snapshot_) {
       // Under the broad phase a new snapshot changed the far pairs' terms: the energy to beat is
       // the current pose's under it (energies compare within one snapshot), and the candidate is

@@ -75,13 +75,15 @@ class Unfolder {
 
   const rig::Skeleton& skeleton_;
   RepulsiveEnergy energy_;
-  ClearanceBound bound_;
+  MotionChecker checker_;  // certifies the steps
   UnfoldOptions options_;
   VecX q_, gradient_;
   EnergySample sample_;
   std::vector<double> clearances_;
   VecX dq_, candidate_, trial_gradient_;  // scratch of step(), kept to spare allocations
   std::vector<double> trial_clearances_;
+  StepEnd end_;
+  LookAhead look_;
   int snapshot_ = 0;  // the broad phase's snapshot sample_ was computed under
   std::vector<double> history_;  // energy per accepted step
   double step_length_;

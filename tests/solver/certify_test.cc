@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "rig/forward_kinematics.h"
@@ -45,6 +46,71 @@ TEST_F(CertifyTest, CertifiedStepsNeverEatMoreThanTheirShareOfClearance) {
       for (size_t p = 0; p < c.size(); ++p) ASSERT_GE(c[p], 0.5 * c0[p] - 1e-12) << "trial " << trial;
     }
   }
+}
+
+// The solver's step (certified_step): a look-ahead past the fraction the start certifies is taken
+// only when the whole step stays clear and keeps every pair above (1 - keep) of its clearance;
+// without a look-ahead the step is exactly that fraction.
+TEST_F(CertifyTest, CertifiedStepLooksAheadOnlyWhereTheWholeStepStaysClear) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const MotionChecker checker(skeleton_, body_);
+  int looked_ahead = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const VecX q = testing::random_clear_pose(skeleton_, body_, rng);
+    VecX dq(skeleton_.coordinate_count());
+    for (int k = 0; k < dq.size(); ++k) dq[k] = skeleton_.is_free(k) ? 0.3 * n(rng) : 0.0;
+    std::vector<double> c0;
+    VecX gradient;
+    const double e0 = energy_.evaluate_with_gradient(q, gradient, &c0).energy;
+    // Downhill, as the walks step: a look-ahead that raises the energy is refused.
+    if (dq.dot(gradient) > 0.0) dq = -dq;
+    const double safe = certified_fraction(bound_, skeleton_, c0, dq, 0.5);
+
+    LookAhead none(1.0);
+    StepEnd plain;
+    EXPECT_EQ(certified_step(energy_, checker, skeleton_, q, c0, e0, dq, 0.5, plain, none), safe);
+
+    LookAhead look;
+    StepEnd end;
+    const double taken = certified_step(energy_, checker, skeleton_, q, c0, e0, dq, 0.5, end, look);
+    ASSERT_GE(taken, safe);
+    EXPECT_LE(taken, 1.0);
+    EXPECT_TRUE(end.q.isApprox(q + taken * dq));
+    std::vector<double> c;
+    EXPECT_DOUBLE_EQ(end.sample.energy, energy_.evaluate(end.q, &c).energy) << "end is evaluated at its own pose";
+    if (taken == safe) continue;
+    ++looked_ahead;
+    EXPECT_LE(end.sample.energy, e0);
+    for (size_t p = 0; p < c.size(); ++p) EXPECT_GE(c[p], 0.5 * c0[p]) << "trial " << trial;
+    for (int i = 1; i < 100; ++i) {
+      energy_.evaluate(q + (taken * i / 100.0) * dq, &c);
+      ASSERT_GT(*std::min_element(c.begin(), c.end()), 0.0) << "trial " << trial << " at " << i;
+    }
+  }
+  EXPECT_GT(looked_ahead, 0) << "some random steps go further than their start certifies";
+}
+
+// A refused look-ahead halves the next one's reach; a taken one doubles it back, up to the most.
+TEST_F(CertifyTest, ALookAheadThatRaisesTheEnergyIsRefusedAndTheNextOneReachesLess) {
+  std::mt19937 rng(12);
+  const MotionChecker checker(skeleton_, body_);
+  const VecX q = testing::random_clear_pose(skeleton_, body_, rng, 0.01);
+  std::vector<double> c0;
+  VecX gradient;
+  const double e0 = energy_.evaluate_with_gradient(q, gradient, &c0).energy;
+  const VecX uphill = gradient.normalized() * 0.5;
+  const double safe = certified_fraction(bound_, skeleton_, c0, uphill, 0.5);
+  ASSERT_LT(safe, 1.0) << "the fixture's pose is close enough that the start certifies part of the step";
+  LookAhead look;
+  StepEnd end;
+  EXPECT_EQ(certified_step(energy_, checker, skeleton_, q, c0, e0, uphill, 0.5, end, look), safe);
+  EXPECT_EQ(look.factor, 0.5 * kLookAhead);
+  const VecX downhill = -uphill;
+  const double safe_down = certified_fraction(bound_, skeleton_, c0, downhill, 0.5);
+  const double taken = certified_step(energy_, checker, skeleton_, q, c0, e0, downhill, 0.5, end, look);
+  ASSERT_GT(taken, safe_down) << "down the energy, away from the closest limbs, the look-ahead is taken";
+  EXPECT_EQ(look.factor, kLookAhead);
 }
 
 // Both keys clear, the middle goes through the body: a check at the keys alone would pass.
