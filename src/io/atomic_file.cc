@@ -1,5 +1,6 @@
 #include "io/atomic_file.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
@@ -11,7 +12,9 @@
 #include <cstring>
 #include <filesystem>
 #include <mutex>
+#include <string>
 #include <thread>
+#include <vector>
 
 namespace untangle::io {
 
@@ -61,17 +64,26 @@ Status check_target(const fs::path& target, const std::string& path) {
 
 // A writer killed with SIGKILL (or by a power cut) cannot remove its temporary file: the next
 // write to the same target removes those whose process is gone (".NAME.PID.N.tmp", temp_name).
+// The folder is read with readdir and each name compared in place: a crowded folder (thousands of
+// files) costs one pass of string compares, not a path object per entry.
 void remove_stale_temporaries(const fs::path& target) {
-  std::error_code ec;
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   const std::string prefix = "." + target.filename().string() + ".";
-  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.size() <= prefix.size() + 4 || name.rfind(prefix, 0) != 0 || name.substr(name.size() - 4) != ".tmp") continue;
-    const std::string rest = name.substr(prefix.size());
-    const long pid = std::strtol(rest.c_str(), nullptr, 10);
-    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove(it->path(), ec);
+  DIR* dir = ::opendir(folder.c_str());
+  if (!dir) return;
+  std::vector<std::string> stale;
+  while (const dirent* entry = ::readdir(dir)) {
+    const char* name = entry->d_name;
+    const size_t length = std::strlen(name);
+    if (length <= prefix.size() + 4 || std::strncmp(name, prefix.c_str(), prefix.size()) != 0 ||
+        std::strcmp(name + length - 4, ".tmp") != 0)
+      continue;
+    const long pid = std::strtol(name + prefix.size(), nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) stale.emplace_back(name);
   }
+  ::closedir(dir);
+  std::error_code ec;
+  for (const std::string& name : stale) fs::remove(folder / name, ec);
 }
 
 // --- Removing the temporary file when the process is told to stop mid-write ---------------------

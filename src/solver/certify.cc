@@ -51,6 +51,18 @@ double ClearanceBound::pair_bound(int p, const std::vector<double>& turn) const 
   return b;
 }
 
+void ClearanceBound::pair_bounds(const std::vector<double>& turn, std::vector<double>& bounds) const {
+  const int pairs = pair_count();
+  bounds.resize(pairs);
+  const int* joints = joints_.data();
+  const double* levers = levers_.data();
+  for (int p = 0; p < pairs; ++p) {
+    double b = 0.0;
+    for (int i = offsets_[p]; i < offsets_[p + 1]; ++i) b += turn[joints[i]] * levers[i];
+    bounds[p] = b;
+  }
+}
+
 std::vector<double> turn_of_step(const rig::Skeleton& skeleton, const VecX& dq) {
   std::vector<double> turn(skeleton.joint_count());
   for (int j = 0; j < skeleton.joint_count(); ++j)

@@ -28,6 +28,8 @@ class ClearanceBound {
 
   // turn  #joints bound on each joint's rotation angle. Returns the bound B of pair p.
   double pair_bound(int p, const std::vector<double>& turn) const;
+  // Every pair's bound at once (#pairs), for loops over all pairs: one pass over the flat lists.
+  void pair_bounds(const std::vector<double>& turn, std::vector<double>& bounds) const;
 
   int pair_count() const { return static_cast<int>(offsets_.size()) - 1; }
 

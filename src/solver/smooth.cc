@@ -18,6 +18,9 @@ namespace {
 constexpr int kRawStride = 16;
 // Corners flatter than this (degrees) are not cut: what a cut would gain no player shows.
 constexpr double kFlatCornerDeg = 1.0;
+// Nor are corners between two pieces shorter than this many output frame spacings: the frames
+// resampled across them already split the turn, and later Chaikin rounds would only refine it.
+constexpr double kFineCutFrames = 2.0;
 // Relaxation moves a frame this far toward its neighbours' midpoint (or half as far when that is not
 // clear): past the halfway point, so a corner spreads in fewer sweeps. Sweeps stop once the
 // sharpest corner has not come down by kRelaxProgressDeg over kRelaxPatience sweeps: what is left
@@ -25,6 +28,10 @@ constexpr double kFlatCornerDeg = 1.0;
 constexpr double kRelaxRate = 0.85;
 constexpr double kRelaxProgressDeg = 0.25;
 constexpr int kRelaxPatience = 12;
+// The push's energy gradient is the costly part of a move (clearances come from bounds, exact only
+// for the pairs the bounds leave in doubt); it turns slowly along a sweep, so a frame reuses it for
+// this many moves.
+constexpr int kRelaxGradientMoves = 4;
 // A straight step longer than kCoarseLength (radians) is first sampled at kCoarseSamples - 1
 // poses, which rejects most failing shortcuts before any bisection.
 constexpr double kCoarseLength = 0.2;
@@ -125,9 +132,10 @@ class Smoother {
   }
 
   std::vector<Pose> shortcut(const std::vector<VecX>& path) const;
-  std::vector<Pose> round_corners(std::vector<Pose> p, int iterations) const;
+  std::vector<Pose> round_corners(std::vector<Pose> p, int iterations, double spacing) const;
   std::vector<Pose> resample(const std::vector<Pose>& path, int count) const;
   void relax_corners(std::vector<Pose>& p, double threshold_deg, int iterations) const;
+  bool moved_clear(const Pose& from, Pose& to, double margin) const;
   void certify_relaxed(std::vector<Pose>& p, const std::vector<Pose>& original, const std::vector<double>& margin) const;
 
  private:
@@ -137,6 +145,8 @@ class Smoother {
   std::vector<rig::Pin> pins_;
   double pin_tolerance_;
   mutable rig::JointFrames pin_frames_;
+  mutable std::vector<int> open_;  // scratch of moved_clear
+  mutable std::vector<double> bounds_;
 };
 
 // Greedy: from each kept pose, jump to a far later pose in reach. The first jump tried is the whole
@@ -179,14 +189,16 @@ std::vector<Pose> Smoother::shortcut(const std::vector<VecX>& path) const {
 
 // Chaikin corner cutting: each interior vertex V is replaced by two points a quarter of the way
 // toward its neighbours, joined by a certified chord (a shorter cut is tried when that one is not
-// clear). Every cut splits the vertex's turning angle in two; flat vertices are left as they are.
-std::vector<Pose> Smoother::round_corners(std::vector<Pose> p, int iterations) const {
+// clear). Every cut splits the vertex's turning angle in two; flat vertices, and vertices finer than
+// the output frames (kFineCutFrames), are left as they are.
+std::vector<Pose> Smoother::round_corners(std::vector<Pose> p, int iterations, double spacing) const {
   for (int it = 0; it < iterations && p.size() > 2; ++it) {
     std::vector<Pose> out{p.front()};
     for (size_t i = 1; i + 1 < p.size(); ++i) {
       const Pose& v = p[i];
       bool cut = false;
-      if (turn_deg(p[i - 1].q, v.q, p[i + 1].q) >= kFlatCornerDeg) {
+      const bool fine = std::max((v.q - p[i - 1].q).norm(), (p[i + 1].q - v.q).norm()) < kFineCutFrames * spacing;
+      if (!fine && turn_deg(p[i - 1].q, v.q, p[i + 1].q) >= kFlatCornerDeg) {
         const double margin = std::min(margin_, 0.5 * least_of(v.c));
         for (double ratio : {0.25, 0.125, 0.0625}) {
           const VecX left_q = v.q + ratio * (p[i - 1].q - v.q);
@@ -231,7 +243,8 @@ std::vector<Pose> Smoother::resample(const std::vector<Pose>& path, int count) c
 // (and their neighbours) move toward their neighbours' midpoint, plus a push down the energy so the
 // band can bulge away from the obstacle it bends around instead of cutting into it. A move is kept
 // when the frame stays clear above its margin (fixed from its clearance before relaxing, so
-// repeated moves cannot ratchet the clearance down); the steps are certified once, after the sweeps
+// repeated moves cannot ratchet the clearance down; moved_clear, so a moved frame's clearances are
+// lower bounds, which certify as soundly as exact ones); the steps are certified once, after the sweeps
 // (certify_relaxed), not after every move. A frame whose move was refused waits until a neighbour
 // moves; sweeps stop when the sharpest corner stops coming down.
 void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int iterations) const {
@@ -242,6 +255,7 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
   const std::vector<Pose> original = p;
   std::vector<VecX> gradient(n);
   std::vector<bool> waiting(n, false);
+  std::vector<int> moves_since_gradient(n, 0);
   double best_worst = std::numeric_limits<double>::infinity();
   int best_sweep = 0;
   for (int it = 0; it < iterations; ++it) {
@@ -272,11 +286,12 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
         const VecX q = pins_.empty() ? rig::clamp_to_limits(skeleton_, moved_q) : hold_pins(skeleton_, moved_q, pins_);
         if (!holds_pins(q)) continue;
         Pose candidate{q, {}};
-        VecX candidate_gradient;
-        if (checker_.energy().evaluate_with_gradient(q, candidate_gradient, &candidate.c).min_clearance <= margin[i])
-          continue;
+        if (!moved_clear(p[i], candidate, margin[i])) continue;
         p[i] = std::move(candidate);
-        gradient[i] = std::move(candidate_gradient);
+        if (++moves_since_gradient[i] >= kRelaxGradientMoves) {
+          gradient[i].resize(0);  // recomputed when the frame is next picked
+          moves_since_gradient[i] = 0;
+        }
         waiting[i - 1] = waiting[i] = waiting[i + 1] = false;
         moved = true;
         break;
@@ -285,6 +300,20 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
     if (!moved) break;
   }
   certify_relaxed(p, original, margin);
+}
+
+// Whether `to` (moved from `from`) is clear above `margin`, filling to.c with lower bounds on its
+// clearances: `from`'s less how far the move can bring each pair closer (ClearanceBound), exact
+// (clearances_of) only for the pairs those bounds leave at or below the margin.
+bool Smoother::moved_clear(const Pose& from, Pose& to, double margin) const {
+  checker_.bound().pair_bounds(turn_of_step(skeleton_, to.q - from.q), bounds_);
+  to.c.resize(from.c.size());
+  open_.clear();
+  for (size_t k = 0; k < bounds_.size(); ++k) {
+    to.c[k] = from.c[k] - bounds_[k];
+    if (to.c[k] <= margin) open_.push_back(static_cast<int>(k));
+  }
+  return open_.empty() || checker_.energy().clearances_of(to.q, open_, to.c).min_clearance > margin;
 }
 
 // Every step of the relaxed frames certified above its frames' margins: a frame beside a step that
@@ -335,7 +364,7 @@ std::vector<VecX> smooth_path(const rig::Skeleton& skeleton, const rig::Body& bo
   const Smoother smoother(skeleton, body, options.margin, options.pins, pin_tolerance);
 
   const std::vector<Pose> straightened = smoother.shortcut(path);
-  const std::vector<Pose> rounded = smoother.round_corners(straightened, options.corner_cuts);
+  const std::vector<Pose> rounded = smoother.round_corners(straightened, options.corner_cuts, spacing);
   std::vector<Pose> frames_out = smoother.resample(rounded, frames_for_spacing(poses_of(rounded), spacing));
   smoother.relax_corners(frames_out, options.corner_threshold_deg, options.relax_iterations);
   return poses_of(frames_out);
