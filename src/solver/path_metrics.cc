@@ -2,19 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "rig/forward_kinematics.h"
 
 namespace untangle::solver {
 
 namespace {
-// Per-joint rotation vectors (stacked, #joints x 3) of the step from a to b.
-VecX step_vector(const rig::Skeleton& skeleton, const VecX& a, const VecX& b) {
-  VecX v(3 * skeleton.joint_count());
-  for (int j = 0; j < skeleton.joint_count(); ++j) {
-    const Quat qa = rig::local_rotation(skeleton.joint(j), a.segment<3>(3 * j));
-    const Quat qb = rig::local_rotation(skeleton.joint(j), b.segment<3>(3 * j));
-    const Eigen::AngleAxisd turn(qa.conjugate() * qb);
+std::vector<Quat> local_rotations(const rig::Skeleton& skeleton, const VecX& q) {
+  std::vector<Quat> out(skeleton.joint_count());
+  for (int j = 0; j < skeleton.joint_count(); ++j) out[j] = rig::local_rotation(skeleton.joint(j), q.segment<3>(3 * j));
+  return out;
+}
+
+// Per-joint rotation vectors (stacked, #joints x 3) of the step between two poses' local rotations.
+VecX step_vector(const std::vector<Quat>& a, const std::vector<Quat>& b) {
+  VecX v(3 * a.size());
+  for (size_t j = 0; j < a.size(); ++j) {
+    const Eigen::AngleAxisd turn(a[j].conjugate() * b[j]);
     const double angle = turn.angle() > kPi ? turn.angle() - 2 * kPi : turn.angle();
     v.segment<3>(3 * j) = angle * turn.axis();
   }
@@ -25,8 +30,11 @@ VecX step_vector(const rig::Skeleton& skeleton, const VecX& a, const VecX& b) {
 PathMetrics measure_path(const rig::Skeleton& skeleton, const std::vector<VecX>& path) {
   PathMetrics m;
   VecX previous;
+  std::vector<Quat> before = path.empty() ? std::vector<Quat>{} : local_rotations(skeleton, path.front()), after;
   for (size_t k = 1; k < path.size(); ++k) {
-    const VecX v = step_vector(skeleton, path[k - 1], path[k]);
+    after = local_rotations(skeleton, path[k]);
+    const VecX v = step_vector(before, after);
+    before.swap(after);
     const double n = v.norm();
     if (n < 1e-12) continue;  // a repeated pose makes no corner
     m.length += n;

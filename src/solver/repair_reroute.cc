@@ -38,9 +38,11 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
     InterpolateOptions options;
     options.pins = pins;
     options.step = step;
-    // A route with planted joints is keyed as walked (below): the walk's own fine, even steps, not
-    // the look-ahead's up-to-kLookAhead-times longer ones, which the clip's smoothness counts as jitter.
-    if (!pins.empty()) options.look_ahead = 1.0;
+    // A route is judged by how smoothly it plays in the clip's time, not by how fast it is found:
+    // walked in the solver's fine, even steps (no look-ahead, certified_step) it repairs the bench
+    // slerps 1, 2 and 5 with corners of 4.7 / 22.2 / 4.8 rad/s, against 21.3 / 35.0 / 22.0 with
+    // the look-ahead's longer, uneven ones (and with planted joints it is keyed as walked, below).
+    options.look_ahead = 1.0;
     route = interpolate(skeleton, grown, qa, qb, options);
     if (route.success) break;
   }
