@@ -17,10 +17,13 @@ constexpr double kRepairSeconds = 300.0;  // a generous bound, not a timing: a h
 
 class EditorRepair : public EditorFixture {
  protected:
-  // The per-joint slerp from the first pair's first posture to its second, opened in the editor.
+  // The per-joint slerp between the two postures of benchmark pair 4, opened in the editor: the
+  // pair whose repair is the quickest (about 2 s, against 12 s for pair 0, whose repair under the
+  // sanitizers beside other tests ran past kRepairSeconds), since these tests are about the
+  // editor's flow; the repair itself is tested on every pair (repair_cli_test).
   void open_slerp() {
-    const StatusOr<io::Character> a = io::load_character(UNTANGLE_BENCH_DIR "/pairs/pose_000.glb");
-    const StatusOr<io::Character> b = io::load_character(UNTANGLE_BENCH_DIR "/pairs/pose_001.glb");
+    const StatusOr<io::Character> a = io::load_character(UNTANGLE_BENCH_DIR "/pairs/pose_008.glb");
+    const StatusOr<io::Character> b = io::load_character(UNTANGLE_BENCH_DIR "/pairs/pose_009.glb");
     ASSERT_TRUE(a.is_ok() && b.is_ok());
     rig::Motion slerp;
     slerp.fps = kSlerpFps;
