@@ -29,7 +29,7 @@ double wrap_angle(double a) {
   return a - kPi;
 }
 
-std::array<Vec3, 2> matrix_to_euler_pair(const Mat3& R) {
+Vec3 matrix_to_euler(const Mat3& R) {
   // From R(2,0) = -sin y, R(2,1) = cos y sin x, R(2,2) = cos y cos x, R(1,0) = sin z cos y, R(0,0) = cos z cos y.
   const double sy = std::clamp(-R(2, 0), -1.0, 1.0);
   const double cy = std::sqrt(std::max(0.0, 1.0 - sy * sy));
@@ -42,8 +42,16 @@ std::array<Vec3, 2> matrix_to_euler_pair(const Mat3& R) {
     const double x = sy > 0 ? std::atan2(R(0, 1), R(1, 1)) : std::atan2(-R(0, 1), R(1, 1));
     e = Vec3(x, y, 0.0);
   }
-  const Vec3 twin(wrap_angle(e.x() + kPi), wrap_angle(kPi - e.y()), wrap_angle(e.z() + kPi));
-  return {e, twin};
+  return e;
+}
+
+Vec3 euler_twin(const Vec3& e) {
+  return Vec3(wrap_angle(e.x() + kPi), wrap_angle(kPi - e.y()), wrap_angle(e.z() + kPi));
+}
+
+std::array<Vec3, 2> matrix_to_euler_pair(const Mat3& R) {
+  const Vec3 e = matrix_to_euler(R);
+  return {e, euler_twin(e)};
 }
 
 double rotation_angle_between(const Quat& a, const Quat& b) {

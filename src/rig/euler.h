@@ -16,6 +16,9 @@ Quat euler_to_quat(const Vec3& e);
 // Both Euler triples that give R: (x, y, z) with |y| <= pi/2 first, and its twin
 // (x + pi, pi - y, z + pi), each wrapped to (-pi, pi].
 std::array<Vec3, 2> matrix_to_euler_pair(const Mat3& R);
+// The first of the pair alone, and the twin of a triple (the same rotation, y mirrored about 90°).
+Vec3 matrix_to_euler(const Mat3& R);
+Vec3 euler_twin(const Vec3& e);
 
 // Wraps an angle to (-pi, pi].
 double wrap_angle(double a);

@@ -80,12 +80,14 @@ double limit_violation(const Joint& joint, const Vec3& e) {
 Vec3 coordinates_from_local_rotation(const Joint& joint, const Quat& local) {
   Quat relative = joint.rest.conjugate() * local.normalized();
   if (!has_identity_axes(joint)) relative = joint.axes.conjugate() * relative * joint.axes;
-  const auto pair = matrix_to_euler_pair(relative.toRotationMatrix());
+  const Vec3 first = matrix_to_euler(relative.toRotationMatrix());
   // The twin (|y| > 90°) only when it lies inside the limits and the first solution does not: a
   // rotation outside the limits either way keeps the first, whose axes mean what they say (the
-  // twin of a slightly bent elbow has its hinge turned half round).
-  const bool twin_inside = limit_violation(joint, pair[1]) <= kFloatAngle;
-  return twin_inside && limit_violation(joint, pair[0]) > kFloatAngle ? pair[1] : pair[0];
+  // twin of a slightly bent elbow has its hinge turned half round). Worked out only when needed:
+  // the keyed check converts every joint of every instant it bisects.
+  if (limit_violation(joint, first) <= kFloatAngle) return first;
+  const Vec3 twin = euler_twin(first);
+  return limit_violation(joint, twin) <= kFloatAngle ? twin : first;
 }
 
 std::vector<Vec3> joint_positions(const Skeleton& skeleton, const VecX& q) {

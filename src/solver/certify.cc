@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 
 #include "rig/euler.h"
 #include "rig/forward_kinematics.h"
@@ -202,6 +203,53 @@ MotionCheck check_keys(const RepulsiveEnergy& energy, const ClearanceBound& boun
 }
 
 
+// One key interval's per-joint slerp, with what stays the same along it worked out once per joint
+// instead of at every bisected instant: each joint's rotation angle between the keys (its turn is
+// that times the fraction of the interval) and the slerp's half-angle and its sine. at(u) does
+// Eigen's Quaternion::slerp arithmetic step for step, so the poses are the same to the bit.
+class KeySlerp {
+ public:
+  KeySlerp(const std::vector<Quat>& a, const std::vector<Quat>& b) : a_(a), b_(b), joints_(a.size()) {
+    const double one = 1.0 - std::numeric_limits<double>::epsilon();
+    for (size_t j = 0; j < a.size(); ++j) {
+      Joint& s = joints_[j];
+      s.angle = rig::rotation_angle_between(a[j], b[j]);
+      const double d = a[j].dot(b[j]);
+      s.negate = d < 0.0;
+      s.linear = std::abs(d) >= one;
+      if (!s.linear) {
+        s.theta = std::acos(std::abs(d));
+        s.sin_theta = std::sin(s.theta);
+      }
+    }
+  }
+
+  std::vector<Quat> at(double u) const {
+    std::vector<Quat> out(joints_.size());
+    for (size_t j = 0; j < joints_.size(); ++j) {
+      const Joint& s = joints_[j];
+      double scale0 = 1.0 - u, scale1 = u;
+      if (!s.linear) {
+        scale0 = std::sin((1.0 - u) * s.theta) / s.sin_theta;
+        scale1 = std::sin(u * s.theta) / s.sin_theta;
+      }
+      if (s.negate) scale1 = -scale1;
+      out[j] = Quat(scale0 * a_[j].coeffs() + scale1 * b_[j].coeffs());
+    }
+    return out;
+  }
+
+  double angle(int j) const { return joints_[j].angle; }
+
+ private:
+  struct Joint {
+    double angle = 0.0, theta = 0.0, sin_theta = 1.0;
+    bool negate = false, linear = true;
+  };
+  std::vector<Quat> a_, b_;
+  std::vector<Joint> joints_;
+};
+
 Interval straight_interval(const rig::Skeleton& skeleton, const VecX& a, const VecX& b) {
   Interval iv;
   const VecX d = b - a;
@@ -220,17 +268,12 @@ MotionCheck MotionChecker::check_keyed(const rig::KeyedMotion& motion, double ma
   const bool hold = motion.interpolation == rig::KeyInterpolation::kStep;
   auto key_pose = [&](int k) { return pose_from_rotations(skeleton_, motion.rotation[k]); };
   auto make_interval = [&](int k) {
-    const std::vector<Quat>& a = motion.rotation[k];
-    const std::vector<Quat>& b = motion.rotation[hold ? k : k + 1];
+    const auto slerp = std::make_shared<const KeySlerp>(motion.rotation[k], motion.rotation[hold ? k : k + 1]);
     Interval iv;
-    iv.pose_at = [this, &a, &b, n](double u) {
-      std::vector<Quat> local(n);
-      for (int j = 0; j < n; ++j) local[j] = a[j].slerp(u, b[j]);
-      return pose_from_rotations(skeleton_, local);
-    };
-    iv.turn_between = [&a, &b, n](double u0, double u1) {
+    iv.pose_at = [this, slerp](double u) { return pose_from_rotations(skeleton_, slerp->at(u)); };
+    iv.turn_between = [slerp, n](double u0, double u1) {
       std::vector<double> turn(n);
-      for (int j = 0; j < n; ++j) turn[j] = std::abs(u1 - u0) * rig::rotation_angle_between(a[j], b[j]);
+      for (int j = 0; j < n; ++j) turn[j] = std::abs(u1 - u0) * slerp->angle(j);
       return turn;
     };
     return iv;

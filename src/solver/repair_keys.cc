@@ -69,7 +69,7 @@ VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, co
   };
   for (int j = 0; j < skeleton.joint_count(); ++j) {
     const Vec3 e = q.segment<3>(3 * j), r = reference.segment<3>(3 * j);
-    const Vec3 twin(rig::wrap_angle(e.x() + kPi), rig::wrap_angle(kPi - e.y()), rig::wrap_angle(e.z() + kPi));
+    const Vec3 twin = rig::euler_twin(e);
     // Within the joint's limits first (as coordinates_from_local_rotation decides), nearest second.
     // A key read from a file is rounded to floats, which can leave both triples a hair outside
     // (a locked axis at 1e-8): then the one nearer the limits, never its twin half a turn out.
