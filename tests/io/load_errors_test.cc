@@ -107,6 +107,25 @@ TEST_F(LoadErrors, NoSkin) {
       {"has no skin: Untangle needs a rigged character"});
 }
 
+// A skin's joint list names nodes; one that is not there is refused whether or not the skin has
+// inverse bind matrices (without them it was not checked: a fuzzer finding, an out-of-bounds write).
+TEST_F(LoadErrors, SkinJointThatIsNoNodeIsRefusedWithOrWithoutInverseBindMatrices) {
+  expect_variant_error([](GltfParts& p) { p.json["skins"][0]["joints"][3] = 999; },
+                       {"lists joint node 999, which does not exist"});
+  expect_variant_error(
+      [](GltfParts& p) {
+        p.json["skins"][0].erase("inverseBindMatrices");
+        p.json["skins"][0]["joints"][3] = 999;
+      },
+      {"lists joint node 999, which does not exist"});
+  expect_variant_error(
+      [](GltfParts& p) {
+        p.json["skins"][0].erase("inverseBindMatrices");
+        p.json["skins"][0]["joints"][3] = -1;
+      },
+      {"lists joint node -1, which does not exist"});
+}
+
 TEST_F(LoadErrors, TwoRootJoints) {
   expect_variant_error([](GltfParts& p) { p.json["nodes"][0]["children"] = {1, 18}; }, {"do not hang under one joint", "'Hips'", "'LeftUpLeg'"});
 }
