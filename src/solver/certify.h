@@ -138,10 +138,10 @@ struct LookAhead {
 // energy known) along dq. certified_fraction alone is tiny where a limb slides past another (the
 // bound counts all of a step's motion as approach), so the step first looks ahead: look.factor times
 // that fraction (at most all of dq) is taken when `checker` certifies it (step_clear: its two ends,
-// bisected over the pairs they leave open), no pair
-// ends closer than (1 - keep) of its clearance at q, and the energy does not rise; otherwise the
-// fraction certified from q alone is taken. Returns the fraction of dq taken; `end` is its pose,
-// evaluated with `energy` (so that energy.frames() are the end's).
+// bisected over the pairs they leave open), no pair ends closer than (1 - keep) of its clearance at
+// q, and the energy does not rise; otherwise the fraction certified from q alone is taken. Returns
+// the fraction of dq taken; `end` is its pose, evaluated with `energy` (so that energy.frames() are
+// the end's).
 double certified_step(const RepulsiveEnergy& energy, const MotionChecker& checker, const rig::Skeleton& skeleton,
                       const VecX& q, const std::vector<double>& clearances, double energy_at_q, const VecX& dq,
                       double keep, StepEnd& end, LookAhead& look);
