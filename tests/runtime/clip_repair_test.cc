@@ -34,9 +34,11 @@ rig::KeyedMotion keyed(const rig::Skeleton& skeleton, const std::vector<VecX>& p
   return m;
 }
 
+// Benchmark pair 4, whose repair is the quickest (about 2 s; pair 0's 12 s took 107-223 s under
+// ASan, near kGiveUpSeconds): these tests are about the worker, the repair is tested on every pair.
 Slerp bench_slerp() {
-  StatusOr<io::Character> a = io::load_character(UNTANGLE_BENCH_DIR "/pairs/pose_000.glb");
-  StatusOr<io::Character> b = io::load_character(UNTANGLE_BENCH_DIR "/pairs/pose_001.glb");
+  StatusOr<io::Character> a = io::load_character(UNTANGLE_BENCH_DIR "/pairs/pose_008.glb");
+  StatusOr<io::Character> b = io::load_character(UNTANGLE_BENCH_DIR "/pairs/pose_009.glb");
   EXPECT_TRUE(a.is_ok() && b.is_ok());
   Slerp s{*a, rig::build_body(a->skeleton), {}};
   s.keys = keyed(s.a.skeleton, {a->pose, b->pose});
