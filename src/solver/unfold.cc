@@ -80,23 +80,20 @@ bool Unfolder::step() {
     dq_ = projected.step * (step_length_ / norm);
     dq_ *= limit_fraction(skeleton_, q_, dq_);
     dq_ *= certified_step(e, checker_, skeleton_, q_, clearances_, sample_.energy, dq_, options_.keep_clearance, end_, look_);
-    candidate_.swap(end_.q);
-    trial_gradient_.swap(end_.gradient);
-    trial_clearances_.swap(end_.clearances);
-    EnergySample trial = end_.sample;
+    EnergySample& trial = end_.sample;
     if (e.snapshots() != snapshot_) {
       // Under the broad phase a new snapshot changed the far pairs' terms: the energy to beat is
       // the current pose's under it (energies compare within one snapshot), and the candidate is
       // evaluated once more so that frames() are its own. A further snapshot in between is let
       // be: the two then differ by at most the broad phase's stated error.
       sample_.energy = e.evaluate(q_).energy;
-      trial = e.evaluate_with_gradient(candidate_, trial_gradient_, &trial_clearances_);
+      trial = e.evaluate_with_gradient(end_.q, end_.gradient, &end_.clearances);
       snapshot_ = e.snapshots();
     }
     if (trial.energy < sample_.energy && dq_.norm() > 0.0) {
-      q_.swap(candidate_);
-      clearances_.swap(trial_clearances_);
-      gradient_.swap(trial_gradient_);
+      q_.swap(end_.q);
+      clearances_.swap(end_.clearances);
+      gradient_.swap(end_.gradient);
       sample_ = trial;
       step_length_ = std::min(options_.step, step_length_ * 1.25);
       break;

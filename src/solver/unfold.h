@@ -80,9 +80,8 @@ class Unfolder {
   VecX q_, gradient_;
   EnergySample sample_;
   std::vector<double> clearances_;
-  VecX dq_, candidate_, trial_gradient_;  // scratch of step(), kept to spare allocations
-  std::vector<double> trial_clearances_;
-  StepEnd end_;
+  VecX dq_;      // scratch of step(), kept to spare allocations
+  StepEnd end_;  // the step's end, evaluated (certified_step)
   LookAhead look_;
   int snapshot_ = 0;  // the broad phase's snapshot sample_ was computed under
   std::vector<double> history_;  // energy per accepted step
