@@ -32,10 +32,24 @@ constexpr int kRelaxPatience = 12;
 // for the pairs the bounds leave in doubt); it turns slowly along a sweep, so a frame reuses it for
 // this many moves.
 constexpr int kRelaxGradientMoves = 4;
-// A straight step longer than kCoarseLength (radians) is first sampled at kCoarseSamples - 1
-// poses, which rejects most failing shortcuts before any bisection.
-constexpr double kCoarseLength = 0.2;
-constexpr int kCoarseSamples = 6;
+// A straight step keeps its margin at samples at most kSampleSpacing radians apart (about two output
+// frames), and is certified above kCertifiedShare of the margin between them. Asking the bound to prove the whole margin is what made certification
+// costly: a shortcut passes just above it where it is tight, and there the bisection must split
+// the step until its bound is below that last millimetre. The samples also reject most failing
+// shortcuts before any bisection.
+constexpr double kSampleSpacing = 0.1;
+constexpr double kCertifiedShare = 0.5;
+// Pins drift along any straight step, so a pinned run's steps are sampled at least this finely.
+constexpr int kPinnedPieces = 6;
+// Corners are spread on frames kCoarseFrames output spacings apart first: there a sweep carries a
+// corner kCoarseFrames times as far for as many fewer moves (relaxation spreads a corner like
+// diffusion, so the sweeps it needs grow with the square of its width in frames). The coarse frames
+// are relaxed until none turns by more than kCoarseTurnShare of kCoarseFrames times the output
+// threshold, then cut (kCoarseCuts Chaikin rounds) and resampled at the output spacing, where a
+// last relaxation takes what is left.
+constexpr double kCoarseFrames = 4.0;
+constexpr double kCoarseTurnShare = 0.5;
+constexpr int kCoarseCuts = 3;
 // How far (metres) a smoothed pose may let a pin drift, or as far as the raw path did if more.
 constexpr double kPinSlack = 0.001;
 
@@ -106,6 +120,16 @@ class Smoother {
       : skeleton_(skeleton), checker_(skeleton, body), margin_(margin), pins_(std::move(pins)),
         pin_tolerance_(pin_tolerance) {}
 
+  // The margin a stage keeps where `local` is what it may give up to: never above the smoothing's
+  // margin, never below the floor.
+  double kept(double local) const { return std::max(floor_, std::min(margin_, local)); }
+  // From here on no stage comes closer than `path` came anywhere (or the margin, if that is less):
+  // the coarse stages cut corners much further than the first rounding did, and without a floor
+  // each would give up half the clearance of the last.
+  void hold_floor(const std::vector<Pose>& path) {
+    floor_ = margin_;
+    for (const Pose& p : path) floor_ = std::min(floor_, least_of(p.c));
+  }
   Pose pose(const VecX& q) const {
     Pose p{q, {}};
     checker_.energy().evaluate(q, &p.c);
@@ -116,19 +140,16 @@ class Smoother {
     return pins_.empty() || worst_pin_drift(skeleton_, q, pins_, pin_frames_) <= pin_tolerance_;
   }
 
-  // A straight step certified above `margin` that keeps the pins. Long steps are sampled first
-  // (a quick rejection); with pins every step is, since pins drift along any straight step.
+  // A straight step that keeps `margin` at its samples (kSampleSpacing apart, kPinnedPieces at least
+  // when pinned), is certified above kCertifiedShare of it, and keeps the pins at its samples.
   bool straight(const Pose& a, const Pose& b, double margin) const {
     const VecX d = b.q - a.q;
-    const bool coarse = d.norm() > kCoarseLength;
-    if (coarse || !pins_.empty()) {
-      for (int i = 1; i < kCoarseSamples; ++i) {
-        const VecX x = a.q + d * (static_cast<double>(i) / kCoarseSamples);
-        if (!holds_pins(x)) return false;
-        if (coarse && checker_.energy().evaluate(x).min_clearance <= margin) return false;
-      }
+    const int pieces = std::max(pins_.empty() ? 1 : kPinnedPieces, static_cast<int>(std::ceil(d.norm() / kSampleSpacing)));
+    for (int i = 1; i < pieces; ++i) {
+      const VecX x = a.q + d * (static_cast<double>(i) / pieces);
+      if (!holds_pins(x) || checker_.energy().evaluate(x).min_clearance <= margin) return false;
     }
-    return checker_.step_clear(a.q, a.c, b.q, b.c, margin);
+    return checker_.step_clear(a.q, a.c, b.q, b.c, kCertifiedShare * margin);
   }
 
   std::vector<Pose> shortcut(const std::vector<VecX>& path) const;
@@ -142,6 +163,7 @@ class Smoother {
   const rig::Skeleton& skeleton_;
   MotionChecker checker_;
   double margin_;
+  double floor_ = 0.0;
   std::vector<rig::Pin> pins_;
   double pin_tolerance_;
   mutable rig::JointFrames pin_frames_;
@@ -199,7 +221,7 @@ std::vector<Pose> Smoother::round_corners(std::vector<Pose> p, int iterations, d
       bool cut = false;
       const bool fine = std::max((v.q - p[i - 1].q).norm(), (p[i + 1].q - v.q).norm()) < kFineCutFrames * spacing;
       if (!fine && turn_deg(p[i - 1].q, v.q, p[i + 1].q) >= kFlatCornerDeg) {
-        const double margin = std::min(margin_, 0.5 * least_of(v.c));
+        const double margin = kept(0.5 * least_of(v.c));
         for (double ratio : {0.25, 0.125, 0.0625}) {
           const VecX left_q = v.q + ratio * (p[i - 1].q - v.q);
           const VecX right_q = v.q + ratio * (p[i + 1].q - v.q);
@@ -231,7 +253,8 @@ std::vector<Pose> Smoother::resample(const std::vector<Pose>& path, int count) c
   Pose previous = path.front();
   for (size_t i = 1; i < even.size(); ++i) {
     Pose next = i + 1 == even.size() ? path.back() : pose(even[i]);
-    if (piece[i] != piece[i - 1] && !checker_.step_clear(previous.q, previous.c, next.q, next.c, 0.0))
+    const double margin = kept(0.5 * std::min(least_of(previous.c), least_of(next.c)));
+    if (piece[i] != piece[i - 1] && !straight(previous, next, margin))
       for (int k = piece[i - 1]; k < piece[i]; ++k) out.push_back(path[k]);
     out.push_back(next);
     previous = std::move(next);
@@ -251,7 +274,7 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
   const size_t n = p.size();
   if (n < 3) return;
   std::vector<double> margin(n);
-  for (size_t i = 0; i < n; ++i) margin[i] = std::min(margin_, 0.5 * least_of(p[i].c));
+  for (size_t i = 0; i < n; ++i) margin[i] = kept(0.5 * least_of(p[i].c));
   const std::vector<Pose> original = p;
   std::vector<VecX> gradient(n);
   std::vector<bool> waiting(n, false);
@@ -361,11 +384,16 @@ std::vector<VecX> smooth_path(const rig::Skeleton& skeleton, const rig::Body& bo
   rig::JointFrames frames;
   if (!options.pins.empty())
     for (const VecX& q : path) pin_tolerance = std::max(pin_tolerance, worst_pin_drift(skeleton, q, options.pins, frames));
-  const Smoother smoother(skeleton, body, options.margin, options.pins, pin_tolerance);
+  Smoother smoother(skeleton, body, options.margin, options.pins, pin_tolerance);
 
   const std::vector<Pose> straightened = smoother.shortcut(path);
   const std::vector<Pose> rounded = smoother.round_corners(straightened, options.corner_cuts, spacing);
-  std::vector<Pose> frames_out = smoother.resample(rounded, frames_for_spacing(poses_of(rounded), spacing));
+  smoother.hold_floor(rounded);
+  std::vector<Pose> coarse = smoother.resample(rounded, frames_for_spacing(poses_of(rounded), kCoarseFrames * spacing));
+  smoother.relax_corners(coarse, kCoarseTurnShare * kCoarseFrames * options.corner_threshold_deg,
+                         options.relax_iterations);
+  const std::vector<Pose> refined = smoother.round_corners(coarse, kCoarseCuts, spacing);
+  std::vector<Pose> frames_out = smoother.resample(refined, frames_for_spacing(poses_of(refined), spacing));
   smoother.relax_corners(frames_out, options.corner_threshold_deg, options.relax_iterations);
   return poses_of(frames_out);
 }

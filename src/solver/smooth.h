@@ -3,7 +3,10 @@
 // unnatural); this straightens it while keeping it certified intersection-free:
 //   1. shortcut: replace runs of the path by straight segments wherever they are certified;
 //   2. round the corners that leaves by certified Chaikin cuts;
-//   3. resample at the output spacing (a chord that is not certified keeps the corner poses).
+//   3. spread the sharp corners left over coarse frames (a few output spacings apart) and cut again;
+//   4. resample at the output spacing (a chord that is not certified keeps the corner poses) and
+//      relax the sharp corners still left.
+// No stage after the first rounding comes closer than that rounding came anywhere (or the margin).
 // The result's poses are the output frames: every step between them is certified, and poses stay
 // within the joint limits (each lies on a straight step between poses that are, or is clamped).
 #include <vector>
