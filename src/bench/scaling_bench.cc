@@ -68,8 +68,11 @@ Rig make_rig(const std::string& name, rig::Skeleton skeleton) {
 
 // The poses a walk visits: energy + gradient is timed along them, so that the broad phase sees
 // the motion it would see in use rather than one pose over and over.
+// The walk is exact whatever the pair count, so that both columns time the same poses.
 std::vector<VecX> walk_poses(const Rig& rig, const VecX& start) {
-  return solver::unfold(rig.skeleton, rig.body, start).path;
+  solver::UnfoldOptions exact;
+  exact.broad_phase.auto_from_pairs = 0;
+  return solver::unfold(rig.skeleton, rig.body, start, exact).path;
 }
 
 double energy_us(const Rig& rig, const std::vector<VecX>& poses, bool broad) {
@@ -118,6 +121,7 @@ WalkTimes time_unfolds(const Rig& rig, bool broad) {
   WalkTimes w;
   solver::UnfoldOptions options;
   options.broad_phase.enabled = broad;
+  options.broad_phase.auto_from_pairs = 0;  // the exact rows stay exact
   for (const VecX& q : rig.unfold_poses) {
     const double t = cpu_seconds();
     const solver::UnfoldResult r = solver::unfold(rig.skeleton, rig.body, q, options);
@@ -132,7 +136,8 @@ WalkTimes time_interpolations(const Rig& rig, bool broad) {
   WalkTimes w;
   solver::InterpolateOptions options;
   options.broad_phase.enabled = broad;
-  options.unfold.broad_phase.enabled = broad;
+  options.broad_phase.auto_from_pairs = 0;  // the exact rows stay exact
+  options.unfold.broad_phase = options.broad_phase;
   for (size_t i = 0; i < rig.pair_a.size(); ++i) {
     const double t = cpu_seconds();
     const solver::InterpolateResult r = solver::interpolate(rig.skeleton, rig.body, rig.pair_a[i], rig.pair_b[i], options);

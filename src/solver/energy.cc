@@ -8,6 +8,12 @@
 
 namespace untangle::solver {
 
+BroadPhase unfold_broad_phase(const BroadPhase& asked, const rig::Body& body) {
+  BroadPhase used = asked;
+  used.enabled = asked.enabled || (asked.auto_from_pairs > 0 && static_cast<int>(body.pairs.size()) >= asked.auto_from_pairs);
+  return used;
+}
+
 RepulsiveEnergy::RepulsiveEnergy(const rig::Skeleton& skeleton, const rig::Body& body, BroadPhase broad_phase)
     : skeleton_(skeleton), body_(body), broad_(broad_phase) {
   pairs_.reserve(body.pairs.size());

@@ -36,12 +36,25 @@ struct EnergySample {
   int closest_pair = -1;       // index into Body::pairs
 };
 
+// Bodies from this many pairs up unfold with the broad phase unless told otherwise.
+constexpr int kBroadPhaseAutoPairs = 500;
+
 struct BroadPhase {
   bool enabled = false;         // false: every pair exact at every evaluation
   double far_clearance = 0.15;  // metres: pairs at least this clear at a snapshot are far
   double epsilon = 0.1;         // reuse a far pair while its clearance may have changed by <= epsilon of it
   double refresh_fraction = 0.1;   // a new snapshot once more far pairs than this fraction are past the bound
+  // Unfold turns it on by itself for a body with at least this many pairs (0: never; see
+  // unfold_broad_phase).
+  int auto_from_pairs = kBroadPhaseAutoPairs;
 };
+
+// What an unfold walk evaluates with: `asked`, switched on when the body has auto_from_pairs pairs
+// or more. On the 65-joint character with fingers (1155 pairs) the 11 bench unfolds took a median
+// 3.6 ms with it against 5.5 ms without. Interpolation does not switch it on: there its look-ahead
+// is refused more often against snapshot energies (3,356 steps against 2,244) and the same pairs
+// took 12.7 ms against 11.2. On the 177-pair benchmark rig it would change paths for little gain.
+BroadPhase unfold_broad_phase(const BroadPhase& asked, const rig::Body& body);
 
 // A snapshot reused fewer times than this before it needs renewing did not pay for itself...
 constexpr int kMinReuses = 4;

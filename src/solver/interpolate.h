@@ -30,7 +30,7 @@ struct InterpolateOptions {
   bool allow_fallback = true;
   std::vector<Pin> pins;
   ProjectionOptions projection;
-  BroadPhase broad_phase;  // per front (energy.h); the fallback's unfolding has its own in `unfold`
+  BroadPhase broad_phase;  // per front, as asked (energy.h: no automatic switch); the fallback's unfolding has its own in `unfold`
   UnfoldOptions unfold;  // for the fallback route
   // Asked before each iteration (and passed to the fallback's unfolding); false stops the search,
   // which then fails with InterpolateResult::stopped set. See UnfoldOptions::keep_going.

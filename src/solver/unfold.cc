@@ -48,7 +48,7 @@ bool Unfolder::clear_enough() {
 
 Unfolder::Unfolder(const rig::Skeleton& skeleton, const rig::Body& body, const VecX& start, UnfoldOptions options)
     : skeleton_(skeleton),
-      energy_(skeleton, body, options.broad_phase),
+      energy_(skeleton, body, unfold_broad_phase(options.broad_phase, body)),
       checker_(skeleton, body),
       options_(std::move(options)),
       q_(start),

@@ -30,6 +30,7 @@ struct UnfoldOptions {
   std::vector<Pin> pins;
   ProjectionOptions projection;
   // Off: the exact energy at every step. On: far pairs reuse their last exact term (energy.h).
+  // Switched on for a body of auto_from_pairs pairs or more (unfold_broad_phase).
   BroadPhase broad_phase;
   // Asked before each step of unfold(); false stops the walk (kStopped). How the caller bounds
   // the walk beyond max_steps, such as untangle-cli's wall-time limit (the solver keeps no clock).

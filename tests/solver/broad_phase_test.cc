@@ -93,5 +93,32 @@ TEST_F(BroadPhaseTest, AnUnfoldWithTheBroadPhaseStaysCertifiedAndLowersTheExactE
   EXPECT_LT(exact.evaluate(r.path.back()).energy, exact.evaluate(r.path.front()).energy);
 }
 
+// A walk switches the broad phase on by itself from auto_from_pairs pairs up: at that count its
+// path is the one asked for with the broad phase on, one pair short of it the exact one.
+TEST_F(BroadPhaseTest, WalksTurnTheBroadPhaseOnFromTheAutomaticPairCount) {
+  const int pairs = static_cast<int>(body_.pairs.size());
+  auto walk = [&](bool enabled, int auto_from_pairs) {
+    UnfoldOptions options;
+    options.broad_phase = options_;
+    options.broad_phase.enabled = enabled;
+    options.broad_phase.auto_from_pairs = auto_from_pairs;
+    return unfold(skeleton_, body_, start_, options).path;
+  };
+  const std::vector<VecX> exact = walk(false, 0), broad = walk(true, 0);
+  ASSERT_GT(exact.size(), 10u);
+  const bool walks_differ = exact.size() != broad.size() || exact.back() != broad.back();
+  ASSERT_TRUE(walks_differ) << "the broad phase must change this walk for the test to tell them apart";
+  const std::vector<VecX> at_count = walk(false, pairs), short_of_it = walk(false, pairs + 1);
+  EXPECT_EQ(at_count.size(), broad.size());
+  EXPECT_TRUE(at_count.back() == broad.back());
+  EXPECT_EQ(short_of_it.size(), exact.size());
+  EXPECT_TRUE(short_of_it.back() == exact.back());
+  BroadPhase asked;
+  asked.auto_from_pairs = pairs;
+  EXPECT_TRUE(unfold_broad_phase(asked, body_).enabled);
+  asked.auto_from_pairs = 0;
+  EXPECT_FALSE(unfold_broad_phase(asked, body_).enabled);
+}
+
 }  // namespace
 }  // namespace untangle::solver
