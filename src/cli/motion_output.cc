@@ -131,7 +131,7 @@ StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector
   written.frames = static_cast<int>(made.motion.frames.size());
   written.min_clearance = made.check.min_clearance;
   written.smoothed = made.smoothed;
-  written.metrics = solver::measure_path(loaded.character.skeleton, made.motion.frames);
+  written.metrics = made.metrics;
   return written;
 }
 

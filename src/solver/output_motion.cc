@@ -1,6 +1,5 @@
 #include "solver/output_motion.h"
 
-#include "solver/path_metrics.h"
 #include "solver/smooth.h"
 
 namespace untangle::solver {
@@ -25,10 +24,14 @@ OutputMotion shape_output_motion(const rig::Skeleton& skeleton, const rig::Body&
   out.motion.frames = out.smoothed ? smooth_path(skeleton, body, raw_path, spacing, smoothing) : plain;
   // Smoothing that leaves a corner sharper than the unsmoothed motion's (pins can hold a shortcut's
   // end away from where it would round) is no smoothing: the unsmoothed motion is written instead.
-  if (out.smoothed && measure_path(skeleton, out.motion.frames).sharpest_corner >
-                          measure_path(skeleton, plain).sharpest_corner) {
-    out.motion.frames = plain;
-    out.smoothed = false;
+  out.metrics = measure_path(skeleton, out.motion.frames);
+  if (out.smoothed) {
+    const PathMetrics unsmoothed = measure_path(skeleton, plain);
+    if (out.metrics.sharpest_corner > unsmoothed.sharpest_corner) {
+      out.motion.frames = plain;
+      out.smoothed = false;
+      out.metrics = unsmoothed;
+    }
   }
   return out;
 }
@@ -41,6 +44,7 @@ void check_output_motion(const rig::Skeleton& skeleton, const rig::Body& body, c
     // A resampled chord cut a corner of the raw path too close: the raw states are each certified.
     out.motion.frames = raw_path;
     out.smoothed = false;
+    out.metrics = measure_path(skeleton, out.motion.frames);
     out.check = checker.check_keyed(rig::keyed_from_motion(skeleton, out.motion));
   }
   out.ok = out.check.intersection_free;

@@ -11,6 +11,7 @@
 #include "rig/pin.h"
 #include "rig/skeleton.h"
 #include "solver/certify.h"
+#include "solver/path_metrics.h"
 
 namespace untangle::solver {
 
@@ -26,6 +27,7 @@ struct OutputMotion {
   bool smoothed = false;
   bool ok = false;    // the motion passed its check (false only on a solver bug)
   MotionCheck check;  // of the motion as written
+  PathMetrics metrics;  // of motion.frames (measured while choosing them; callers need not again)
 };
 
 OutputMotion make_output_motion(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& raw_path,
