@@ -20,39 +20,55 @@ inline void turn_columns(Mat3& m, int a, int b, double angle) {
 inline bool is_identity(const Quat& r) { return r.x() == 0.0 && r.y() == 0.0 && r.z() == 0.0 && r.w() == 1.0; }
 }  // namespace
 
-void forward_kinematics(const Skeleton& skeleton, const VecX& q, JointFrames& out) {
+namespace {
+// Joint j's world frame from its parent's (already placed).
+inline void place_joint(const Skeleton& skeleton, const VecX& q, int j, const Mat3& frame_rotation,
+                        const Vec3& frame_origin, JointFrames& out) {
+  const Joint& joint = skeleton.joint(j);
+  const double x = q[3 * j], y = q[3 * j + 1], z = q[3 * j + 2];
+  const Mat3& parent_rotation = joint.parent < 0 ? frame_rotation : out.rotation[joint.parent];
+  out.position[j] = joint.parent < 0 ? Vec3(frame_origin + frame_rotation * joint.offset)
+                                     : Vec3(out.position[joint.parent] + parent_rotation * joint.offset);
+  // Turn the frame about its z, then y, then x axis: each turn mixes two columns, which is
+  // cheaper than building and multiplying three rotation matrices. With turned axes the turns
+  // happen in parent · rest · axes, and axes⁻¹ takes the result back to the joint's own frame.
+  // (An identity rest, as in most rigs, multiplies by 1 and 0 only: skipping it changes no bit.)
+  Mat3 m = is_identity(joint.rest) ? parent_rotation : Mat3(parent_rotation * joint.rest.toRotationMatrix());
+  const bool turned = skeleton.has_turned_axes(j);
+  Mat3 axes;
+  if (turned) {
+    axes = joint.axes.toRotationMatrix();
+    m = m * axes;
+  }
+  out.axes[j].col(2) = m.col(2);
+  turn_columns(m, 0, 1, z);
+  out.axes[j].col(1) = m.col(1);
+  turn_columns(m, 2, 0, y);
+  out.axes[j].col(0) = m.col(0);
+  turn_columns(m, 1, 2, x);
+  if (turned) m = m * axes.transpose();
+  out.rotation[j] = m;
+}
+
+// Every joint, or those `needed` marks.
+void place_joints(const Skeleton& skeleton, const VecX& q, const std::vector<char>* needed, JointFrames& out) {
   const int n = skeleton.joint_count();
   out.position.resize(n);
   out.rotation.resize(n);
   out.axes.resize(n);
   const Mat3 frame_rotation = skeleton.root_frame().linear();
   const Vec3 frame_origin = skeleton.root_frame().translation();
-  for (int j = 0; j < n; ++j) {
-    const Joint& joint = skeleton.joint(j);
-    const double x = q[3 * j], y = q[3 * j + 1], z = q[3 * j + 2];
-    const Mat3& parent_rotation = joint.parent < 0 ? frame_rotation : out.rotation[joint.parent];
-    out.position[j] = joint.parent < 0 ? Vec3(frame_origin + frame_rotation * joint.offset)
-                                       : Vec3(out.position[joint.parent] + parent_rotation * joint.offset);
-    // Turn the frame about its z, then y, then x axis: each turn mixes two columns, which is
-    // cheaper than building and multiplying three rotation matrices. With turned axes the turns
-    // happen in parent · rest · axes, and axes⁻¹ takes the result back to the joint's own frame.
-    // (An identity rest, as in most rigs, multiplies by 1 and 0 only: skipping it changes no bit.)
-    Mat3 m = is_identity(joint.rest) ? parent_rotation : Mat3(parent_rotation * joint.rest.toRotationMatrix());
-    const bool turned = skeleton.has_turned_axes(j);
-    Mat3 axes;
-    if (turned) {
-      axes = joint.axes.toRotationMatrix();
-      m = m * axes;
-    }
-    out.axes[j].col(2) = m.col(2);
-    turn_columns(m, 0, 1, z);
-    out.axes[j].col(1) = m.col(1);
-    turn_columns(m, 2, 0, y);
-    out.axes[j].col(0) = m.col(0);
-    turn_columns(m, 1, 2, x);
-    if (turned) m = m * axes.transpose();
-    out.rotation[j] = m;
-  }
+  for (int j = 0; j < n; ++j)
+    if (!needed || (*needed)[j]) place_joint(skeleton, q, j, frame_rotation, frame_origin, out);
+}
+}  // namespace
+
+void forward_kinematics(const Skeleton& skeleton, const VecX& q, JointFrames& out) {
+  place_joints(skeleton, q, nullptr, out);
+}
+
+void forward_kinematics_of(const Skeleton& skeleton, const VecX& q, const std::vector<char>& needed, JointFrames& out) {
+  place_joints(skeleton, q, &needed, out);
 }
 
 Quat local_rotation(const Joint& joint, const Vec3& e) {

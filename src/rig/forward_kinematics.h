@@ -16,6 +16,10 @@ struct JointFrames {
 
 // q  #coordinates joint coordinates (skeleton.h). Reuses out's storage.
 void forward_kinematics(const Skeleton& skeleton, const VecX& q, JointFrames& out);
+// Only the joints marked in `needed` (#joints), which must hold every needed joint's ancestors too
+// (a joint is placed from its parent's frame); the others keep what they held. For checks that
+// need a few pairs' clearances, where placing the whole skeleton costs more than the pairs.
+void forward_kinematics_of(const Skeleton& skeleton, const VecX& q, const std::vector<char>& needed, JointFrames& out);
 
 // Local rotation of joint j at coordinates e = (x, y, z): rest · axes · Rz · Ry · Rx · axes⁻¹.
 Quat local_rotation(const Joint& joint, const Vec3& e);

@@ -120,7 +120,7 @@ void RepulsiveEnergy::exact_loop(Sums& sums, const int* only, int count) const {
 
 EnergySample RepulsiveEnergy::clearances_of(const VecX& q, const std::vector<int>& pairs,
                                             std::vector<double>& clearances) const {
-  place_segments(q);
+  place_segments_of(q, pairs);
   clearances.resize(body_.pairs.size());
   Sums sums;
   sums.sample.min_clearance = std::numeric_limits<double>::infinity();
@@ -131,6 +131,34 @@ EnergySample RepulsiveEnergy::clearances_of(const VecX& q, const std::vector<int
     note_clearance(p, term.clearance, sums);
   }
   return sums.sample;
+}
+
+// The joints and segments of the listed pairs only: a segment needs its joint's frame and its
+// child's position, and each of those its ancestors' frames (joints come after their parents).
+void RepulsiveEnergy::place_segments_of(const VecX& q, const std::vector<int>& pairs) const {
+  const int n = skeleton_.joint_count();
+  needed_joints_.assign(n, 0);
+  needed_segments_.assign(body_.segments.size(), 0);
+  for (int p : pairs)
+    for (int s : {pairs_[p].a, pairs_[p].b}) {
+      needed_segments_[s] = 1;
+      const rig::Segment& segment = body_.segments[s];
+      needed_joints_[segment.joint] = 1;
+      if (segment.child >= 0) needed_joints_[segment.child] = 1;
+    }
+  for (int j = n - 1; j > 0; --j)
+    if (needed_joints_[j] && skeleton_.joint(j).parent >= 0) needed_joints_[skeleton_.joint(j).parent] = 1;
+  rig::forward_kinematics_of(skeleton_, q, needed_joints_, frames_);
+  const size_t segments = body_.segments.size();
+  start_.resize(segments);
+  axis_.resize(segments);
+  length2_.resize(segments);
+  for (size_t i = 0; i < segments; ++i) {
+    if (!needed_segments_[i]) continue;
+    start_[i] = rig::segment_start(frames_, body_.segments[i]);
+    axis_[i] = rig::segment_end(frames_, body_.segments[i]) - start_[i];
+    length2_[i] = axis_[i].squaredNorm();
+  }
 }
 
 EnergySample RepulsiveEnergy::accumulate(const VecX& q, bool with_gradient,

@@ -78,7 +78,8 @@ class RepulsiveEnergy {
   // energy is left 0 (a partial sum means nothing). Always exact.
   EnergySample clearances_of(const VecX& q, const std::vector<int>& pairs, std::vector<double>& clearances) const;
 
-  // Frames of the last evaluation (valid until the next call).
+  // Frames of the last evaluate or evaluate_with_gradient (valid until the next call; clearances_of
+  // places only the joints its pairs need).
   const rig::JointFrames& frames() const { return frames_; }
   const rig::Skeleton& skeleton() const { return skeleton_; }
   const rig::Body& body() const { return body_; }
@@ -109,6 +110,7 @@ class RepulsiveEnergy {
 
   EnergySample accumulate(const VecX& q, bool with_gradient, std::vector<double>* clearances) const;
   void place_segments(const VecX& q) const;  // FK, then each segment's start and axis
+  void place_segments_of(const VecX& q, const std::vector<int>& pairs) const;  // only what `pairs` need
   // Clearance of pair i and, when with_gradient, its force and moment; forces only when clear.
   void pair_term(int i, bool with_gradient, Term& term) const;
   void add_term(int i, const Term& term, double sign, Sums& sums) const;  // into energy, force_, torque_
@@ -127,6 +129,7 @@ class RepulsiveEnergy {
   std::vector<PairData> pairs_;
   std::vector<int> free_coordinates_;  // coordinates the gradient fills
   mutable rig::JointFrames frames_;
+  mutable std::vector<char> needed_joints_, needed_segments_;  // scratch of place_segments_of
   mutable std::vector<Vec3> force_, torque_;
   mutable std::vector<Vec3> start_, axis_;  // per segment, of the last evaluation
   mutable std::vector<double> length2_;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <random>
 
 #include "rig/human_limits.h"
@@ -91,6 +93,37 @@ TEST_F(EnergyTest, AnalyticGradientMatchesNearParallelLimbs) {
   ASSERT_GT(energy.evaluate(q).min_clearance, 0.0);
   // Near parallel the distance curves sharply: a shorter difference step keeps truncation small.
   expect_gradient_matches_finite_differences(energy, skeleton_, q, 1e-7);
+}
+
+// clearances_of places only the joints its pairs need: each listed pair's clearance is bit for bit
+// the full evaluation's, the others keep what they held, and a full evaluation after it (its frames
+// partly stale) is still the full evaluation.
+TEST_F(EnergyTest, ClearancesOfAFewPairsAreTheFullEvaluationsOwn) {
+  std::mt19937 rng(11);
+  const RepulsiveEnergy energy(skeleton_, body_);
+  const VecX before = testing::random_clear_pose(skeleton_, body_, rng);
+  const VecX q = testing::random_clear_pose(skeleton_, body_, rng);
+  std::vector<double> full;
+  energy.evaluate(q, &full);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(body_.pairs.size()) - 1);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<double> partial;
+    energy.evaluate(before, &partial);
+    const std::vector<double> kept = partial;
+    std::vector<int> pairs;
+    for (int k = 0; k < 1 + trial % 4; ++k) pairs.push_back(pick(rng));
+    const EnergySample s = energy.clearances_of(q, pairs, partial);
+    double least = std::numeric_limits<double>::infinity();
+    for (size_t p = 0; p < full.size(); ++p) {
+      const bool listed = std::find(pairs.begin(), pairs.end(), static_cast<int>(p)) != pairs.end();
+      EXPECT_EQ(partial[p], listed ? full[p] : kept[p]) << "pair " << p;
+      if (listed) least = std::min(least, full[p]);
+    }
+    EXPECT_EQ(s.min_clearance, least);
+    std::vector<double> again;
+    energy.evaluate(q, &again);
+    EXPECT_EQ(again, full);
+  }
 }
 
 TEST_F(EnergyTest, TouchingPoseHasInfiniteEnergy) {
