@@ -97,6 +97,7 @@ StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& ski
         if (idx->count % 3 != 0)
           return file_error(path, "accessor " + std::to_string(prim.indices) + " (indices of " + label + ") has " +
                                       std::to_string(idx->count) + " indices, not a multiple of 3");
+        triangles.reserve(idx->count / 3);
         for (size_t t = 0; t < idx->count; t += 3) {
           std::array<int, 3> tri{};
           for (int k = 0; k < 3; ++k) {
@@ -117,6 +118,13 @@ StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& ski
 
       const int base = static_cast<int>(out.positions.size());
       const int joint_count = static_cast<int>(skin_joints.size());
+      // Grown once per primitive: growing by doubling copies (and, in a fresh process, faults in)
+      // every vertex array again and again.
+      out.positions.reserve(out.positions.size() + count);
+      out.skin.reserve(out.skin.size() + count);
+      out.nodes.reserve(out.nodes.size() + count);
+      out.weights.reserve(out.weights.size() + count);
+      out.triangles.reserve(out.triangles.size() + triangles.size());
       std::vector<Influence> influences;
       for (size_t v = 0; v < count; ++v) {
         out.positions.emplace_back(positions->values[3 * v], positions->values[3 * v + 1], positions->values[3 * v + 2]);
