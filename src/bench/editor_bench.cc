@@ -36,7 +36,10 @@ struct Figures {
 // glFinish after each frame: GL queues work, and a frame is not done until llvmpipe has drawn it.
 Figures run(app::EditorApp& app, const render::GlApi& gl, const std::string& file, int frames) {
   Figures f;
-  if (!app.open(file).is_ok()) return f;
+  if (const Status opened = app.open(file); !opened.is_ok()) {
+    std::fprintf(stderr, "untangle-bench-editor: %s\n", opened.message().c_str());
+    return f;
+  }
   ui::Editor& editor = app.editor();
   f.joints = editor.character().skeleton.joint_count();
   editor.set_steps_per_frame(4);
@@ -76,6 +79,13 @@ Figures run(app::EditorApp& app, const render::GlApi& gl, const std::string& fil
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("usage: untangle-bench-editor [BENCH_DIR] [FRAMES]\n\n"
+                "Frame times of the editor's frame loop (headless, OSMesa) while the solver runs, on the bench's\n"
+                "unfold/pose_000 and on a 65-joint character with fingers. BENCH_DIR defaults to ../shared/bench\n"
+                "(run from the project root), FRAMES to 300 (at least 10).\n");
+    return 0;
+  }
   const std::string bench = argc > 1 ? argv[1] : "../shared/bench";
   const int frames = argc > 2 ? std::max(10, std::atoi(argv[2])) : 300;
   auto context = render::OsmesaContext::create(1280, 800);
@@ -98,6 +108,10 @@ int main(int argc, char** argv) {
   for (const auto& [label, file] : {std::pair<std::string, std::string>{"bench unfold/pose_000", bench + "/unfold/pose_000.glb"},
                                     {"65 joints, fingers", write_fingered_character(fingered)}}) {
     const Figures f = run(**app, gl, file, frames);
+    if (f.joints == 0) {
+      std::printf("%-22s not measured: the file did not open (above)\n", label.c_str());
+      continue;
+    }
     std::printf("%-22s %6d %10.2f %10.2f %10.2f %12.0f %13.3f %11.3f\n", label.c_str(), f.joints, f.median_ms, f.p95_ms,
                 f.worst_ms, f.steps_per_second, f.publish_ms, f.fetch_ms);
   }
