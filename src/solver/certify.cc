@@ -84,10 +84,20 @@ double certified_fraction(const ClearanceBound& bound, const rig::Skeleton& skel
   return s;
 }
 
+namespace {
+// Pair p stays above `margin` along a straight motion of turn bound `turn` whose ends have clearances
+// c0[p] and c1[p]: its clearance changes by at most B per unit of the motion, so it stays above
+// (c0 + c1 - B) / 2. The one test both ends_certify and the bisection make.
+bool ends_hold(const ClearanceBound& bound, int p, const std::vector<double>& turn, const std::vector<double>& c0,
+               const std::vector<double>& c1, double margin) {
+  return c0[p] + c1[p] - bound.pair_bound(p, turn) > 2.0 * margin;
+}
+}  // namespace
+
 bool ends_certify(const ClearanceBound& bound, const std::vector<double>& turn, const std::vector<double>& c0,
                   const std::vector<double>& c1, double margin) {
   for (int p = 0; p < bound.pair_count(); ++p)
-    if (c0[p] + c1[p] - bound.pair_bound(p, turn) <= 2.0 * margin) return false;
+    if (!ends_hold(bound, p, turn, c0, c1, margin)) return false;
   return true;
 }
 
@@ -141,7 +151,7 @@ bool bisect(Search& search, double u0, double u1, const std::vector<double>& c0,
   const std::vector<double> turn = search.iv.turn_between(u0, u1);
   std::vector<int> open;
   for (int p : pending)
-    if (c0[p] + c1[p] - search.bound.pair_bound(p, turn) <= 2.0 * search.margin) open.push_back(p);
+    if (!ends_hold(search.bound, p, turn, c0, c1, search.margin)) open.push_back(p);
   if (open.empty()) return true;
   if (search.budget.keep_going && !search.budget.keep_going()) {
     mark_stop(search, CheckStop::kStopped, open.front());
