@@ -41,15 +41,16 @@ constexpr double kSampleSpacing = 0.1;
 constexpr double kCertifiedShare = 0.5;
 // Pins drift along any straight step, so a pinned run's steps are sampled at least this finely.
 constexpr int kPinnedPieces = 6;
-// Corners are spread on frames kCoarseFrames output spacings apart first: there a sweep carries a
-// corner kCoarseFrames times as far for as many fewer moves (relaxation spreads a corner like
-// diffusion, so the sweeps it needs grow with the square of its width in frames). The coarse frames
-// are relaxed until none turns by more than kCoarseTurnShare of kCoarseFrames times the output
-// threshold, then cut (kCoarseCuts Chaikin rounds) and resampled at the output spacing, where a
-// last relaxation takes what is left.
+// The shortcut's corners are spread on frames kCoarseFrames output spacings apart first: there a
+// sweep carries a corner kCoarseFrames times as far for as many fewer moves (relaxation spreads a
+// corner like diffusion, so the sweeps it needs grow with the square of its width in frames). The
+// coarse frames are relaxed until none turns by more than kCoarseTurnShare of kCoarseFrames times
+// the output threshold, then cut (SmoothOptions::corner_cuts Chaikin rounds) and resampled at the
+// output spacing, where a last relaxation takes what is left. (Cutting the shortcut's corners
+// before the coarse frames as well cost 9-17% more on the bench pairs, for corners within 0.3
+// degrees of these: rounder on two pairs, sharper on four.)
 constexpr double kCoarseFrames = 4.0;
 constexpr double kCoarseTurnShare = 0.5;
-constexpr int kCoarseCuts = 3;
 // How far (metres) a smoothed pose may let a pin drift, or as far as the raw path did if more.
 constexpr double kPinSlack = 0.001;
 
@@ -124,8 +125,8 @@ class Smoother {
   // margin, never below the floor.
   double kept(double local) const { return std::max(floor_, std::min(margin_, local)); }
   // From here on no stage comes closer than `path` came anywhere (or the margin, if that is less):
-  // the coarse stages cut corners much further than the first rounding did, and without a floor
-  // each would give up half the clearance of the last.
+  // the coarse stages cut the shortcut's corners far, and without a floor each would give up half
+  // the clearance of the last.
   void hold_floor(const std::vector<Pose>& path) {
     floor_ = margin_;
     for (const Pose& p : path) floor_ = std::min(floor_, least_of(p.c));
@@ -387,12 +388,12 @@ std::vector<VecX> smooth_path(const rig::Skeleton& skeleton, const rig::Body& bo
   Smoother smoother(skeleton, body, options.margin, options.pins, pin_tolerance);
 
   const std::vector<Pose> straightened = smoother.shortcut(path);
-  const std::vector<Pose> rounded = smoother.round_corners(straightened, options.corner_cuts, spacing);
-  smoother.hold_floor(rounded);
-  std::vector<Pose> coarse = smoother.resample(rounded, frames_for_spacing(poses_of(rounded), kCoarseFrames * spacing));
+  smoother.hold_floor(straightened);
+  std::vector<Pose> coarse =
+      smoother.resample(straightened, frames_for_spacing(poses_of(straightened), kCoarseFrames * spacing));
   smoother.relax_corners(coarse, kCoarseTurnShare * kCoarseFrames * options.corner_threshold_deg,
                          options.relax_iterations);
-  const std::vector<Pose> refined = smoother.round_corners(coarse, kCoarseCuts, spacing);
+  const std::vector<Pose> refined = smoother.round_corners(coarse, options.corner_cuts, spacing);
   std::vector<Pose> frames_out = smoother.resample(refined, frames_for_spacing(poses_of(refined), spacing));
   smoother.relax_corners(frames_out, options.corner_threshold_deg, options.relax_iterations);
   return poses_of(frames_out);

@@ -2,11 +2,11 @@
 // Smooth output motion. The raw solver path is jagged (the paper says its motions look
 // unnatural); this straightens it while keeping it certified intersection-free:
 //   1. shortcut: replace runs of the path by straight segments wherever they are certified;
-//   2. round the corners that leaves by certified Chaikin cuts;
-//   3. spread the sharp corners left over coarse frames (a few output spacings apart) and cut again;
-//   4. resample at the output spacing (a chord that is not certified keeps the corner poses) and
+//   2. spread the corners that leaves over coarse frames (a few output spacings apart), then round
+//      them by certified Chaikin cuts;
+//   3. resample at the output spacing (a chord that is not certified keeps the corner poses) and
 //      relax the sharp corners still left.
-// No stage after the first rounding comes closer than that rounding came anywhere (or the margin).
+// No stage after the shortcut comes closer than the shortcut came anywhere (or the margin).
 // The result's poses are the output frames: every step between them is certified, and poses stay
 // within the joint limits (each lies on a straight step between poses that are, or is clamped).
 #include <vector>
@@ -21,7 +21,7 @@ namespace untangle::solver {
 
 struct SmoothOptions {
   double margin = 0.01;  // clearance kept (metres) where the raw path had more
-  int corner_cuts = 5;   // Chaikin rounds
+  int corner_cuts = 3;   // Chaikin rounds on the coarse frames
   double corner_threshold_deg = 5.0;  // frames turning more than this are relaxed afterwards
   int relax_iterations = 150;
   // Pinned joints stay on their targets (within 1 mm, or as closely as the raw path held them):
