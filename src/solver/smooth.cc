@@ -290,12 +290,14 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
       worst = std::max(worst, turn);
       if (turn > threshold_deg) pick[i - 1] = pick[i] = pick[i + 1] = true;
     }
-    if (worst <= threshold_deg) return;
+    // Every way out of the sweeps goes through certify_relaxed below: frames moved in earlier
+    // sweeps have steps no one has certified yet.
+    if (worst <= threshold_deg) break;
     if (worst < best_worst - kRelaxProgressDeg) {
       best_worst = worst;
       best_sweep = it;
     } else if (it - best_sweep >= kRelaxPatience) {
-      return;
+      break;
     }
     bool moved = false;
     for (size_t i = 1; i + 1 < n; ++i) {

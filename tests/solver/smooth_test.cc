@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "io/character.h"
 #include "solver/certify.h"
 #include "solver/interpolate.h"
 #include "solver/path_metrics.h"
@@ -27,6 +28,27 @@ TEST(Smooth, SmoothedPathStaysCertifiedEndsOnTheSamePosesAndIsNoLonger) {
   EXPECT_TRUE(check_path(skeleton, body, smooth).intersection_free);
   EXPECT_LE(measure_path(skeleton, smooth).length, measure_path(skeleton, raw.path).length + 1e-9);
   for (size_t k = 1; k < smooth.size(); ++k) EXPECT_LT((smooth[k] - smooth[k - 1]).norm(), 0.2);
+}
+
+// Every way the corner relaxation ends certifies the steps it moved: it used to stop, once no corner
+// was left above the threshold or the corners stopped coming down, without certifying them, and
+// bench unfold 07's smoothed walk then went 6.7 mm into the body.
+TEST(Smooth, EverySmoothedBenchUnfoldIsCertified) {
+  const StatusOr<io::Character> rig_file = io::load_character(UNTANGLE_BENCH_DIR "/rig.glb");
+  ASSERT_TRUE(rig_file.is_ok()) << rig_file.status().message();
+  const rig::Skeleton& skeleton = rig_file->skeleton;
+  const rig::Body body = rig::build_body(skeleton);
+  for (int i = 0; i < 12; ++i) {
+    const std::string file = UNTANGLE_BENCH_DIR "/unfold/pose_0" + std::string(i < 10 ? "0" : "") + std::to_string(i) + ".glb";
+    const StatusOr<io::Character> posed = io::load_character(file);
+    ASSERT_TRUE(posed.is_ok()) << posed.status().message();
+    const UnfoldResult raw = unfold(skeleton, body, *io::match_pose(*rig_file, *posed));
+    ASSERT_GT(raw.path.size(), 2u) << file;
+    const std::vector<VecX> smooth = smooth_path(skeleton, body, raw.path, 1.5 / 30.0);
+    const MotionCheck check = check_path(skeleton, body, smooth);
+    EXPECT_TRUE(check.intersection_free) << file << ": " << check.min_clearance * 1000.0 << " mm at frame "
+                                         << check.first_contact_time;
+  }
 }
 
 // Both feet pinned: the smoothed frames keep the feet where the raw path kept them (within 1 mm, or
