@@ -18,17 +18,11 @@ inline void turn_columns(Mat3& m, int a, int b, double angle) {
 }
 
 inline bool is_identity(const Quat& r) { return r.x() == 0.0 && r.y() == 0.0 && r.z() == 0.0 && r.w() == 1.0; }
-}  // namespace
 
-namespace {
-// Joint j's world frame from its parent's (already placed).
-inline void place_joint(const Skeleton& skeleton, const VecX& q, int j, const Mat3& frame_rotation,
-                        const Vec3& frame_origin, JointFrames& out) {
+// Joint j's rotation from its coordinates and its parent's world rotation (the axes as it goes).
+inline void turn_joint(const Skeleton& skeleton, const VecX& q, int j, const Mat3& parent_rotation, JointFrames& out) {
   const Joint& joint = skeleton.joint(j);
   const double x = q[3 * j], y = q[3 * j + 1], z = q[3 * j + 2];
-  const Mat3& parent_rotation = joint.parent < 0 ? frame_rotation : out.rotation[joint.parent];
-  out.position[j] = joint.parent < 0 ? Vec3(frame_origin + frame_rotation * joint.offset)
-                                     : Vec3(out.position[joint.parent] + parent_rotation * joint.offset);
   // Turn the frame about its z, then y, then x axis: each turn mixes two columns, which is
   // cheaper than building and multiplying three rotation matrices. With turned axes the turns
   // happen in parent · rest · axes, and axes⁻¹ takes the result back to the joint's own frame.
@@ -50,25 +44,40 @@ inline void place_joint(const Skeleton& skeleton, const VecX& q, int j, const Ma
   out.rotation[j] = m;
 }
 
-// Every joint, or those `needed` marks.
-void place_joints(const Skeleton& skeleton, const VecX& q, const std::vector<char>* needed, JointFrames& out) {
+// Every joint, or those `needed` marks, root first: its origin from its parent's frame, then its
+// rotation by turn(j, parent_rotation).
+template <class Turn>
+void place_joints(const Skeleton& skeleton, const std::vector<char>* needed, JointFrames& out, const Turn& turn) {
   const int n = skeleton.joint_count();
   out.position.resize(n);
   out.rotation.resize(n);
   out.axes.resize(n);
   const Mat3 frame_rotation = skeleton.root_frame().linear();
   const Vec3 frame_origin = skeleton.root_frame().translation();
-  for (int j = 0; j < n; ++j)
-    if (!needed || (*needed)[j]) place_joint(skeleton, q, j, frame_rotation, frame_origin, out);
+  for (int j = 0; j < n; ++j) {
+    if (needed && !(*needed)[j]) continue;
+    const Joint& joint = skeleton.joint(j);
+    const Mat3& parent_rotation = joint.parent < 0 ? frame_rotation : out.rotation[joint.parent];
+    out.position[j] = joint.parent < 0 ? Vec3(frame_origin + frame_rotation * joint.offset)
+                                       : Vec3(out.position[joint.parent] + parent_rotation * joint.offset);
+    turn(j, parent_rotation);
+  }
 }
 }  // namespace
 
 void forward_kinematics(const Skeleton& skeleton, const VecX& q, JointFrames& out) {
-  place_joints(skeleton, q, nullptr, out);
+  place_joints(skeleton, nullptr, out, [&](int j, const Mat3& parent) { turn_joint(skeleton, q, j, parent, out); });
 }
 
 void forward_kinematics_of(const Skeleton& skeleton, const VecX& q, const std::vector<char>& needed, JointFrames& out) {
-  place_joints(skeleton, q, &needed, out);
+  place_joints(skeleton, &needed, out, [&](int j, const Mat3& parent) { turn_joint(skeleton, q, j, parent, out); });
+}
+
+void frames_from_rotations(const Skeleton& skeleton, const std::vector<Quat>& local, const std::vector<char>* needed,
+                           JointFrames& out) {
+  place_joints(skeleton, needed, out, [&](int j, const Mat3& parent) {
+    out.rotation[j] = parent * local[j].normalized().toRotationMatrix();
+  });
 }
 
 Quat local_rotation(const Joint& joint, const Vec3& e) {

@@ -20,6 +20,12 @@ void forward_kinematics(const Skeleton& skeleton, const VecX& q, JointFrames& ou
 // (a joint is placed from its parent's frame); the others keep what they held. For checks that
 // need a few pairs' clearances, where placing the whole skeleton costs more than the pairs.
 void forward_kinematics_of(const Skeleton& skeleton, const VecX& q, const std::vector<char>& needed, JointFrames& out);
+// World frames from each joint's local rotation (#joints, rest and axes included, as local_rotation
+// gives it) instead of its coordinates: what a glTF player does with a key's quaternions, without a
+// round trip through Euler angles. Fills position and rotation only (axes are the gradient's);
+// `needed` as for forward_kinematics_of, or null for every joint.
+void frames_from_rotations(const Skeleton& skeleton, const std::vector<Quat>& local, const std::vector<char>* needed,
+                           JointFrames& out);
 
 // Local rotation of joint j at coordinates e = (x, y, z): rest · axes · Rz · Ry · Rx · axes⁻¹.
 Quat local_rotation(const Joint& joint, const Vec3& e);

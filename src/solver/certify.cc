@@ -106,7 +106,8 @@ namespace {
 // Bisection of one interval [u0, u1] of a motion, given how to pose it at a fraction u and how far
 // each joint turns between two fractions.
 struct Interval {
-  std::function<VecX(double)> pose_at;
+  std::function<VecX(double)> pose_at;  // coordinates at u, or
+  std::function<std::vector<Quat>(double)> rotations_at;  // each joint's local rotation at u (used when set)
   std::function<std::vector<double>(double, double)> turn_between;
   double t0 = 0.0, t1 = 1.0;  // times reported for u = 0 and u = 1
 };
@@ -165,7 +166,9 @@ bool bisect(Search& search, double u0, double u1, const std::vector<double>& c0,
   const double tm = search.iv.t0 + um * (search.iv.t1 - search.iv.t0);
   // Only the open pairs can reach the margin inside [u0, u1]: the others are not evaluated.
   std::vector<double> cm;
-  const EnergySample s = search.energy.clearances_of(search.iv.pose_at(um), open, cm);
+  const EnergySample s = search.iv.rotations_at
+                             ? search.energy.clearances_of_rotations(search.iv.rotations_at(um), open, cm)
+                             : search.energy.clearances_of(search.iv.pose_at(um), open, cm);
   ++search.poses;
   note(search.result, s, tm);
   if (s.min_clearance <= search.margin) {
@@ -188,13 +191,14 @@ std::vector<int> all_pairs(const rig::Body& body) {
 // Evaluates every key, then certifies each interval (make_interval(k) spans keys k and k + 1).
 MotionCheck check_keys(const RepulsiveEnergy& energy, const ClearanceBound& bound, const rig::Body& body,
                        const std::vector<double>& times, double margin, const CheckBudget& budget,
-                       const std::function<VecX(int)>& key_pose, const std::function<Interval(int)>& make_interval) {
+                       const std::function<EnergySample(int, std::vector<double>&)>& evaluate_key,
+                       const std::function<Interval(int)>& make_interval) {
   MotionCheck result;
   result.min_clearance = std::numeric_limits<double>::infinity();
   const std::vector<int> all = all_pairs(body);
   std::vector<double> prev, next;
   for (size_t k = 0; k < times.size(); ++k) {
-    const EnergySample s = energy.evaluate(key_pose(static_cast<int>(k)), &next);
+    const EnergySample s = evaluate_key(static_cast<int>(k), next);
     note(result, s, times[k]);
     if (s.min_clearance <= margin) {
       mark_contact(result, s, times[k]);
@@ -276,11 +280,12 @@ MotionChecker::MotionChecker(const rig::Skeleton& skeleton, const rig::Body& bod
 MotionCheck MotionChecker::check_keyed(const rig::KeyedMotion& motion, double margin, const CheckBudget& budget) const {
   const int n = skeleton_.joint_count();
   const bool hold = motion.interpolation == rig::KeyInterpolation::kStep;
-  auto key_pose = [&](int k) { return pose_from_rotations(skeleton_, motion.rotation[k]); };
+  // Keys and instants are posed by their quaternions, as players pose them: no Euler angles between.
+  auto evaluate_key = [&](int k, std::vector<double>& c) { return energy_.evaluate_rotations(motion.rotation[k], &c); };
   auto make_interval = [&](int k) {
     const auto slerp = std::make_shared<const KeySlerp>(motion.rotation[k], motion.rotation[hold ? k : k + 1]);
     Interval iv;
-    iv.pose_at = [this, slerp](double u) { return pose_from_rotations(skeleton_, slerp->at(u)); };
+    iv.rotations_at = [slerp](double u) { return slerp->at(u); };
     iv.turn_between = [slerp, n](double u0, double u1) {
       std::vector<double> turn(n);
       for (int j = 0; j < n; ++j) turn[j] = std::abs(u1 - u0) * slerp->angle(j);
@@ -288,15 +293,15 @@ MotionCheck MotionChecker::check_keyed(const rig::KeyedMotion& motion, double ma
     };
     return iv;
   };
-  return check_keys(energy_, bound_, body_, motion.times, margin, budget, key_pose, make_interval);
+  return check_keys(energy_, bound_, body_, motion.times, margin, budget, evaluate_key, make_interval);
 }
 
 MotionCheck MotionChecker::check_path(const std::vector<VecX>& path, double margin, const CheckBudget& budget) const {
   std::vector<double> times(path.size());
   for (size_t k = 0; k < path.size(); ++k) times[k] = static_cast<double>(k);
-  auto key_pose = [&](int k) { return path[k]; };
+  auto evaluate_key = [&](int k, std::vector<double>& c) { return energy_.evaluate(path[k], &c); };
   auto make_interval = [&](int k) { return straight_interval(skeleton_, path[k], path[k + 1]); };
-  return check_keys(energy_, bound_, body_, times, margin, budget, key_pose, make_interval);
+  return check_keys(energy_, bound_, body_, times, margin, budget, evaluate_key, make_interval);
 }
 
 bool MotionChecker::step_clear(const VecX& a, const std::vector<double>& clearance_a, const VecX& b,

@@ -58,16 +58,7 @@ EnergySample RepulsiveEnergy::evaluate_with_gradient(const VecX& q, VecX& gradie
 
 void RepulsiveEnergy::place_segments(const VecX& q) const {
   rig::forward_kinematics(skeleton_, q, frames_);
-  // Segment axes once per evaluation, not once per pair.
-  const size_t segments = body_.segments.size();
-  start_.resize(segments);
-  axis_.resize(segments);
-  length2_.resize(segments);
-  for (size_t i = 0; i < segments; ++i) {
-    start_[i] = rig::segment_start(frames_, body_.segments[i]);
-    axis_[i] = rig::segment_end(frames_, body_.segments[i]) - start_[i];
-    length2_[i] = axis_[i].squaredNorm();
-  }
+  segments_from_frames(nullptr);  // segment axes once per evaluation, not once per pair
 }
 
 void RepulsiveEnergy::exact_pairs(Sums& sums, const std::vector<int>* only) const {
@@ -121,6 +112,29 @@ void RepulsiveEnergy::exact_loop(Sums& sums, const int* only, int count) const {
 EnergySample RepulsiveEnergy::clearances_of(const VecX& q, const std::vector<int>& pairs,
                                             std::vector<double>& clearances) const {
   place_segments_of(q, pairs);
+  return listed_clearances(pairs, clearances);
+}
+
+EnergySample RepulsiveEnergy::clearances_of_rotations(const std::vector<Quat>& local, const std::vector<int>& pairs,
+                                                      std::vector<double>& clearances) const {
+  mark_needed(pairs);
+  rig::frames_from_rotations(skeleton_, local, &needed_joints_, frames_);
+  segments_from_frames(&needed_segments_);
+  return listed_clearances(pairs, clearances);
+}
+
+EnergySample RepulsiveEnergy::evaluate_rotations(const std::vector<Quat>& local, std::vector<double>* clearances) const {
+  rig::frames_from_rotations(skeleton_, local, nullptr, frames_);
+  segments_from_frames(nullptr);
+  if (clearances) clearances->resize(body_.pairs.size());
+  Sums sums;
+  sums.sample.min_clearance = std::numeric_limits<double>::infinity();
+  sums.clearances = clearances;
+  exact_pairs(sums);
+  return sums.sample;
+}
+
+EnergySample RepulsiveEnergy::listed_clearances(const std::vector<int>& pairs, std::vector<double>& clearances) const {
   clearances.resize(body_.pairs.size());
   Sums sums;
   sums.sample.min_clearance = std::numeric_limits<double>::infinity();
@@ -135,7 +149,7 @@ EnergySample RepulsiveEnergy::clearances_of(const VecX& q, const std::vector<int
 
 // The joints and segments of the listed pairs only: a segment needs its joint's frame and its
 // child's position, and each of those its ancestors' frames (joints come after their parents).
-void RepulsiveEnergy::place_segments_of(const VecX& q, const std::vector<int>& pairs) const {
+void RepulsiveEnergy::mark_needed(const std::vector<int>& pairs) const {
   const int n = skeleton_.joint_count();
   needed_joints_.assign(n, 0);
   needed_segments_.assign(body_.segments.size(), 0);
@@ -148,13 +162,21 @@ void RepulsiveEnergy::place_segments_of(const VecX& q, const std::vector<int>& p
     }
   for (int j = n - 1; j > 0; --j)
     if (needed_joints_[j] && skeleton_.joint(j).parent >= 0) needed_joints_[skeleton_.joint(j).parent] = 1;
+}
+
+void RepulsiveEnergy::place_segments_of(const VecX& q, const std::vector<int>& pairs) const {
+  mark_needed(pairs);
   rig::forward_kinematics_of(skeleton_, q, needed_joints_, frames_);
+  segments_from_frames(&needed_segments_);
+}
+
+void RepulsiveEnergy::segments_from_frames(const std::vector<char>* needed) const {
   const size_t segments = body_.segments.size();
   start_.resize(segments);
   axis_.resize(segments);
   length2_.resize(segments);
   for (size_t i = 0; i < segments; ++i) {
-    if (!needed_segments_[i]) continue;
+    if (needed && !(*needed)[i]) continue;
     start_[i] = rig::segment_start(frames_, body_.segments[i]);
     axis_[i] = rig::segment_end(frames_, body_.segments[i]) - start_[i];
     length2_[i] = axis_[i].squaredNorm();

@@ -77,6 +77,12 @@ class RepulsiveEnergy {
   // checks that have already ruled the rest out. Returns the smallest of them and its pair;
   // energy is left 0 (a partial sum means nothing). Always exact.
   EnergySample clearances_of(const VecX& q, const std::vector<int>& pairs, std::vector<double>& clearances) const;
+  // As evaluate (without gradient, always exact) and clearances_of, posed by each joint's local
+  // rotation (#joints, rig::frames_from_rotations) instead of coordinates: for checks of keyed
+  // motions, whose instants are slerped quaternions.
+  EnergySample evaluate_rotations(const std::vector<Quat>& local, std::vector<double>* clearances = nullptr) const;
+  EnergySample clearances_of_rotations(const std::vector<Quat>& local, const std::vector<int>& pairs,
+                                       std::vector<double>& clearances) const;
 
   // Frames of the last evaluate or evaluate_with_gradient (valid until the next call; clearances_of
   // places only the joints its pairs need).
@@ -111,6 +117,10 @@ class RepulsiveEnergy {
   EnergySample accumulate(const VecX& q, bool with_gradient, std::vector<double>* clearances) const;
   void place_segments(const VecX& q) const;  // FK, then each segment's start and axis
   void place_segments_of(const VecX& q, const std::vector<int>& pairs) const;  // only what `pairs` need
+  void mark_needed(const std::vector<int>& pairs) const;  // needed_joints_ and needed_segments_ of `pairs`
+  // Each segment's start and axis from frames_ (only the marked ones when `needed` is given).
+  void segments_from_frames(const std::vector<char>* needed) const;
+  EnergySample listed_clearances(const std::vector<int>& pairs, std::vector<double>& clearances) const;
   // Clearance of pair i and, when with_gradient, its force and moment; forces only when clear.
   void pair_term(int i, bool with_gradient, Term& term) const;
   void add_term(int i, const Term& term, double sign, Sums& sums) const;  // into energy, force_, torque_

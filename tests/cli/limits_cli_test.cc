@@ -111,7 +111,9 @@ std::string grazing_twist(const std::string& dir) {
                                                                  Quat(Eigen::AngleAxisd(-down, Vec3::UnitZ())));
     return energy.evaluate(q).min_clearance;
   };
-  constexpr double kGraze = 20e-6;  // metres
+  // 2 µm: at 20 µm the check, posing instants by their quaternions, certified the whole twist
+  // (655,362 instants) in 0.3 s, inside the time limit below; ten times closer needs ten times the instants.
+  constexpr double kGraze = 2e-6;  // metres
   double lo = 0.0, hi = 0.5 * M_PI;  // clear at lo, touching at hi
   EXPECT_GT(clearance(lo), kGraze);
   EXPECT_LT(clearance(hi), 0.0);

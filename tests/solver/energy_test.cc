@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "rig/forward_kinematics.h"
 #include "rig/human_limits.h"
 #include "support/test_rig.h"
 
@@ -123,6 +124,31 @@ TEST_F(EnergyTest, ClearancesOfAFewPairsAreTheFullEvaluationsOwn) {
     std::vector<double> again;
     energy.evaluate(q, &again);
     EXPECT_EQ(again, full);
+  }
+}
+
+// Posing by local rotations (what keyed checks do with a key's quaternions) is posing by the
+// coordinates those rotations have: the same clearances to rounding, for all pairs or a few.
+TEST_F(EnergyTest, PosingByRotationsMatchesPosingByCoordinates) {
+  std::mt19937 rng(12);
+  const RepulsiveEnergy energy(skeleton_, body_);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(body_.pairs.size()) - 1);
+  for (int trial = 0; trial < 10; ++trial) {
+    const VecX q = testing::random_clear_pose(skeleton_, body_, rng);
+    std::vector<Quat> local(skeleton_.joint_count());
+    for (int j = 0; j < skeleton_.joint_count(); ++j)
+      local[j] = rig::local_rotation(skeleton_.joint(j), q.segment<3>(3 * j));
+    std::vector<double> by_coordinates, by_rotations;
+    const EnergySample a = energy.evaluate(q, &by_coordinates);
+    const EnergySample b = energy.evaluate_rotations(local, &by_rotations);
+    EXPECT_NEAR(a.energy, b.energy, 1e-9 * a.energy);
+    EXPECT_NEAR(b.min_clearance, a.min_clearance, 1e-12);
+    EXPECT_NEAR(by_coordinates[b.closest_pair], a.min_clearance, 1e-12);  // pairs can tie to rounding
+    for (size_t p = 0; p < by_coordinates.size(); ++p) EXPECT_NEAR(by_coordinates[p], by_rotations[p], 1e-12);
+    const std::vector<int> pairs{pick(rng), pick(rng)};
+    std::vector<double> few(body_.pairs.size(), -1.0);
+    energy.clearances_of_rotations(local, pairs, few);
+    for (int p : pairs) EXPECT_NEAR(few[p], by_coordinates[p], 1e-12);
   }
 }
 
