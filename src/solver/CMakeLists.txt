@@ -6,6 +6,7 @@ add_library(untangle_solver STATIC
   energy.cc
   interpolate.cc
   interpolation_route.cc
+  key_pose.cc
   output_motion.cc
   path_metrics.cc
   pin_hold.cc

@@ -8,7 +8,6 @@
 
 #include "rig/euler.h"
 #include "rig/forward_kinematics.h"
-#include "solver/key_pose.h"
 
 namespace untangle::solver {
 
@@ -103,11 +102,12 @@ bool ends_certify(const ClearanceBound& bound, const std::vector<double>& turn, 
 
 namespace {
 
-// Bisection of one interval [u0, u1] of a motion, given how to pose it at a fraction u and how far
-// each joint turns between two fractions.
+// Bisection of one interval [u0, u1] of a motion, given how to measure the listed pairs at a fraction u
+// (posing it by coordinates or by rotations, as the motion is given) and how far each joint turns
+// between two fractions.
 struct Interval {
-  std::function<VecX(double)> pose_at;  // coordinates at u, or
-  std::function<std::vector<Quat>(double)> rotations_at;  // each joint's local rotation at u (used when set)
+  std::function<EnergySample(const RepulsiveEnergy&, double, const std::vector<int>&, std::vector<double>&)>
+      clearances_at;
   std::function<std::vector<double>(double, double)> turn_between;
   double t0 = 0.0, t1 = 1.0;  // times reported for u = 0 and u = 1
 };
@@ -166,9 +166,7 @@ bool bisect(Search& search, double u0, double u1, const std::vector<double>& c0,
   const double tm = search.iv.t0 + um * (search.iv.t1 - search.iv.t0);
   // Only the open pairs can reach the margin inside [u0, u1]: the others are not evaluated.
   std::vector<double> cm;
-  const EnergySample s = search.iv.rotations_at
-                             ? search.energy.clearances_of_rotations(search.iv.rotations_at(um), open, cm)
-                             : search.energy.clearances_of(search.iv.pose_at(um), open, cm);
+  const EnergySample s = search.iv.clearances_at(search.energy, um, open, cm);
   ++search.poses;
   note(search.result, s, tm);
   if (s.min_clearance <= search.margin) {
@@ -267,7 +265,8 @@ class KeySlerp {
 Interval straight_interval(const rig::Skeleton& skeleton, const VecX& a, const VecX& b) {
   Interval iv;
   const VecX d = b - a;
-  iv.pose_at = [a, d](double u) { return VecX(a + u * d); };
+  iv.clearances_at = [a, d](const RepulsiveEnergy& energy, double u, const std::vector<int>& pairs,
+                            std::vector<double>& c) { return energy.clearances_of(a + u * d, pairs, c); };
   iv.turn_between = [&skeleton, d](double u0, double u1) { return turn_of_step(skeleton, (u1 - u0) * d); };
   return iv;
 }
@@ -285,7 +284,8 @@ MotionCheck MotionChecker::check_keyed(const rig::KeyedMotion& motion, double ma
   auto make_interval = [&](int k) {
     const auto slerp = std::make_shared<const KeySlerp>(motion.rotation[k], motion.rotation[hold ? k : k + 1]);
     Interval iv;
-    iv.rotations_at = [slerp](double u) { return slerp->at(u); };
+    iv.clearances_at = [slerp](const RepulsiveEnergy& energy, double u, const std::vector<int>& pairs,
+                               std::vector<double>& c) { return energy.clearances_of_rotations(slerp->at(u), pairs, c); };
     iv.turn_between = [slerp, n](double u0, double u1) {
       std::vector<double> turn(n);
       for (int j = 0; j < n; ++j) turn[j] = std::abs(u1 - u0) * slerp->angle(j);
@@ -346,13 +346,6 @@ MotionCheck check_keyed_motion(const rig::Skeleton& skeleton, const rig::Body& b
 MotionCheck check_path(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& path,
                        double margin) {
   return MotionChecker(skeleton, body).check_path(path, margin);
-}
-
-VecX pose_from_rotations(const rig::Skeleton& skeleton, const std::vector<Quat>& local) {
-  VecX q(skeleton.coordinate_count());
-  for (int j = 0; j < skeleton.joint_count(); ++j)
-    q.segment<3>(3 * j) = rig::coordinates_from_local_rotation(skeleton.joint(j), local[j]);
-  return q;
 }
 
 }  // namespace untangle::solver
