@@ -10,6 +10,7 @@ add_library(untangle_solver STATIC
   output_motion.cc
   path_metrics.cc
   pin_hold.cc
+  polyline.cc
   pose_drag.cc
   repair.cc
   repair_keys.cc

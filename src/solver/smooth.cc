@@ -33,10 +33,10 @@ constexpr int kRelaxPatience = 12;
 // this many moves.
 constexpr int kRelaxGradientMoves = 4;
 // A straight step keeps its margin at samples at most kSampleSpacing radians apart (about two output
-// frames), and is certified above kCertifiedShare of the margin between them. Asking the bound to prove the whole margin is what made certification
-// costly: a shortcut passes just above it where it is tight, and there the bisection must split
-// the step until its bound is below that last millimetre. The samples also reject most failing
-// shortcuts before any bisection.
+// frames), and is certified above kCertifiedShare of the margin between them. Asking the bound to
+// prove the whole margin is what made certification costly: a shortcut passes just above it where it
+// is tight, and there the bisection must split the step until its bound is below that last
+// millimetre. The samples also reject most failing shortcuts before any bisection.
 constexpr double kSampleSpacing = 0.1;
 constexpr double kCertifiedShare = 0.5;
 // Pins drift along any straight step, so a pinned run's steps are sampled at least this finely.
@@ -53,48 +53,6 @@ constexpr double kCoarseFrames = 4.0;
 constexpr double kCoarseTurnShare = 0.5;
 // How far (metres) a smoothed pose may let a pin drift, or as far as the raw path did if more.
 constexpr double kPinSlack = 0.001;
-
-double polyline_length(const std::vector<VecX>& path) {
-  double length = 0.0;
-  for (size_t k = 1; k < path.size(); ++k) length += (path[k] - path[k - 1]).norm();
-  return length;
-}
-
-// Turning angle at v between the steps prev -> v and v -> next (degrees; 0 when a step is empty).
-double turn_deg(const VecX& prev, const VecX& v, const VecX& next) {
-  const VecX a = v - prev, b = next - v;
-  const double na = a.norm(), nb = b.norm();
-  if (na <= 0.0 || nb <= 0.0) return 0.0;
-  return std::acos(std::clamp(a.dot(b) / (na * nb), -1.0, 1.0)) / kDegToRad;
-}
-
-// As resample_path; pieces[i] = index of the path vertex that ends the piece holding sample i.
-std::vector<VecX> resample_along(const std::vector<VecX>& path, int count, std::vector<int>* pieces) {
-  if (path.empty()) return {};
-  const double total = polyline_length(path);
-  if (path.size() < 2 || total <= 0.0 || count < 2) {
-    if (pieces) *pieces = {1, static_cast<int>(path.size()) - 1};
-    return {path.front(), path.back()};
-  }
-  std::vector<VecX> out{path.front()};
-  if (pieces) *pieces = {1};
-  size_t k = 1;
-  double covered = 0.0;  // arc length at path[k - 1]
-  for (int i = 1; i < count - 1; ++i) {
-    const double target = total * i / (count - 1);
-    while (k < path.size() - 1 && covered + (path[k] - path[k - 1]).norm() < target) {
-      covered += (path[k] - path[k - 1]).norm();
-      ++k;
-    }
-    const double piece = (path[k] - path[k - 1]).norm();
-    const double u = piece > 0.0 ? std::clamp((target - covered) / piece, 0.0, 1.0) : 0.0;
-    out.push_back(path[k - 1] + u * (path[k] - path[k - 1]));
-    if (pieces) pieces->push_back(static_cast<int>(k));
-  }
-  out.push_back(path.back());
-  if (pieces) pieces->push_back(static_cast<int>(path.size()) - 1);
-  return out;
-}
 
 // A pose with the clearance of every pair (#pairs), so that no stage evaluates a pose twice.
 struct Pose {
@@ -370,14 +328,6 @@ void Smoother::certify_relaxed(std::vector<Pose>& p, const std::vector<Pose>& or
 }
 
 }  // namespace
-
-int frames_for_spacing(const std::vector<VecX>& path, double spacing) {
-  return std::max(2, static_cast<int>(std::ceil(polyline_length(path) / spacing)) + 1);
-}
-
-std::vector<VecX> resample_path(const std::vector<VecX>& path, int count) {
-  return resample_along(path, count, nullptr);
-}
 
 std::vector<VecX> smooth_path(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& path,
                               double spacing, const SmoothOptions& options) {

@@ -16,6 +16,7 @@
 #include "rig/motion.h"
 #include "rig/pin.h"
 #include "rig/skeleton.h"
+#include "solver/polyline.h"  // resample_path and frames_for_spacing, which callers of smoothing use too
 
 namespace untangle::solver {
 
@@ -32,11 +33,5 @@ struct SmoothOptions {
 // Poses about `spacing` radians apart (joint-coordinate norm); endpoints kept exactly.
 std::vector<VecX> smooth_path(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& path,
                               double spacing, const SmoothOptions& options = {});
-
-// Poses spaced evenly by arc length along the polyline, first and last kept exactly; count >= 2.
-std::vector<VecX> resample_path(const std::vector<VecX>& path, int count);
-
-// Number of frames that cover `path` at `spacing` radians per frame (at least 2).
-int frames_for_spacing(const std::vector<VecX>& path, double spacing);
 
 }  // namespace untangle::solver
