@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,11 +35,12 @@ struct Figures {
 };
 
 // glFinish after each frame: GL queues work, and a frame is not done until llvmpipe has drawn it.
-Figures run(app::EditorApp& app, const render::GlApi& gl, const std::string& file, int frames) {
+// Nothing when the file does not open (the reason on stderr).
+std::optional<Figures> run(app::EditorApp& app, const render::GlApi& gl, const std::string& file, int frames) {
   Figures f;
   if (const Status opened = app.open(file); !opened.is_ok()) {
     std::fprintf(stderr, "untangle-bench-editor: %s\n", opened.message().c_str());
-    return f;
+    return std::nullopt;
   }
   ui::Editor& editor = app.editor();
   f.joints = editor.character().skeleton.joint_count();
@@ -107,11 +109,12 @@ int main(int argc, char** argv) {
               "solver st/s", "publish ms*", "fetch ms*");
   for (const auto& [label, file] : {std::pair<std::string, std::string>{"bench unfold/pose_000", bench + "/unfold/pose_000.glb"},
                                     {"65 joints, fingers", write_fingered_character(fingered)}}) {
-    const Figures f = run(**app, gl, file, frames);
-    if (f.joints == 0) {
+    const std::optional<Figures> measured = run(**app, gl, file, frames);
+    if (!measured) {
       std::printf("%-22s not measured: the file did not open (above)\n", label.c_str());
       continue;
     }
+    const Figures& f = *measured;
     std::printf("%-22s %6d %10.2f %10.2f %10.2f %12.0f %13.3f %11.3f\n", label.c_str(), f.joints, f.median_ms, f.p95_ms,
                 f.worst_ms, f.steps_per_second, f.publish_ms, f.fetch_ms);
   }
