@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <stdexcept>
+#include <vector>
 
 namespace untangle::test {
 
@@ -236,12 +238,36 @@ int GltfParts::node(const std::string& name) const {
   return -1;
 }
 
+namespace {
+// Every folder make_temp_dir made, removed when the test program ends: a test that forgets its
+// folder (or stops at a failed assertion) must not leave it behind. Left behind, a day of suite
+// runs had piled up 23,000 folders in /tmp, and every later write there read them all (the atomic
+// writer looks in the target's folder for stale temporaries).
+struct MadeFolders {
+  std::mutex mutex;
+  std::vector<std::filesystem::path> paths;
+  const pid_t owner = ::getpid();  // a forked child that exits normally leaves its parent's folders alone
+  ~MadeFolders() {
+    if (std::getenv("UNTANGLE_KEEP_TEMP") || ::getpid() != owner) return;
+    std::error_code ignored;
+    for (const std::filesystem::path& p : paths) std::filesystem::remove_all(p, ignored);
+  }
+};
+MadeFolders& made_folders() {
+  static MadeFolders folders;
+  return folders;
+}
+}  // namespace
+
 std::string make_temp_dir(const std::string& tag) {
+  MadeFolders& made = made_folders();
+  const std::lock_guard<std::mutex> lock(made.mutex);
   static int counter = 0;
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
                                     ("untangle-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  made.paths.push_back(dir);
   return dir.string();
 }
 
