@@ -30,7 +30,7 @@ int run_import_bvh(const Options& options) {
   auto imported = io::import_bvh(*take, import_options);
   if (!imported.is_ok()) return report_error(imported.status(), options.json);
   const std::string animation = imported->model.name;
-  if (Status s = io::save_bvh_import(*imported, animation, options.output); !s.is_ok()) return report_error(s, options.json);
+  if (Status s = io::save_bvh_import(*imported, animation, options.output, kOutputDurability); !s.is_ok()) return report_error(s, options.json);
   auto written = io::load_character(options.output);
   if (!written.is_ok()) return report_error(written.status(), options.json);
   const rig::Body body = rig::build_body(written->skeleton);

@@ -15,7 +15,7 @@ int run_make_character(const Options& options) {
   mesh::CharacterShape shape;
   shape.fingers = options.fingers;
   const mesh::CharacterModel model = mesh::make_default_character(&made, shape);
-  if (Status s = io::save_character_model(model, options.output); !s.is_ok()) return report_error(s, options.json);
+  if (Status s = io::save_character_model(model, options.output, {}, kOutputDurability); !s.is_ok()) return report_error(s, options.json);
   Summary s;
   s.set("command", std::string("make-character"));
   s.set("ok", true);

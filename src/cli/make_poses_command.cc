@@ -46,7 +46,7 @@ int run_make_poses(const Options& options) {
     }
     human << ", slerp to rest penetrates at u = " << made->slerp_contact_time << "\n";
     const std::string out = (std::filesystem::path(options.output) / (recipe.name + ".glb")).string();
-    if (Status s = io::save_pose(loaded->character, made->q, out); !s.is_ok()) return report_error(s, options.json);
+    if (Status s = io::save_pose(loaded->character, made->q, out, kOutputDurability); !s.is_ok()) return report_error(s, options.json);
     ++written;
   }
   Summary s;

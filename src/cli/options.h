@@ -8,6 +8,10 @@
 
 namespace untangle::cli {
 
+// Every file untangle-cli writes is made from its inputs and is made again by running the command
+// again: it is replaced atomically, without waiting for the disk (io::Durability).
+constexpr io::Durability kOutputDurability = io::Durability::kRenamed;
+
 struct Options {
   std::string command;
   std::vector<std::string> inputs;  // positional arguments after the command

@@ -124,7 +124,7 @@ int run_repair(const Options& options) {
     std::fprintf(stderr, "untangle-cli: %s", m.str().c_str());
     return report(s, m.str(), options.json, kExitSolverFailed);
   }
-  if (Status w = io::save_animations(character, repaired, options.output); !w.is_ok())
+  if (Status w = io::save_animations(character, repaired, options.output, kOutputDurability); !w.is_ok())
     return report_error(w, options.json);
   s.set("ok", true);
   s.set("output", options.output);

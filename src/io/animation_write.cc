@@ -71,7 +71,7 @@ void drop_joint_rotations(tinygltf::Animation& anim, const Character& ch) {
 }  // namespace
 
 Status save_animations(const Character& character, const std::vector<NamedAnimation>& replacements,
-                       const std::string& path) {
+                       const std::string& path, Durability durability) {
   auto format = output_format(path);
   if (!format.is_ok()) return format.status();
   if (Status s = check_character(character, path); !s.is_ok()) return s;
@@ -96,7 +96,7 @@ Status save_animations(const Character& character, const std::vector<NamedAnimat
     drop_joint_rotations(*found, character);
     append_rotation_channels(m, character, keys, time_accessor, *found);
   }
-  return serialize_and_write(m, *format, path, character.path);
+  return serialize_and_write(m, *format, path, character.path, durability);
 }
 
 }  // namespace untangle::io

@@ -217,7 +217,7 @@ Status check_output_path(const std::string& path) {
 
 void pause_mid_write_for_testing(int milliseconds) { g_pause_mid_write_ms.store(milliseconds); }
 
-Status write_file_atomically(const std::string& path, const std::string& bytes) {
+Status write_file_atomically(const std::string& path, const std::string& bytes, Durability durability) {
   const fs::path target(path);
   if (Status s = check_output_path(path); !s.is_ok()) return s;
   remove_stale_temporaries(target);
@@ -226,8 +226,8 @@ Status write_file_atomically(const std::string& path, const std::string& bytes) 
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) return io_error(path + ": cannot create a temporary file beside it: " + errno_text() + "; nothing was replaced");
   Status s = write_all(fd, bytes);
-  // fsync before rename: otherwise a crash can leave the new name pointing at an empty file.
-  if (s.is_ok() && ::fsync(fd) != 0) s = io_error(errno_text());
+  // fsync before rename: otherwise a power cut can leave the new name pointing at an empty file.
+  if (s.is_ok() && durability == Durability::kFlushed && ::fsync(fd) != 0) s = io_error(errno_text());
   if (::close(fd) != 0 && s.is_ok()) s = io_error(errno_text());
   if (s.is_ok()) {
     std::error_code ec;

@@ -202,7 +202,8 @@ int float_accessor(tinygltf::Model& m, const std::vector<float>& values, int typ
 
 }  // namespace
 
-Status save_bvh_import(const BvhImport& imported, const std::string& animation_name, const std::string& path) {
+Status save_bvh_import(const BvhImport& imported, const std::string& animation_name, const std::string& path,
+                       Durability durability) {
   auto format = output_format(path);
   if (!format.is_ok()) return format.status();
   const rig::KeyedMotion& keys = imported.keys;
@@ -240,7 +241,7 @@ Status save_bvh_import(const BvhImport& imported, const std::string& animation_n
     for (int c = 0; c < 3; ++c) root[3 * k + c] = static_cast<float>(imported.root_translation[k][c]);
   add_channel(anim, time_accessor, float_accessor(m, root, TINYGLTF_TYPE_VEC3, frames), "LINEAR", first_joint, "translation");
   m.animations.push_back(std::move(anim));
-  return serialize_and_write(m, *format, path, path);
+  return serialize_and_write(m, *format, path, path, durability);
 }
 
 bool has_bvh_extension(const std::string& path) {

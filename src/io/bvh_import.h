@@ -41,7 +41,8 @@ constexpr double kTypicalHumanHeight = 1.7;
 StatusOr<BvhImport> import_bvh(const BvhTake& take, const BvhImportOptions& options);
 
 // Writes the character with the take as its animation `animation_name`, atomically.
-Status save_bvh_import(const BvhImport& imported, const std::string& animation_name, const std::string& path);
+Status save_bvh_import(const BvhImport& imported, const std::string& animation_name, const std::string& path,
+                       Durability durability = Durability::kFlushed);
 
 // Whether the path ends in .bvh (any case): load_character hands such files to load_bvh_character.
 bool has_bvh_extension(const std::string& path);

@@ -9,6 +9,7 @@
 
 #include "core/status.h"
 #include "core/types.h"
+#include "io/atomic_file.h"
 #include "rig/motion.h"
 #include "rig/skeleton.h"
 #include "rig/skin.h"
@@ -88,7 +89,8 @@ StatusOr<VecX> match_pose(const Character& target, const Character& source);
 // Writes the character in pose q (the joint nodes' rotations). The file's own animations are kept
 // as they were, keys and names unchanged. Atomic: nothing is written on failure and an existing
 // file is replaced by rename.
-Status save_pose(const Character& character, const VecX& q, const std::string& path);
+Status save_pose(const Character& character, const VecX& q, const std::string& path,
+                 Durability durability = Durability::kFlushed);
 
 // Writes the character (posed at the motion's first frame) with the file's own animations kept as
 // save_pose keeps them, plus one new LINEAR animation with a rotation channel per joint (and a
@@ -96,13 +98,14 @@ Status save_pose(const Character& character, const VecX& q, const std::string& p
 // animation is called `animation_name`, or "NAME.1", "NAME.2", ... (the first one free) when the
 // file already has an animation of that name. Atomic like save_pose.
 Status save_motion(const Character& character, const rig::Motion& motion,
-                   const std::string& animation_name, const std::string& path);
+                   const std::string& animation_name, const std::string& path,
+                   Durability durability = Durability::kFlushed);
 
 // Writes the character (in its file's pose) with the joint rotations of each named animation of
 // the file replaced by `replacements[i].keys` (LINEAR or STEP at its key times): a repaired clip
 // under its own name. Other channels (root translation, scale, other nodes) and other animations
 // stay as they were. Atomic like save_pose.
 Status save_animations(const Character& character, const std::vector<NamedAnimation>& replacements,
-                       const std::string& path);
+                       const std::string& path, Durability durability = Durability::kFlushed);
 
 }  // namespace untangle::io

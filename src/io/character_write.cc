@@ -346,7 +346,8 @@ Status build_character_gltf(const mesh::CharacterModel& model, const std::string
   return Status::ok();
 }
 
-Status save_character_model(const mesh::CharacterModel& model, const std::string& path, const WriteStyle& style) {
+Status save_character_model(const mesh::CharacterModel& model, const std::string& path, const WriteStyle& style,
+                            Durability durability) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext != ".glb" && ext != ".gltf") return invalid_input(path + ": unknown output format '" + ext + "' (write .glb or .gltf)");
@@ -359,7 +360,7 @@ Status save_character_model(const mesh::CharacterModel& model, const std::string
   const bool binary = ext == ".glb";
   if (!writer.WriteGltfSceneToStream(&m, bytes, /*prettyPrint=*/!binary, /*writeBinary=*/binary) || !bytes)
     return io_error(path + ": serialising glTF failed");
-  return write_file_atomically(path, bytes.str());
+  return write_file_atomically(path, bytes.str(), durability);
 }
 
 }  // namespace untangle::io

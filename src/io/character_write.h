@@ -8,6 +8,7 @@
 
 #include "core/status.h"
 #include "core/types.h"
+#include "io/atomic_file.h"
 #include "mesh/character_model.h"
 
 namespace untangle::io {
@@ -47,6 +48,7 @@ struct WriteStyle {
 
 // Writes `model` (rest pose) to a .glb or .gltf, atomically. Refuses models that are not
 // writable (no joints, weights that do not sum to 1, indices out of range), naming the problem.
-Status save_character_model(const mesh::CharacterModel& model, const std::string& path, const WriteStyle& style = {});
+Status save_character_model(const mesh::CharacterModel& model, const std::string& path, const WriteStyle& style = {},
+                            Durability durability = Durability::kFlushed);
 
 }  // namespace untangle::io

@@ -128,7 +128,8 @@ std::string unused_animation_name(const tinygltf::Model& m, const std::string& w
 
 }  // namespace
 
-Status serialize_and_write(tinygltf::Model& m, Format format, const std::string& out, const std::string& source) {
+Status serialize_and_write(tinygltf::Model& m, Format format, const std::string& out, const std::string& source,
+                           Durability durability) {
   if (Status s = fill_position_bounds(m, source); !s.is_ok()) return s;
   clear_bind_matrix_targets(m);
   tinygltf::TinyGLTF writer;
@@ -145,7 +146,7 @@ Status serialize_and_write(tinygltf::Model& m, Format format, const std::string&
   std::string written = bytes.str();
   if (Status s = restore_empty_objects(written, format == Format::kGlb, format == Format::kGltf, out); !s.is_ok())
     return s;
-  return write_file_atomically(out, written);
+  return write_file_atomically(out, written, durability);
 }
 
 namespace {
@@ -157,18 +158,18 @@ std::vector<Vec3> root_translation_track(const Character& /*ch*/, const rig::Mot
 
 }  // namespace
 
-Status save_pose(const Character& character, const VecX& q, const std::string& path) {
+Status save_pose(const Character& character, const VecX& q, const std::string& path, Durability durability) {
   auto format = output_format(path);
   if (!format.is_ok()) return format.status();
   if (Status s = check_character(character, path); !s.is_ok()) return s;
   if (Status s = check_pose(character, q, path, "the pose"); !s.is_ok()) return s;
   auto m = posed_copy(character, q);
   if (!m.is_ok()) return m.status();
-  return serialize_and_write(*m, *format, path, character.path);
+  return serialize_and_write(*m, *format, path, character.path, durability);
 }
 
 Status save_motion(const Character& character, const rig::Motion& motion, const std::string& animation_name,
-                   const std::string& path) {
+                   const std::string& path, Durability durability) {
   auto format = output_format(path);
   if (!format.is_ok()) return format.status();
   if (Status s = check_character(character, path); !s.is_ok()) return s;
@@ -205,7 +206,7 @@ Status save_motion(const Character& character, const rig::Motion& motion, const 
                 character.joint_nodes[0], "translation");
   }
   m.animations.push_back(std::move(anim));
-  return serialize_and_write(m, *format, path, character.path);
+  return serialize_and_write(m, *format, path, character.path, durability);
 }
 
 }  // namespace untangle::io

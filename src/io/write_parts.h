@@ -6,6 +6,7 @@
 
 #include "core/status.h"
 #include "io/character.h"
+#include "io/atomic_file.h"
 #include "io/character_write.h"
 #include "io/document.h"
 #include "rig/motion.h"
@@ -26,7 +27,8 @@ Status check_character(const Character& ch, const std::string& out);
 StatusOr<tinygltf::Model> posed_copy(const Character& ch, const VecX& q);
 
 // Position bounds filled, the model serialised and written to `out` atomically.
-Status serialize_and_write(tinygltf::Model& m, Format format, const std::string& out, const std::string& source);
+Status serialize_and_write(tinygltf::Model& m, Format format, const std::string& out, const std::string& source,
+                           Durability durability);
 
 // One sampler (input: key times, output: values) and the channel that drives `node`'s `target`.
 void add_channel(tinygltf::Animation& anim, int input, int output, const char* interpolation, int node,
