@@ -64,10 +64,15 @@ void ClearanceBound::pair_bounds(const std::vector<double>& turn, std::vector<do
 }
 
 std::vector<double> turn_of_step(const rig::Skeleton& skeleton, const VecX& dq) {
-  std::vector<double> turn(skeleton.joint_count());
+  std::vector<double> turn;
+  turn_of_step(skeleton, dq, turn);
+  return turn;
+}
+
+void turn_of_step(const rig::Skeleton& skeleton, const VecX& dq, std::vector<double>& turn) {
+  turn.resize(skeleton.joint_count());
   for (int j = 0; j < skeleton.joint_count(); ++j)
     turn[j] = std::abs(dq[3 * j]) + std::abs(dq[3 * j + 1]) + std::abs(dq[3 * j + 2]);
-  return turn;
 }
 
 double certified_fraction(const ClearanceBound& bound, const rig::Skeleton& skeleton,
@@ -267,7 +272,13 @@ Interval straight_interval(const rig::Skeleton& skeleton, const VecX& a, const V
   const VecX d = b - a;
   iv.clearances_at = [a, d](const RepulsiveEnergy& energy, double u, const std::vector<int>& pairs,
                             std::vector<double>& c) { return energy.clearances_of(a + u * d, pairs, c); };
-  iv.turn_between = [&skeleton, d](double u0, double u1) { return turn_of_step(skeleton, (u1 - u0) * d); };
+  // Each joint's turn grows linearly along a straight step: worked out once, scaled per sub-interval.
+  const std::vector<double> whole = turn_of_step(skeleton, d);
+  iv.turn_between = [whole](double u0, double u1) {
+    std::vector<double> turn(whole);
+    for (double& t : turn) t *= std::abs(u1 - u0);
+    return turn;
+  };
   return iv;
 }
 

@@ -42,6 +42,8 @@ class ClearanceBound {
 
 // Per-joint turn bound of a straight step in joint coordinates: |dx| + |dy| + |dz|.
 std::vector<double> turn_of_step(const rig::Skeleton& skeleton, const VecX& dq);
+// The same into `turn` (#joints), for loops that reuse one buffer.
+void turn_of_step(const rig::Skeleton& skeleton, const VecX& dq, std::vector<double>& turn);
 
 // Largest s in [0, 1] such that for every pair B(s * dq) <= keep * clearance: the step s * dq
 // cannot bring any pair closer than (1 - keep) of its current clearance.

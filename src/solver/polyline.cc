@@ -12,10 +12,16 @@ double polyline_length(const std::vector<VecX>& path) {
 }
 
 double turn_deg(const VecX& prev, const VecX& v, const VecX& next) {
-  const VecX a = v - prev, b = next - v;
-  const double na = a.norm(), nb = b.norm();
-  if (na <= 0.0 || nb <= 0.0) return 0.0;
-  return std::acos(std::clamp(a.dot(b) / (na * nb), -1.0, 1.0)) / kDegToRad;
+  // One pass, no temporaries: relaxation asks this of every frame at every sweep.
+  double aa = 0.0, bb = 0.0, ab = 0.0;
+  for (Eigen::Index k = 0; k < v.size(); ++k) {
+    const double a = v[k] - prev[k], b = next[k] - v[k];
+    aa += a * a;
+    bb += b * b;
+    ab += a * b;
+  }
+  if (aa <= 0.0 || bb <= 0.0) return 0.0;
+  return std::acos(std::clamp(ab / std::sqrt(aa * bb), -1.0, 1.0)) / kDegToRad;
 }
 
 std::vector<VecX> resample_along(const std::vector<VecX>& path, int count, std::vector<int>* pieces) {

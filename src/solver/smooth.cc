@@ -127,7 +127,7 @@ class Smoother {
   double pin_tolerance_;
   mutable rig::JointFrames pin_frames_;
   mutable std::vector<int> open_;  // scratch of moved_clear
-  mutable std::vector<double> bounds_;
+  mutable std::vector<double> turn_, bounds_;
 };
 
 // Greedy: from each kept pose, jump to a far later pose in reach. The first jump tried is the whole
@@ -290,7 +290,8 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
 // clearances: `from`'s less how far the move can bring each pair closer (ClearanceBound), exact
 // (clearances_of) only for the pairs those bounds leave at or below the margin.
 bool Smoother::moved_clear(const Pose& from, Pose& to, double margin) const {
-  checker_.bound().pair_bounds(turn_of_step(skeleton_, to.q - from.q), bounds_);
+  turn_of_step(skeleton_, to.q - from.q, turn_);
+  checker_.bound().pair_bounds(turn_, bounds_);
   to.c.resize(from.c.size());
   open_.clear();
   for (size_t k = 0; k < bounds_.size(); ++k) {
