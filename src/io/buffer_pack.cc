@@ -25,8 +25,14 @@ bool in_range(int index, size_t size) { return index >= 0 && static_cast<size_t>
 
 }  // namespace
 
-Status pack_buffers(tinygltf::Model& m, const std::string& path) {
+Status pack_buffers(tinygltf::Model& m, const std::string& path, size_t room) {
+  // One allocation of the final size: the buffer holds the whole mesh, and every regrowth would
+  // copy it again into fresh pages.
+  size_t packed = room;
+  for (const tinygltf::BufferView& view : m.bufferViews) packed += view.byteLength + 3;
+  for (const tinygltf::Image& img : m.images) packed += img.image.size() + 3;
   std::vector<unsigned char> data;
+  data.reserve(packed);
   for (size_t v = 0; v < m.bufferViews.size(); ++v) {
     tinygltf::BufferView& view = m.bufferViews[v];
     if (!in_range(view.buffer, m.buffers.size()))

@@ -14,8 +14,10 @@ namespace untangle::io {
 
 // Gathers every buffer view into one buffer without uri (each view 4-byte aligned, offsets fixed),
 // so that a .glb holds a single BIN chunk and a .gltf a single embedded buffer. Images that came
-// from data URIs become buffer views. Views out of their buffer's range are refused.
-Status pack_buffers(tinygltf::Model& model, const std::string& path);
+// from data URIs become buffer views. Views out of their buffer's range are refused. `room`: bytes
+// the caller will append (append_view), reserved with the packed ones so that appending moves
+// nothing.
+Status pack_buffers(tinygltf::Model& model, const std::string& path, size_t room = 0);
 
 // Appends bytes to buffer 0 (created if missing) as a new buffer view without target; its index.
 int append_view(tinygltf::Model& model, const void* data, size_t size);

@@ -6,7 +6,8 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
-#include <sstream>
+#include <ostream>
+#include <streambuf>
 
 #include "io/atomic_file.h"
 #include "io/buffer_pack.h"
@@ -97,6 +98,29 @@ void write_fitted_capsules(tinygltf::Model& m, const Character& ch) {
   }
 }
 
+// An ostream target that appends to a string reserved up front. The serialised file holds the whole
+// mesh buffer: an ostringstream would copy it at every regrowth and once more to hand it over.
+class StringSink : public std::streambuf {
+ public:
+  explicit StringSink(std::string& out) : out_(out) {}
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!traits_type::eq_int_type(c, traits_type::eof())) out_.push_back(traits_type::to_char_type(c));
+    return traits_type::not_eof(c);
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    out_.append(s, static_cast<size_t>(n));
+    return n;
+  }
+
+ private:
+  std::string& out_;
+};
+
+// What the JSON part of a written file may take beyond its buffers, reserved with them.
+constexpr size_t kJsonReserve = 256 * 1024;
+
 // Images whose URI is external are written back as they were; no image is ever re-encoded.
 bool keep_image_as_is(const std::string*, const std::string*, const tinygltf::Image*, bool, std::string*, void*) {
   return false;
@@ -104,11 +128,11 @@ bool keep_image_as_is(const std::string*, const std::string*, const tinygltf::Im
 
 }  // namespace
 
-StatusOr<tinygltf::Model> posed_copy(const Character& ch, const VecX& q) {
+StatusOr<tinygltf::Model> posed_copy(const Character& ch, const VecX& q, size_t room) {
   tinygltf::Model m = ch.document->model;
   if (Status s = set_joint_rotations(m, ch, q); !s.is_ok()) return s;
   write_fitted_capsules(m, ch);
-  if (Status s = pack_buffers(m, ch.path); !s.is_ok()) return s;
+  if (Status s = pack_buffers(m, ch.path, room); !s.is_ok()) return s;
   return m;
 }
 
@@ -134,7 +158,13 @@ Status serialize_and_write(tinygltf::Model& m, Format format, const std::string&
   clear_bind_matrix_targets(m);
   tinygltf::TinyGLTF writer;
   writer.SetImageWriter(&keep_image_as_is, nullptr);
-  std::ostringstream bytes;
+  std::string written;
+  size_t buffer_bytes = 0;
+  for (const tinygltf::Buffer& b : m.buffers) buffer_bytes += b.data.size();
+  // A .gltf embeds its buffer as base64: four characters for three bytes.
+  written.reserve((format == Format::kGltf ? buffer_bytes / 3 * 4 + 4 : buffer_bytes) + kJsonReserve);
+  StringSink sink(written);
+  std::ostream bytes(&sink);
   bool ok = false;
   try {
     ok = writer.WriteGltfSceneToStream(&m, bytes, /*prettyPrint=*/format == Format::kGltf,
@@ -143,7 +173,6 @@ Status serialize_and_write(tinygltf::Model& m, Format format, const std::string&
     return io_error(out + ": serialising glTF failed: " + e.what());
   }
   if (!ok || !bytes) return io_error(out + ": serialising glTF failed");
-  std::string written = bytes.str();
   if (Status s = restore_empty_objects(written, format == Format::kGlb, format == Format::kGltf, out); !s.is_ok())
     return s;
   return write_file_atomically(out, written, durability);
@@ -187,7 +216,11 @@ Status save_motion(const Character& character, const rig::Motion& motion, const 
       return invalid_input(path + ": the motion is too long for its frame rate (key times collide in float)");
   }
 
-  auto copy = posed_copy(character, motion.frames[0]);
+  // The new views: key times, a rotation per joint and key, a root translation per key (each view
+  // padded to 4 bytes).
+  const size_t room = frames * sizeof(float) * (1 + 4 * character.skeleton.joint_count() + 3) +
+                      4 * (character.skeleton.joint_count() + 2);
+  auto copy = posed_copy(character, motion.frames[0], room);
   if (!copy.is_ok()) return copy.status();
   tinygltf::Model& m = *copy;
   const int time_accessor =

@@ -24,7 +24,8 @@ Status check_character(const Character& ch, const std::string& out);
 // The copy of the document with the pose applied, buffers packed. The file's own animations stay
 // as they were: they are the user's work, and packing moves views without renumbering them, so
 // their accessors still point at the same keys.
-StatusOr<tinygltf::Model> posed_copy(const Character& ch, const VecX& q);
+// `room`: bytes the caller will append to the packed buffer (pack_buffers).
+StatusOr<tinygltf::Model> posed_copy(const Character& ch, const VecX& q, size_t room = 0);
 
 // Position bounds filled, the model serialised and written to `out` atomically.
 Status serialize_and_write(tinygltf::Model& m, Format format, const std::string& out, const std::string& source,
