@@ -26,7 +26,8 @@ OutputMotion shape_output_motion(const rig::Skeleton& skeleton, const rig::Body&
   // end away from where it would round) is no smoothing: the unsmoothed motion is written instead.
   out.metrics = measure_path(skeleton, out.motion.frames);
   if (out.smoothed) {
-    const PathMetrics unsmoothed = measure_path(skeleton, plain);
+    // Only whether the unsmoothed motion has a sharper corner matters; it nearly always has, early on.
+    const PathMetrics unsmoothed = measure_path(skeleton, plain, out.metrics.sharpest_corner);
     if (out.metrics.sharpest_corner > unsmoothed.sharpest_corner) {
       out.motion.frames = plain;
       out.smoothed = false;

@@ -27,7 +27,7 @@ VecX step_vector(const std::vector<Quat>& a, const std::vector<Quat>& b) {
 }
 }  // namespace
 
-PathMetrics measure_path(const rig::Skeleton& skeleton, const std::vector<VecX>& path) {
+PathMetrics measure_path(const rig::Skeleton& skeleton, const std::vector<VecX>& path, double stop_above) {
   PathMetrics m;
   VecX previous;
   std::vector<Quat> before = path.empty() ? std::vector<Quat>{} : local_rotations(skeleton, path.front()), after;
@@ -41,6 +41,7 @@ PathMetrics measure_path(const rig::Skeleton& skeleton, const std::vector<VecX>&
     if (previous.size() > 0) {
       const double c = std::clamp(previous.dot(v) / (previous.norm() * n), -1.0, 1.0);
       m.sharpest_corner = std::max(m.sharpest_corner, std::acos(c) * kRadToDeg);
+      if (m.sharpest_corner > stop_above) break;
     }
     previous = v;
   }

@@ -1,5 +1,6 @@
 #pragma once
 // How a motion reads: its length in joint space and its sharpest corner.
+#include <limits>
 #include <vector>
 
 #include "core/types.h"
@@ -13,7 +14,10 @@ struct PathMetrics {
 };
 
 // path  #poses x #coordinates. Steps are compared as per-joint rotation vectors (local frames),
-// so the figures do not depend on the Euler coordinates.
-PathMetrics measure_path(const rig::Skeleton& skeleton, const std::vector<VecX>& path);
+// so the figures do not depend on the Euler coordinates. The walk stops at the first corner sharper
+// than `stop_above` (degrees), for callers that only ask whether there is one: the figures then cover
+// the path up to that corner.
+PathMetrics measure_path(const rig::Skeleton& skeleton, const std::vector<VecX>& path,
+                         double stop_above = std::numeric_limits<double>::infinity());
 
 }  // namespace untangle::solver
