@@ -58,6 +58,13 @@ Row finish(const rig::Skeleton& s, const rig::Body& body, const std::vector<VecX
   return row;
 }
 
+// Issue 9's targets for the 177-pair benchmark rig: one energy + gradient on one core, and smoothing
+// that costs no more than the solve it smooths.
+constexpr double kEvaluationTargetUs = 3.0;
+constexpr double kSmoothOverSolveTarget = 1.0;
+
+const char* met(bool yes) { return yes ? "met" : "NOT met"; }
+
 void print_row(const char* label, const Row& r, const char* route) {
   std::printf("%-10s %6d %9.2f %9.2f %10.2f %9.2f %9.1f  %-8s %s\n", label, r.steps, r.solve_ms, r.smooth_ms,
               r.clearance * 1000.0, r.length, r.corner, r.verified ? "yes" : "NO", route);
@@ -76,13 +83,15 @@ int run_solver_table(const std::string& dir) {
     const int n = 20000;
     const auto t = Clock::now();
     for (int i = 0; i < n; ++i) energy.evaluate_with_gradient(q, g);
-    std::printf("energy + gradient: %.2f us per evaluation (%zu pairs; target <= 5 us)\n\n", ms_since(t) * 1000.0 / n,
-                body.pairs.size());
+    const double us = ms_since(t) * 1000.0 / n;
+    std::printf("energy + gradient: %.2f us per evaluation (%zu pairs; target <= %.0f us: %s)\n\n", us,
+                body.pairs.size(), kEvaluationTargetUs, met(us <= kEvaluationTargetUs));
   }
 
   std::printf("%-10s %6s %9s %9s %10s %9s %9s  %-8s %s\n", "case", "steps", "solve ms", "smooth ms", "min clr mm",
               "path rad", "corner °", "verified", "route");
   std::vector<double> unfold_ms, pair_ms, pair_length, pair_corner;
+  std::vector<double> smooth_over_solve;  // of every case that was smoothed
   for (int i = 0; i < 12; ++i) {
     const VecX q = *io::match_pose(rig_file, load_or_die(pose_file(dir, "unfold", i)));
     const auto t = Clock::now();
@@ -93,7 +102,9 @@ int run_solver_table(const std::string& dir) {
     unfold_ms.push_back(row.solve_ms);
     char label[32];
     std::snprintf(label, sizeof label, "unfold %02d", i);
-    print_row(label, finish(skeleton, body, r.path, row), solver::stop_reason_name(r.reason));
+    row = finish(skeleton, body, r.path, row);
+    if (row.smooth_ms > 0.0) smooth_over_solve.push_back(row.smooth_ms / row.solve_ms);
+    print_row(label, row, solver::stop_reason_name(r.reason));
   }
   for (int i = 0; i < 6; ++i) {
     const VecX a = *io::match_pose(rig_file, load_or_die(pose_file(dir, "pairs", 2 * i)));
@@ -111,6 +122,7 @@ int run_solver_table(const std::string& dir) {
       continue;
     }
     row = finish(skeleton, body, r.path, row);
+    if (row.smooth_ms > 0.0) smooth_over_solve.push_back(row.smooth_ms / row.solve_ms);
     pair_length.push_back(row.length);
     pair_corner.push_back(row.corner);
     print_row(label, row, solver::route_name(r.route));
@@ -143,6 +155,12 @@ int run_solver_table(const std::string& dir) {
                 *std::min_element(pair_length.begin(), pair_length.end()),
                 *std::max_element(pair_length.begin(), pair_length.end()),
                 *std::max_element(pair_corner.begin(), pair_corner.end()));
+  if (!smooth_over_solve.empty()) {
+    const double worst = *std::max_element(smooth_over_solve.begin(), smooth_over_solve.end());
+    std::printf("smoothing / solve: median %.2f, worst %.2f over %zu cases (target <= %.1f: %s)\n",
+                median(smooth_over_solve), worst, smooth_over_solve.size(), kSmoothOverSolveTarget,
+                met(worst <= kSmoothOverSolveTarget));
+  }
   // Larger rigs, built from this one (scaling_bench.h).
   bench::ScalingInput scaling{&skeleton, {}, {}};
   for (int i = 0; i < 12; ++i) scaling.unfold_poses.push_back(*io::match_pose(rig_file, load_or_die(pose_file(dir, "unfold", i))));
