@@ -28,6 +28,10 @@ target_include_directories(untangle_real_rigs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(untangle_real_rigs PUBLIC untangle_mesh_gen untangle_io GTest::gtest)
 
 
+untangle_test_module(core_tests
+  SOURCES core/process_memory_test.cc
+  LIBS untangle_rig)
+
 untangle_test_module(rig_tests
   SOURCES rig/body_test.cc rig/euler_test.cc rig/forward_kinematics_test.cc rig/human_limits_test.cc
           rig/humanoid_names_test.cc rig/segment_distance_test.cc rig/up_axis_test.cc

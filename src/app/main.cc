@@ -8,6 +8,7 @@
 
 #include "app/run.h"
 #include "app/strict_number.h"
+#include "core/process_memory.h"
 
 namespace {
 
@@ -145,6 +146,7 @@ std::string parse_args(int argc, char** argv, untangle::app::RunOptions& options
 }  // namespace
 
 int main(int argc, char** argv) {
+  untangle::keep_freed_memory();
   untangle::app::RunOptions options;
   bool help = false, script_error = false;
   const std::string problem = parse_args(argc, argv, options, &help, &script_error);

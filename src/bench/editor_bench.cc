@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/editor_app.h"
+#include "core/process_memory.h"
 #include "io/character_write.h"
 #include "mesh/default_character.h"
 #include "render/osmesa_context.h"
@@ -81,6 +82,7 @@ std::optional<Figures> run(app::EditorApp& app, const render::GlApi& gl, const s
 }  // namespace
 
 int main(int argc, char** argv) {
+  untangle::keep_freed_memory();  // as the editor's own main does
   if (argc > 1 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
     std::printf("usage: untangle-bench-editor [BENCH_DIR] [FRAMES]\n\n"
                 "Frame times of the editor's frame loop (headless, OSMesa) while the solver runs, on the bench's\n"

@@ -10,6 +10,7 @@
 #include "bench/peers_bench.h"
 #include "bench/scaling_bench.h"
 #include "bench/startup_figures.h"
+#include "core/process_memory.h"
 #include "io/character.h"
 #include "rig/body.h"
 #include "rig/motion.h"
@@ -203,6 +204,9 @@ constexpr double kMaxPlanSeconds = 3600.0;
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As untangle-cli and the editor do: the in-process runs time their pipeline under the same
+  // allocator policy (and RRT-Connect, in this process too, runs under it alike).
+  untangle::keep_freed_memory();
   bool peers = false;
   PeersOptions options;
   for (int i = 1; i < argc; ++i) {
