@@ -55,9 +55,12 @@ constexpr double kCoarseTurnShare = 0.5;
 constexpr double kPinSlack = 0.001;
 
 // A pose with the clearance of every pair (#pairs), so that no stage evaluates a pose twice.
+// Resampled frames get theirs only when a stage reads them (Smoother::clearances): most output
+// frames lie on one certified piece and are never moved, and are never evaluated.
 struct Pose {
   VecX q;
   std::vector<double> c;
+  bool known = false;  // c is filled
 };
 
 std::vector<VecX> poses_of(const std::vector<Pose>& path) {
@@ -90,9 +93,14 @@ class Smoother {
     for (const Pose& p : path) floor_ = std::min(floor_, least_of(p.c));
   }
   Pose pose(const VecX& q) const {
-    Pose p{q, {}};
-    checker_.energy().evaluate(q, &p.c);
+    Pose p{q, {}, false};
+    clearances(p);
     return p;
+  }
+  const std::vector<double>& clearances(Pose& p) const {
+    if (!p.known) checker_.energy().evaluate(p.q, &p.c);
+    p.known = true;
+    return p.c;
   }
 
   bool holds_pins(const VecX& q) const {
@@ -101,7 +109,9 @@ class Smoother {
 
   // A straight step that keeps `margin` at its samples (kSampleSpacing apart, kPinnedPieces at least
   // when pinned), is certified above kCertifiedShare of it, and keeps the pins at its samples.
-  bool straight(const Pose& a, const Pose& b, double margin) const {
+  bool straight(Pose& a, Pose& b, double margin) const {
+    clearances(a);
+    clearances(b);
     const VecX d = b.q - a.q;
     const int pieces = std::max(pins_.empty() ? 1 : kPinnedPieces, static_cast<int>(std::ceil(d.norm() / kSampleSpacing)));
     for (int i = 1; i < pieces; ++i) {
@@ -115,7 +125,7 @@ class Smoother {
   std::vector<Pose> round_corners(std::vector<Pose> p, int iterations, double spacing) const;
   std::vector<Pose> resample(const std::vector<Pose>& path, int count) const;
   void relax_corners(std::vector<Pose>& p, double threshold_deg, int iterations) const;
-  bool moved_clear(const Pose& from, Pose& to, double margin) const;
+  bool moved_clear(Pose& from, Pose& to, double margin) const;
   void certify_relaxed(std::vector<Pose>& p, const std::vector<Pose>& original, const std::vector<double>& margin) const;
 
  private:
@@ -139,7 +149,7 @@ std::vector<Pose> Smoother::shortcut(const std::vector<VecX>& path) const {
   std::vector<double> sampled;  // min clearance of path[kRawStride * s]
   for (int k = 0; k <= last; k += kRawStride) sampled.push_back(checker_.energy().evaluate(path[k]).min_clearance);
   std::vector<Pose> out{pose(path.front())};
-  auto fits = [&](int i, const Pose& to, int j) {
+  auto fits = [&](int i, Pose& to, int j) {
     double least = std::min(least_of(out.back().c), least_of(to.c));
     for (int s = (i + kRawStride - 1) / kRawStride; s * kRawStride <= j; ++s) least = std::min(least, sampled[s]);
     return straight(out.back(), to, std::min(margin_, 0.9 * least));
@@ -176,11 +186,11 @@ std::vector<Pose> Smoother::round_corners(std::vector<Pose> p, int iterations, d
   for (int it = 0; it < iterations && p.size() > 2; ++it) {
     std::vector<Pose> out{p.front()};
     for (size_t i = 1; i + 1 < p.size(); ++i) {
-      const Pose& v = p[i];
+      Pose& v = p[i];
       bool cut = false;
       const bool fine = std::max((v.q - p[i - 1].q).norm(), (p[i + 1].q - v.q).norm()) < kFineCutFrames * spacing;
       if (!fine && turn_deg(p[i - 1].q, v.q, p[i + 1].q) >= kFlatCornerDeg) {
-        const double margin = kept(0.5 * least_of(v.c));
+        const double margin = kept(0.5 * least_of(clearances(v)));
         for (double ratio : {0.25, 0.125, 0.0625}) {
           const VecX left_q = v.q + ratio * (p[i - 1].q - v.q);
           const VecX right_q = v.q + ratio * (p[i + 1].q - v.q);
@@ -209,14 +219,17 @@ std::vector<Pose> Smoother::resample(const std::vector<Pose>& path, int count) c
   std::vector<int> piece;
   const std::vector<VecX> even = resample_along(poses_of(path), count, &piece);
   std::vector<Pose> out{path.front()};
-  Pose previous = path.front();
+  size_t previous = 0;  // the last even sample in `out`
   for (size_t i = 1; i < even.size(); ++i) {
-    Pose next = i + 1 == even.size() ? path.back() : pose(even[i]);
-    const double margin = kept(0.5 * std::min(least_of(previous.c), least_of(next.c)));
-    if (piece[i] != piece[i - 1] && !straight(previous, next, margin))
-      for (int k = piece[i - 1]; k < piece[i]; ++k) out.push_back(path[k]);
-    out.push_back(next);
-    previous = std::move(next);
+    Pose next = i + 1 == even.size() ? path.back() : Pose{even[i], {}, false};
+    if (piece[i] != piece[i - 1]) {
+      Pose& from = out[previous];
+      const double margin = kept(0.5 * std::min(least_of(clearances(from)), least_of(clearances(next))));
+      if (!straight(from, next, margin))
+        for (int k = piece[i - 1]; k < piece[i]; ++k) out.push_back(path[k]);
+    }
+    out.push_back(std::move(next));
+    previous = out.size() - 1;
   }
   return out;
 }
@@ -232,8 +245,13 @@ std::vector<Pose> Smoother::resample(const std::vector<Pose>& path, int count) c
 void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int iterations) const {
   const size_t n = p.size();
   if (n < 3) return;
-  std::vector<double> margin(n);
-  for (size_t i = 0; i < n; ++i) margin[i] = kept(0.5 * least_of(p[i].c));
+  // Each frame's margin from its clearance before relaxing, worked out when the frame is first
+  // moved or certified (certify_relaxed); NaN until then.
+  std::vector<double> margin(n, std::numeric_limits<double>::quiet_NaN());
+  auto margin_of = [&](size_t i) {
+    if (std::isnan(margin[i])) margin[i] = kept(0.5 * least_of(clearances(p[i])));
+    return margin[i];
+  };
   const std::vector<Pose> original = p;
   std::vector<VecX> gradient(n);
   std::vector<bool> waiting(n, false);
@@ -260,7 +278,11 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
     bool moved = false;
     for (size_t i = 1; i + 1 < n; ++i) {
       if (!pick[i] || waiting[i]) continue;
-      if (gradient[i].size() == 0) checker_.energy().evaluate_with_gradient(p[i].q, gradient[i]);
+      if (gradient[i].size() == 0) {
+        // A frame not yet evaluated gets its clearances from the same evaluation.
+        checker_.energy().evaluate_with_gradient(p[i].q, gradient[i], p[i].known ? nullptr : &p[i].c);
+        p[i].known = true;
+      }
       const VecX pull = 0.5 * (p[i - 1].q + p[i + 1].q) - p[i].q;
       const double g = gradient[i].norm();
       const VecX push = g > 0.0 ? VecX(-gradient[i] * (pull.norm() / g)) : VecX(VecX::Zero(pull.size()));
@@ -269,8 +291,8 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
         const VecX moved_q = p[i].q + rate * (pull + push);
         const VecX q = pins_.empty() ? rig::clamp_to_limits(skeleton_, moved_q) : hold_pins(skeleton_, moved_q, pins_);
         if (!holds_pins(q)) continue;
-        Pose candidate{q, {}};
-        if (!moved_clear(p[i], candidate, margin[i])) continue;
+        Pose candidate{q, {}, false};
+        if (!moved_clear(p[i], candidate, margin_of(i))) continue;
         p[i] = std::move(candidate);
         if (++moves_since_gradient[i] >= kRelaxGradientMoves) {
           gradient[i].resize(0);  // recomputed when the frame is next picked
@@ -283,13 +305,18 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
     }
     if (!moved) break;
   }
+  // certify_relaxed reads the margins on both sides of every moved frame.
+  for (size_t i = 1; i + 1 < n; ++i)
+    if (p[i].q != original[i].q)
+      for (size_t k : {i - 1, i, i + 1}) margin_of(k);
   certify_relaxed(p, original, margin);
 }
 
 // Whether `to` (moved from `from`) is clear above `margin`, filling to.c with lower bounds on its
 // clearances: `from`'s less how far the move can bring each pair closer (ClearanceBound), exact
 // (clearances_of) only for the pairs those bounds leave at or below the margin.
-bool Smoother::moved_clear(const Pose& from, Pose& to, double margin) const {
+bool Smoother::moved_clear(Pose& from, Pose& to, double margin) const {
+  clearances(from);
   turn_of_step(skeleton_, to.q - from.q, turn_);
   checker_.bound().pair_bounds(turn_, bounds_);
   to.c.resize(from.c.size());
@@ -298,6 +325,7 @@ bool Smoother::moved_clear(const Pose& from, Pose& to, double margin) const {
     to.c[k] = from.c[k] - bounds_[k];
     if (to.c[k] <= margin) open_.push_back(static_cast<int>(k));
   }
+  to.known = true;
   return open_.empty() || checker_.energy().clearances_of(to.q, open_, to.c).min_clearance > margin;
 }
 
