@@ -108,15 +108,21 @@ class Smoother {
   }
 
   // A straight step that keeps `margin` at its samples (kSampleSpacing apart, kPinnedPieces at least
-  // when pinned), is certified above kCertifiedShare of it, and keeps the pins at its samples.
+  // when pinned), is certified above kCertifiedShare of it, and keeps the pins at its samples. Each
+  // sample is judged from the one before (moved_clear: exact only for the pairs the motion bound
+  // leaves within the margin), which decides exactly as evaluating it whole would.
   bool straight(Pose& a, Pose& b, double margin) const {
     clearances(a);
     clearances(b);
     const VecX d = b.q - a.q;
     const int pieces = std::max(pins_.empty() ? 1 : kPinnedPieces, static_cast<int>(std::ceil(d.norm() / kSampleSpacing)));
+    Pose* from = &a;
     for (int i = 1; i < pieces; ++i) {
-      const VecX x = a.q + d * (static_cast<double>(i) / pieces);
-      if (!holds_pins(x) || checker_.energy().evaluate(x).min_clearance <= margin) return false;
+      Pose& sample = samples_[i % 2];
+      sample.q = a.q + d * (static_cast<double>(i) / pieces);
+      sample.known = false;
+      if (!holds_pins(sample.q) || !moved_clear(*from, sample, margin)) return false;
+      from = &sample;
     }
     return checker_.step_clear(a.q, a.c, b.q, b.c, kCertifiedShare * margin);
   }
@@ -138,6 +144,7 @@ class Smoother {
   mutable rig::JointFrames pin_frames_;
   mutable std::vector<int> open_;  // scratch of moved_clear
   mutable std::vector<double> turn_, bounds_;
+  mutable Pose samples_[2];  // scratch of straight
 };
 
 // Greedy: from each kept pose, jump to a far later pose in reach. The first jump tried is the whole
