@@ -21,7 +21,7 @@ namespace untangle::bench {
 namespace {
 
 constexpr int kPairs = 6;  // ../shared/bench/pairs: (000 -> 001) ... (010 -> 011)
-constexpr int kRuns = 3;   // each time is the median of this many runs
+constexpr int kRuns = 7;   // each time is the median of this many runs, taken in turn with the peer's
 // Issue 9's targets for ours / RRT-Connect + simplify, end to end.
 constexpr double kTargetMedianRatio = 0.5;
 constexpr double kTargetWorstRatio = 1.0;
@@ -58,86 +58,123 @@ cli::Options interpolate_words(const std::string& a, const std::string& b, const
   return *options;
 }
 
-OursRow time_ours(const std::string& cli_path, const std::string& a, const std::string& b, const std::string& out) {
-  OursRow row;
-  const cli::Options options = interpolate_words(a, b, out);
-  std::vector<double> in_process, command;
-  std::vector<std::array<double, 5>> stages;
-  for (int run = 0; run < kRuns; ++run) {
-    const auto start = Clock::now();
-    const StatusOr<cli::InterpolateRun> r = cli::interpolate_and_write(options, start);
-    in_process.push_back(ms_since(start));
-    if (!r.is_ok() || !r->result.success) {
-      row.failure = r.is_ok() ? r->result.detail : r.status().message();
-      return row;
-    }
-    row.length = r->written.metrics.length;
-    row.corner = r->written.metrics.sharpest_corner;
-    row.clearance = r->written.min_clearance;
-    const cli::WrittenMotion& w = r->written;
-    stages.push_back({1e3 * r->load_seconds, 1e3 * (r->solve_seconds - r->load_seconds), 1e3 * w.smooth_seconds,
-                      1e3 * w.check_seconds, 1e3 * w.write_seconds});
-  }
-  const size_t median_run = static_cast<size_t>(
-      std::find(in_process.begin(), in_process.end(), median(in_process)) - in_process.begin());
-  for (int s = 0; s < 5; ++s) row.stage_ms[s] = stages[std::min(median_run, stages.size() - 1)][s];
-  for (int run = 0; run < kRuns; ++run) {
-    const CommandRun c = run_command({cli_path, "interpolate", a, b, "-o", out});
-    if (!c.started || c.exit_code != 0) {
-      row.failure = c.started ? "untangle-cli exited with " + std::to_string(c.exit_code) : c.error;
-      return row;
-    }
-    command.push_back(c.wall_ms);
-  }
-  row.ok = true;
-  row.in_process_ms = median(in_process);
-  row.command_ms = median(command);
-  return row;
-}
+// Our side of a pair, one run at a time, so that its runs can be interleaved with the peer's: on a
+// shared machine whose speed drifts over seconds, runs taken in turn see the same machine.
+class OursTiming {
+ public:
+  OursTiming(std::string cli_path, std::string a, std::string b, std::string out)
+      : cli_path_(std::move(cli_path)), a_(std::move(a)), b_(std::move(b)), out_(std::move(out)),
+        options_(interpolate_words(a_, b_, out_)) {}
 
-// Load both poses + plan + simplify, in process; the peer writes nothing.
-PeerRow time_peer(const std::string& a_file, const std::string& b_file, const PeersOptions& options) {
-  PeerRow row;
-  RrtPeerOptions rrt;
-  rrt.seed = options.seed;
-  rrt.time_limit = options.time_limit;
-  std::vector<double> total, plan, simplify;
-  std::vector<VecX> first_path;
-  for (int run = 0; run < kRuns; ++run) {
+  // The CLI's pipeline in this process; false (and failure said) when it did not write a motion.
+  bool run_in_process() {
     const auto start = Clock::now();
-    const io::Character a = load_or_die(a_file);
-    const io::Character b = load_or_die(b_file);
+    const StatusOr<cli::InterpolateRun> r = cli::interpolate_and_write(options_, start);
+    in_process_.push_back(ms_since(start));
+    if (!r.is_ok() || !r->result.success) {
+      row_.failure = r.is_ok() ? r->result.detail : r.status().message();
+      return false;
+    }
+    row_.length = r->written.metrics.length;
+    row_.corner = r->written.metrics.sharpest_corner;
+    row_.clearance = r->written.min_clearance;
+    const cli::WrittenMotion& w = r->written;
+    stages_.push_back({1e3 * r->load_seconds, 1e3 * (r->solve_seconds - r->load_seconds), 1e3 * w.smooth_seconds,
+                       1e3 * w.check_seconds, 1e3 * w.write_seconds});
+    return true;
+  }
+
+  // The built command, start-up included.
+  bool run_as_command() {
+    const CommandRun c = run_command({cli_path_, "interpolate", a_, b_, "-o", out_});
+    if (!c.started || c.exit_code != 0) {
+      row_.failure = c.started ? "untangle-cli exited with " + std::to_string(c.exit_code) : c.error;
+      return false;
+    }
+    command_.push_back(c.wall_ms);
+    return true;
+  }
+
+  // Medians over the runs; the stages are those of the median in-process run.
+  OursRow finish() {
+    if (!row_.failure.empty() || in_process_.empty() || command_.empty()) return row_;
+    const size_t median_run = static_cast<size_t>(
+        std::find(in_process_.begin(), in_process_.end(), median(in_process_)) - in_process_.begin());
+    for (int s = 0; s < 5; ++s) row_.stage_ms[s] = stages_[std::min(median_run, stages_.size() - 1)][s];
+    row_.ok = true;
+    row_.in_process_ms = median(in_process_);
+    row_.command_ms = median(command_);
+    return row_;
+  }
+
+ private:
+  std::string cli_path_, a_, b_, out_;
+  cli::Options options_;
+  OursRow row_;
+  std::vector<double> in_process_, command_;
+  std::vector<std::array<double, 5>> stages_;
+};
+
+// The peer's side: load both poses + plan + simplify, in process; the peer writes nothing.
+class PeerTiming {
+ public:
+  PeerTiming(std::string a, std::string b, const PeersOptions& options) : a_(std::move(a)), b_(std::move(b)) {
+    rrt_.seed = options.seed;
+    rrt_.time_limit = options.time_limit;
+  }
+
+  // One run; `last` also measures the path (outside the timing). False when it found no path.
+  bool run(bool last) {
+    const auto start = Clock::now();
+    const io::Character a = load_or_die(a_);
+    const io::Character b = load_or_die(b_);
     const StatusOr<VecX> qb = io::match_pose(a, b);
     if (!qb.is_ok()) {
-      row.status = qb.status().message();
-      return row;
+      row_.status = qb.status().message();
+      failed_ = true;
+      return false;
     }
     const rig::Body body = rig::build_body(a.skeleton);
-    const RrtPeerResult r = plan_rrt_connect(a.skeleton, body, a.pose, *qb, rrt);
-    total.push_back(ms_since(start));
-    row.status = r.status;
-    if (!r.solved) return row;
-    plan.push_back(r.plan_ms);
-    simplify.push_back(r.simplify_ms);
-    if (run == 0) first_path = r.path;
-    row.repeatable = row.repeatable && r.path == first_path;
-    // Measured outside the timing: what the path is, and whether it is clear between its states.
-    if (run == kRuns - 1) {
-      const solver::PathMetrics m = solver::measure_path(a.skeleton, r.path);
-      row.length = m.length;
-      row.corner = m.sharpest_corner;
-      const solver::RepulsiveEnergy energy(a.skeleton, body);
-      row.clearance = energy.evaluate(r.path.front()).min_clearance;
-      for (const VecX& q : r.path) row.clearance = std::min(row.clearance, energy.evaluate(q).min_clearance);
-      row.check = solver::MotionChecker(a.skeleton, body).check_path(r.path);
+    const RrtPeerResult r = plan_rrt_connect(a.skeleton, body, a.pose, *qb, rrt_);
+    total_.push_back(ms_since(start));
+    row_.status = r.status;
+    if (!r.solved) {
+      failed_ = true;
+      return false;
     }
+    plan_.push_back(r.plan_ms);
+    simplify_.push_back(r.simplify_ms);
+    if (first_path_.empty()) first_path_ = r.path;
+    row_.repeatable = row_.repeatable && r.path == first_path_;
+    if (last) {
+      const solver::PathMetrics m = solver::measure_path(a.skeleton, r.path);
+      row_.length = m.length;
+      row_.corner = m.sharpest_corner;
+      const solver::RepulsiveEnergy energy(a.skeleton, body);
+      row_.clearance = energy.evaluate(r.path.front()).min_clearance;
+      for (const VecX& q : r.path) row_.clearance = std::min(row_.clearance, energy.evaluate(q).min_clearance);
+      row_.check = solver::MotionChecker(a.skeleton, body).check_path(r.path);
+    }
+    return true;
   }
-  row.ok = true;
-  row.ms = median(total);
-  row.plan_ms = median(plan);
-  row.simplify_ms = median(simplify);
-  return row;
-}
+
+  PeerRow finish() {
+    if (failed_ || total_.empty()) return row_;
+    row_.ok = true;
+    row_.ms = median(total_);
+    row_.plan_ms = median(plan_);
+    row_.simplify_ms = median(simplify_);
+    return row_;
+  }
+
+ private:
+  std::string a_, b_;
+  RrtPeerOptions rrt_;
+  PeerRow row_;
+  bool failed_ = false;
+  std::vector<double> total_, plan_, simplify_;
+  std::vector<VecX> first_path_;
+};
 
 std::string verdict(const solver::MotionCheck& check) {
   if (!check.decided()) return "undecided";
@@ -163,7 +200,7 @@ void print_legend(const PeersOptions& options) {
               "to a temp folder), in process (the CLI's own pipeline) and as the built command (start-up included).\n"
               "RRT: load both + OMPL RRT-Connect (default range, validity resolution 0.002, seed %u, %.0f s limit)\n"
               "+ PathSimplifier::simplifyMax, in process, writes nothing (plan, simp: its two parts).\n"
-              "Times: median of %d runs, ms. Clearances in mm.\n"
+              "Times: median of %d runs, ms, ours and RRT's taken in turn. Clearances in mm.\n"
               "Lengths (rad) and sharpest corners (deg) by solver::measure_path; ours on the written frames.\n"
               "Clearance: ours certified along the motion; RRT smallest at its states. 'cert' = our MotionChecker\n"
               "over the RRT path between its states.\n\n",
@@ -208,8 +245,17 @@ int run_peers(const PeersOptions& options) {
     const std::string a = pose_file(options.bench_dir, "pairs", 2 * i);
     const std::string b = pose_file(options.bench_dir, "pairs", 2 * i + 1);
     const std::string out = (temp / ("pair_" + std::to_string(i) + ".glb")).string();
-    const OursRow ours = time_ours(cli_path, a, b, out);
-    const PeerRow peer = time_peer(a, b, options);
+    // Runs in turn: ours in process, the peer, ours as a command.
+    OursTiming ours_timing(cli_path, a, b, out);
+    PeerTiming peer_timing(a, b, options);
+    bool ours_going = true, peer_going = true;
+    for (int run = 0; run < kRuns && (ours_going || peer_going); ++run) {
+      ours_going = ours_going && ours_timing.run_in_process();
+      peer_going = peer_going && peer_timing.run(run == kRuns - 1);
+      ours_going = ours_going && ours_timing.run_as_command();
+    }
+    const OursRow ours = ours_timing.finish();
+    const PeerRow peer = peer_timing.finish();
     char label[16];
     std::snprintf(label, sizeof label, "pair %02d", i);
     if (!ours.ok) std::printf("%-7s ours failed: %s\n", label, ours.failure.c_str());
