@@ -22,14 +22,18 @@ size_t entries(const std::string& dir) {
 }
 
 TEST(AtomicFile, WritesAndReplaces) {
-  const test::TempDir tmp("atomic");
-  const std::string& dir = tmp.path;
-  const std::string path = dir + "/out.bin";
-  ASSERT_TRUE(write_file_atomically(path, "first").is_ok());
-  EXPECT_EQ(test::read_text(path), "first");
-  ASSERT_TRUE(write_file_atomically(path, std::string("sec\0nd", 6)).is_ok());
-  EXPECT_EQ(test::read_text(path), std::string("sec\0nd", 6));
-  EXPECT_EQ(entries(dir), 1u) << "no temporary file may stay behind";
+  // Flushed (the editor's saves) or renamed only (the CLI's outputs): the same file either way.
+  for (const Durability durability : {Durability::kFlushed, Durability::kRenamed}) {
+    SCOPED_TRACE(durability == Durability::kFlushed ? "flushed" : "renamed");
+    const test::TempDir tmp("atomic");
+    const std::string& dir = tmp.path;
+    const std::string path = dir + "/out.bin";
+    ASSERT_TRUE(write_file_atomically(path, "first", durability).is_ok());
+    EXPECT_EQ(test::read_text(path), "first");
+    ASSERT_TRUE(write_file_atomically(path, std::string("sec\0nd", 6), durability).is_ok());
+    EXPECT_EQ(test::read_text(path), std::string("sec\0nd", 6));
+    EXPECT_EQ(entries(dir), 1u) << "no temporary file may stay behind";
+  }
 }
 
 TEST(AtomicFile, FailureLeavesTargetAndNoTemporary) {
