@@ -3,10 +3,7 @@
 #include "io/character_write.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <filesystem>
-#include <sstream>
 
 #include "io/atomic_file.h"
 #include "io/buffer_pack.h"
@@ -348,19 +345,11 @@ Status build_character_gltf(const mesh::CharacterModel& model, const std::string
 
 Status save_character_model(const mesh::CharacterModel& model, const std::string& path, const WriteStyle& style,
                             Durability durability) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext != ".glb" && ext != ".gltf") return invalid_input(path + ": unknown output format '" + ext + "' (write .glb or .gltf)");
+  auto format = output_format(path);
+  if (!format.is_ok()) return format.status();
   tinygltf::Model m;
   if (Status s = build_character_gltf(model, path, style, m, nullptr); !s.is_ok()) return s;
-  if (Status s = fill_position_bounds(m, path); !s.is_ok()) return s;
-  clear_bind_matrix_targets(m);
-  tinygltf::TinyGLTF writer;
-  std::ostringstream bytes;
-  const bool binary = ext == ".glb";
-  if (!writer.WriteGltfSceneToStream(&m, bytes, /*prettyPrint=*/!binary, /*writeBinary=*/binary) || !bytes)
-    return io_error(path + ": serialising glTF failed");
-  return write_file_atomically(path, bytes.str(), durability);
+  return serialize_and_write(m, *format, path, path, durability);
 }
 
 }  // namespace untangle::io
