@@ -29,14 +29,16 @@ std::vector<Quat> sample_clip(const rig::KeyedMotion& clip, double t) {
   return out;
 }
 
-ClipSmoothness measure_smoothness(const rig::KeyedMotion& clip, double ta, double tb, double floor) {
+namespace {
+
+// The measure over the grid's samples first..last (indices from -1 to pieces + 1).
+ClipSmoothness measure_samples(const rig::KeyedMotion& clip, const SmoothnessGrid& grid, int first, int last,
+                               double floor) {
   ClipSmoothness out;
-  if (clip.times.empty() || !(tb >= ta)) return out;
-  const int pieces = std::max(1, static_cast<int>(std::ceil((tb - ta) * kSmoothnessRate)));
-  const double h = (tb - ta) / pieces > 0.0 ? (tb - ta) / pieces : 1.0 / kSmoothnessRate;
-  // Samples ta - h ... tb + h.
   std::vector<std::vector<Quat>> at;
-  for (int i = -1; i <= pieces + 1; ++i) at.push_back(sample_clip(clip, ta + i * h));
+  for (int i = first; i <= last; ++i) at.push_back(sample_clip(clip, grid.ta + i * grid.h));
+  if (at.size() < 3) return out;
+  const double h = grid.h;
   const size_t joints = at.front().size();
   for (size_t j = 0; j < joints; ++j) {
     Vec3 last_change = Vec3::Zero();  // the last velocity change above the floor
@@ -56,6 +58,31 @@ ClipSmoothness measure_smoothness(const rig::KeyedMotion& clip, double ta, doubl
     }
   }
   return out;
+}
+
+}  // namespace
+
+SmoothnessGrid smoothness_grid(double ta, double tb) {
+  SmoothnessGrid grid;
+  grid.ta = ta;
+  grid.pieces = std::max(1, static_cast<int>(std::ceil((tb - ta) * kSmoothnessRate)));
+  if ((tb - ta) / grid.pieces > 0.0) grid.h = (tb - ta) / grid.pieces;
+  return grid;
+}
+
+ClipSmoothness measure_smoothness(const rig::KeyedMotion& clip, double ta, double tb, double floor) {
+  if (clip.times.empty() || !(tb >= ta)) return {};
+  const SmoothnessGrid grid = smoothness_grid(ta, tb);
+  return measure_samples(clip, grid, -1, grid.pieces + 1, floor);
+}
+
+ClipSmoothness measure_smoothness_near(const rig::KeyedMotion& clip, const SmoothnessGrid& grid, double t0, double t1,
+                                       double floor) {
+  if (clip.times.empty()) return {};
+  // Samples from two before t0 to two after t1, so that every velocity and change t0..t1 touches is read.
+  const int first = std::max(-1, static_cast<int>(std::floor((t0 - grid.ta) / grid.h)) - 2);
+  const int last = std::min(grid.pieces + 1, static_cast<int>(std::ceil((t1 - grid.ta) / grid.h)) + 2);
+  return measure_samples(clip, grid, first, last, floor);
 }
 
 }  // namespace untangle::solver

@@ -34,6 +34,19 @@ struct ClipSmoothness {
 // floor  rad/s: velocity changes that count as jitter are larger than this.
 ClipSmoothness measure_smoothness(const rig::KeyedMotion& clip, double ta, double tb, double floor = kJitterFloor);
 
+// The instants measure_smoothness samples over [ta, tb]: ta + i h for i from -1 to pieces + 1.
+struct SmoothnessGrid {
+  double ta = 0.0, h = 1.0 / kSmoothnessRate;
+  int pieces = 1;
+};
+SmoothnessGrid smoothness_grid(double ta, double tb);
+
+// The measure on the grid's samples near [t0, t1] only (those from two before t0 to two after t1):
+// what a solver moving the keys of [t0, t1] can change of measure_smoothness over the grid's
+// span, read on the same instants. For comparing a move's before and after.
+ClipSmoothness measure_smoothness_near(const rig::KeyedMotion& clip, const SmoothnessGrid& grid, double t0, double t1,
+                                       double floor = kJitterFloor);
+
 // The clip's local rotations at time t, as glTF plays it (slerp or hold between keys).
 std::vector<Quat> sample_clip(const rig::KeyedMotion& clip, double t);
 

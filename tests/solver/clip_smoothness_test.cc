@@ -75,6 +75,20 @@ TEST(ClipSmoothness, APopIsACornerAsLargeAsItsJumpInSpeed) {
   EXPECT_NEAR(measure_smoothness(pop, 0.2, 0.8).sharpest_corner, 3.0, 1e-6);
 }
 
+// A solver moving keys one at a time reads the measure near them only, on the same instants as the
+// whole: near a pop it sees the pop's corner, away from it none, and over the whole span all of it.
+TEST(ClipSmoothness, NearAMovedKeyTheMeasureReadsWhatTheWholeReadsThere) {
+  const rig::KeyedMotion pop = keyed({0.0, 0.5, 1.0}, [](double t) { return t <= 0.5 ? 0.0 : 3.0 * (t - 0.5); });
+  const SmoothnessGrid grid = smoothness_grid(0.2, 0.8);
+  const ClipSmoothness whole = measure_smoothness(pop, 0.2, 0.8);
+  EXPECT_NEAR(measure_smoothness_near(pop, grid, 0.45, 0.55).sharpest_corner, whole.sharpest_corner, 1e-9);
+  EXPECT_NEAR(measure_smoothness_near(pop, grid, 0.25, 0.4).sharpest_corner, 0.0, 1e-9);
+  EXPECT_NEAR(measure_smoothness_near(pop, grid, 0.6, 0.75).sharpest_corner, 0.0, 1e-9);
+  const ClipSmoothness all = measure_smoothness_near(pop, grid, 0.2, 0.8);
+  EXPECT_EQ(all.sharpest_corner, whole.sharpest_corner);
+  EXPECT_EQ(all.jitter, whole.jitter);
+}
+
 TEST(ClipSmoothness, SamplesTheClipAsGltfPlaysIt) {
   const rig::KeyedMotion slerp = keyed({0.0, 1.0}, [](double t) { return kAngle * t; });
   EXPECT_NEAR(Eigen::AngleAxisd(sample_clip(slerp, 0.25)[0]).angle(), 0.25 * kAngle, 1e-12);
