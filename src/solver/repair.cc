@@ -26,9 +26,8 @@ constexpr double kPlantedTime = 0.1;     // seconds the joint must rest to count
 // A key whose interval still comes too close is pushed out to margin + extra, extra doubling from
 // this (in margins) each round.
 constexpr double kFirstExtra = 1.0;
-// Keys are inserted into failing intervals down to this spacing, then halved down to the finest
-// where a fixed key bounds them (seconds).
-constexpr double kDenseSpacing = 1.0 / 30.0;
+// Keys are inserted into failing intervals down to kDenseSpacing, then halved down to this where a
+// fixed key bounds them (seconds).
 constexpr double kFinestSpacing = 1.0 / 480.0;
 // The extra clearance grows in steps of the margin, or of this for tiny margins (metres).
 constexpr double kExtraUnitFloor = 1e-3;
@@ -198,13 +197,25 @@ void reroute_spans(const rig::Skeleton& skeleton, const rig::Body& body, const r
   for (size_t i = result.spans.size(); i-- > 0;) {
     RepairSpan& span = result.spans[i];
     const auto [first, last] = ranges[i];
-    if (first == 0 || last + 1 >= result.motion.times.size()) continue;
+    const std::vector<double>& times = result.motion.times;
+    if (first == 0 || last + 1 >= times.size()) continue;
+    // The route spans the span's blend windows when it can: from and to keys pushing out did not
+    // change, so that no eased-in push is left on either side of it. Else just the span.
+    size_t a = first - 1, b = last + 1;
+    while (a > 0 && times[a] > span.begin - options.blend) --a;
+    while (b + 1 < times.size() && times[b] < span.end + options.blend) ++b;
     std::vector<rig::Pin> pins;
-    if (!common_holds(holds, first - 1, last + 1, pins)) continue;
-    const double ta = result.motion.times[first - 1], tb = result.motion.times[last + 1];
     rig::KeyedMotion rerouted = result.motion;
-    const Reroute reroute = reroute_span(skeleton, body, clip, first - 1, last + 1, options.margin, pins, rerouted);
+    Reroute reroute;
+    if (common_holds(holds, a, b, pins))
+      reroute = reroute_span(skeleton, body, clip, a, b, options.margin, pins, rerouted);
+    if (!reroute.ok && (a != first - 1 || b != last + 1)) {
+      a = first - 1;
+      b = last + 1;
+      if (common_holds(holds, a, b, pins)) reroute = reroute_span(skeleton, body, clip, a, b, options.margin, pins, rerouted);
+    }
     if (!reroute.ok) continue;
+    const double ta = times[a], tb = times[b];
     if (span.fixed && deviation(rerouted, clip, ta, tb) >= deviation(result.motion, clip, ta, tb)) continue;
     result.motion = std::move(rerouted);
     windows[i] = {std::min(windows[i].first, ta), std::max(windows[i].second, tb)};

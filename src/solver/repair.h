@@ -14,9 +14,11 @@
 //    A clear first or last key never changes: the clip starts and ends where it did.
 // 5. A span that still fails, or that pushing out cleared by straying further from the clip than a
 //    route around would, is one where the clip takes a limb through the body to the other side:
-//    no push brings it back the way it came and still arrives. Its keys are replaced by a clear
-//    route between the keys around it (the solver's interpolation), timed like the span and pulled
-//    toward the clip as far as it stays clear. What is left is reported.
+//    no push brings it back the way it came and still arrives. Its keys, and its blend windows'
+//    where it can, are replaced by a clear route between the keys around them (the solver's
+//    interpolation), timed like them and pulled toward the clip smoothly (joint by joint, then by a
+//    fraction smooth in time) as far as it stays clear and turns no sharper than the clip. What is
+//    left is reported.
 #include <functional>
 #include <string>
 #include <vector>

@@ -17,6 +17,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kSpacingSlack = 1e-6;
 // Instants at which two clips are compared over a span.
 constexpr int kDeviationSamples = 64;
+// A corner may read this fraction above its bound (rounding).
+constexpr double kCornerRounding = 1e-9;
 // Radians: a rotation stored as floats reads back within this of the coordinates it was written from.
 constexpr double kLimitRounding = 1e-6;
 
@@ -48,16 +50,22 @@ void insert_key(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, siz
 
 }  // namespace
 
-bool clear_around(const MotionChecker& checker, const std::vector<double>& times,
-                  const std::vector<std::vector<Quat>>& rotations, size_t k, rig::KeyInterpolation interpolation,
-                  double margin) {
+bool clear_between(const MotionChecker& checker, const std::vector<double>& times,
+                   const std::vector<std::vector<Quat>>& rotations, size_t first, size_t last,
+                   rig::KeyInterpolation interpolation, double margin) {
   rig::KeyedMotion around;
   around.interpolation = interpolation;
-  for (size_t i = k > 0 ? k - 1 : k; i <= std::min(k + 1, times.size() - 1); ++i) {
+  for (size_t i = first > 0 ? first - 1 : first; i <= std::min(last + 1, times.size() - 1); ++i) {
     around.times.push_back(times[i]);
     around.rotation.push_back(rotations[i]);
   }
   return checker.check_keyed(around, margin).intersection_free;
+}
+
+bool no_rougher(const ClipSmoothness& before, const ClipSmoothness& after, const ClipSmoothness& clip,
+                bool count_jitter) {
+  return after.sharpest_corner <= std::max(clip.sharpest_corner, before.sharpest_corner) * (1.0 + kCornerRounding) &&
+         (!count_jitter || after.jitter <= std::max(clip.jitter, before.jitter));
 }
 
 VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, const VecX& reference) {
@@ -84,12 +92,6 @@ VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, co
     }
   }
   return q;
-}
-
-VecX short_difference(const VecX& a, const VecX& b) {
-  VecX d = a - b;
-  for (Eigen::Index c = 0; c < d.size(); ++c) d[c] = rig::wrap_angle(d[c]);
-  return d;
 }
 
 std::vector<Quat> rotations_of(const rig::Skeleton& skeleton, const VecX& q) {

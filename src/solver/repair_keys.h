@@ -41,9 +41,6 @@ struct Problems {
 // key and 180 degrees at the next and the solver could not move between them.
 VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, const VecX& reference);
 std::vector<Quat> rotations_of(const rig::Skeleton& skeleton, const VecX& q);
-// a - b coordinate by coordinate, each the short way round (within (-pi, pi]): moving from b by a
-// fraction of it turns each axis the short way, not through the whole circle from 3.1 to -3.1.
-VecX short_difference(const VecX& a, const VecX& b);
 
 KeyStates initial_states(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, const MotionChecker& checker,
                          double margin);
@@ -69,14 +66,31 @@ VecX blended_change(const KeyStates& state, size_t k, double blend);
 // summed joint rotation angles between the two (radians).
 double deviation(const rig::KeyedMotion& motion, const rig::KeyedMotion& clip, double ta, double tb);
 
+// Seconds: repair's keys are at least this dense where it changes the clip (a clip's frames at 30 fps).
+constexpr double kDenseSpacing = 1.0 / 30.0;
+
 // Pulled or smoothed keys keep pinned joints within this of their spots (metres).
 constexpr double kPinHold = 1e-3;
 
-// Whether key k of the keys (times, rotations) and both its intervals keep every pair at least
-// `margin` apart (checked at every instant, certify.h).
-bool clear_around(const MotionChecker& checker, const std::vector<double>& times,
-                  const std::vector<std::vector<Quat>>& rotations, size_t k, rig::KeyInterpolation interpolation,
-                  double margin);
+// Whether keys first..last of the keys (times, rotations) and the intervals on either side of
+// each keep every pair at least `margin` apart (checked at every instant, certify.h).
+bool clear_between(const MotionChecker& checker, const std::vector<double>& times,
+                   const std::vector<std::vector<Quat>>& rotations, size_t first, size_t last,
+                   rig::KeyInterpolation interpolation, double margin);
+// The same for the one key k.
+inline bool clear_around(const MotionChecker& checker, const std::vector<double>& times,
+                         const std::vector<std::vector<Quat>>& rotations, size_t k,
+                         rig::KeyInterpolation interpolation, double margin) {
+  return clear_between(checker, times, rotations, k, k, interpolation, margin);
+}
+
+// Whether a move left the motion no rougher where it moved it, `before` and `after` read on the
+// same instants (clip_smoothness.h): no corner sharper than the clip's (`clip`, its sharpest) or
+// than before, and, counting jitter, no more of it than the clip or the motion before had there.
+// Pulling and smoothing key by key, each move as far as contact lets it, otherwise leaves cliffs
+// where one key could follow and its neighbour could not.
+bool no_rougher(const ClipSmoothness& before, const ClipSmoothness& after, const ClipSmoothness& clip,
+                bool count_jitter);
 
 // Smooths the change `motion` makes to `clip` over the keys strictly inside (ta, tb), the first
 // and last key of `motion` excepted (clip_smoothness.h says what smooth means). Each pass moves
@@ -99,8 +113,9 @@ struct Reroute {
 // For a span that pushing out cannot clear (a limb that the clip takes through the body to the
 // other side cannot be pushed back the way it came and still arrive): replaces the keys strictly
 // between keys a and b of `motion` by a clear route from key a's pose to key b's (the solver's
-// interpolation on capsules grown by half the margin, smoothed), timed over the same interval, then pulls each new key toward the clip
-// at its instant as far as it stays clear, so the result strays as little as the route allows.
+// interpolation on capsules grown by half the margin, smoothed), timed over the same interval and
+// keyed at least kDenseSpacing apart, then pulls it toward the clip as far as it stays clear and
+// no rougher (repair_reroute.cc, ClipPull), so the result strays as little as the route allows.
 // `pins` hold along the whole route. Key a and key b must be clear; `motion` is left as it was
 // when no route is found.
 Reroute reroute_span(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip, size_t a,

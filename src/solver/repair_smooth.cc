@@ -52,6 +52,13 @@ void smooth_change(const rig::Skeleton& skeleton, const MotionChecker& checker, 
   }
   std::vector<std::vector<Quat>> clip_at(keys);
   for (size_t i = first - 1; i <= last + 1; ++i) clip_at[i] = sample_clip(clip, times[i]);
+  // No move may turn sharper where it moves the clip (no_rougher): a move toward the neighbours'
+  // change that contact stops part way can leave a cliff (on the bench slerps' routes, corners of
+  // 13-47 rad/s without this, where the slerps' are 2.3-3.1). Jitter is not counted: a wobble is
+  // taken out through moves that each add a reversal before the next removes two (on the
+  // crossed-legs fixture, counting it left corners of 4.7 rad/s where the clip's are 1.6).
+  const SmoothnessGrid grid = smoothness_grid(ta, tb);
+  const ClipSmoothness clip_smoothness = measure_smoothness(clip, ta, tb);
   // Joint j's change at key k as a rotation: the clip's, then this.
   auto change = [&](size_t k, size_t j) { return clip_at[k][j].conjugate() * motion.rotation[k][j]; };
   // A key that could not move is tried again only once a neighbour (or itself) has moved.
@@ -72,6 +79,7 @@ void smooth_change(const rig::Skeleton& skeleton, const MotionChecker& checker, 
         distance = std::max(distance, rig::rotation_angle_between(smooth[j], motion.rotation[i][j]));
       }
       if (distance < kSmallestMove) continue;
+      const ClipSmoothness before = measure_smoothness_near(motion, grid, times[i - 1], times[i + 1]);
       for (const double fraction : kSmoothFractions) {
         std::vector<Quat> toward(smooth.size());
         for (size_t j = 0; j < smooth.size(); ++j) toward[j] = motion.rotation[i][j].slerp(fraction, smooth[j]).normalized();
@@ -86,7 +94,9 @@ void smooth_change(const rig::Skeleton& skeleton, const MotionChecker& checker, 
         if (pin_drift(skeleton, trial, holds[i]) > allowed_drift[i]) continue;
         const std::vector<Quat> saved = motion.rotation[i];
         motion.rotation[i] = rotations_of(skeleton, trial);
-        if (clear_around(checker, times, motion.rotation, i, motion.interpolation, required[i])) {
+        if (no_rougher(before, measure_smoothness_near(motion, grid, times[i - 1], times[i + 1]), clip_smoothness,
+                       false) &&
+            clear_around(checker, times, motion.rotation, i, motion.interpolation, required[i])) {
           pose[i] = trial;
           moved = moved_now[i] = true;
           break;

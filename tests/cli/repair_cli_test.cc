@@ -19,6 +19,10 @@ namespace {
 
 constexpr int kSamples = 101;
 constexpr double kSlerpSeconds = 1.0;
+// The repaired slerp's sharpest corner against the slerp's own (its start and stop at full speed):
+// measured 1.00 on four pairs and 1.21-1.23 on pairs 0 and 2, where the route arrives faster than
+// the slerp did. Pulled key by key it was up to 19 times the slerp's.
+constexpr double kCornerRatio = 1.25;
 
 // Local rotations of a keyed motion at time t, as glTF plays it.
 std::vector<Quat> sample(const rig::KeyedMotion& m, double t) {
@@ -77,6 +81,7 @@ TEST_P(RepairBench, RepairsTheSlerpOfAPairWithLessChangeThanInterpolate) {
     // The slerp turns at its ends (it starts and stops at full speed), so every span has a corner.
     EXPECT_GT(span["sharpest_corner_before"].get<double>(), 0.0);
     EXPECT_GT(span["sharpest_corner_after"].get<double>(), 0.0);
+    EXPECT_LE(span["sharpest_corner_after"].get<double>(), kCornerRatio * span["sharpest_corner_before"].get<double>());
     RecordProperty("sharpest_corner_rad_s", std::to_string(span["sharpest_corner_before"].get<double>()) + " -> " +
                                                 std::to_string(span["sharpest_corner_after"].get<double>()));
     RecordProperty("jitter", std::to_string(span["jitter_before"].get<int>()) + " -> " +

@@ -104,6 +104,25 @@ TEST(RepairClip, AHandThroughTheChestComesBackClearAndOnlyAroundTheSpan) {
   EXPECT_GT(kept, 0) << "the fixture's rest keys lie outside the windows";
 }
 
+// The route around moves every joint; those the contact does not involve go back to the clip: for
+// a hand through the chest the legs play exactly as the clip has them (the smallest change, and no
+// wobble added where the clip is still).
+TEST(RepairClip, JointsTheContactDoesNotInvolveKeepTheClipsMotion) {
+  const Fixture f;
+  const rig::KeyedMotion clip = through_clip(f, hand_in_chest(f));
+  const RepairResult r = repair_clip(f.skeleton, f.body, clip);
+  ASSERT_TRUE(r.clean);
+  ASSERT_FALSE(r.spans.empty());
+  ASSERT_TRUE(r.spans.front().rerouted) << "the hand goes through to the other side: only a route around clears it";
+  for (const char* name : {"LeftUpLeg", "LeftLeg", "LeftFoot", "RightUpLeg", "RightLeg", "RightFoot"}) {
+    const int j = f.skeleton.find(name);
+    double furthest = 0.0;
+    for (size_t k = 0; k < r.motion.times.size(); ++k)
+      furthest = std::max(furthest, rig::rotation_angle_between(sample_clip(clip, r.motion.times[k])[j], r.motion.rotation[k][j]));
+    EXPECT_LT(furthest, 1e-6) << name;
+  }
+}
+
 TEST(RepairClip, IsDeterministic) {
   const Fixture f;
   const rig::KeyedMotion clip = through_clip(f, hand_in_chest(f));
