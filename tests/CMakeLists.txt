@@ -82,7 +82,7 @@ untangle_test_module(runtime_tests SERIAL
 
 # --- editor logic (src/ui), no window ---
 untangle_test_module(ui_tests
-  SOURCES ui/editor_test.cc ui/rotate_gizmo_test.cc ui/file_browser_test.cc ui/plot_axes_test.cc
+  SOURCES ui/editor_test.cc ui/picking_test.cc ui/rotate_gizmo_test.cc ui/file_browser_test.cc ui/plot_axes_test.cc
           ui/timeline_test.cc ui/editor_checks_test.cc ui/editor_open_test.cc ui/editor_repair_test.cc io/glb_edit.cc
   LIBS untangle_ui untangle_test_support untangle_io nlohmann_json::nlohmann_json)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -55,10 +55,16 @@ double ray_capsule(const Ray& ray, const Vec3& a, const Vec3& b, double radius) 
 int pick_joint(const Ray& ray, const rig::Body& body, const rig::JointFrames& frames, double joint_radius) {
   double best = std::numeric_limits<double>::infinity();
   int picked = -1;
-  // Joint spheres first and slightly favoured: the overlay dots are what a user aims at.
+  // Joint dots first: they are what a user aims at. Among dots the ray passes through, the one whose
+  // centre it passes nearest, not the first along it: where dots overlap (a hand and its finger
+  // roots, a few centimetres apart on a Mixamo rig) a click on the hand's dot picks the hand.
+  double nearest = std::numeric_limits<double>::infinity();
   for (int j = 0; j < int(frames.position.size()); ++j) {
     const double t = ray_sphere(ray, frames.position[j], joint_radius);
-    if (t >= 0.0 && t < best) best = t, picked = j;
+    if (t < 0.0) continue;
+    const Vec3 offset = frames.position[j] - ray.origin;
+    const double miss = (offset - offset.dot(ray.direction) * ray.direction).norm();
+    if (miss < nearest || (miss == nearest && t < best)) nearest = miss, best = t, picked = j;
   }
   if (picked >= 0) return picked;
   for (const rig::Segment& s : body.segments) {

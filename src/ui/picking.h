@@ -19,8 +19,9 @@ Ray camera_ray(const render::OrbitCamera& camera, int width, int height, const E
 // Ray parameter of the first hit with the capsule (a, b, radius), or a negative value for a miss.
 double ray_capsule(const Ray& ray, const Vec3& a, const Vec3& b, double radius);
 
-// The joint the ray selects, or -1: the nearest hit among joint spheres (radius joint_radius) and
-// capsules; a capsule hit selects whichever of its two joints is nearer the hit point.
+// The joint the ray selects, or -1: among the joint spheres it passes through (radius
+// joint_radius), the one whose centre it passes nearest; else the nearest capsule it hits, which
+// selects whichever of its two joints is nearer the hit point.
 int pick_joint(const Ray& ray, const rig::Body& body, const rig::JointFrames& frames, double joint_radius);
 
 // Where the ray meets the plane through `point` facing the camera (view-plane dragging).
