@@ -8,10 +8,15 @@ namespace untangle::cli {
 
 namespace {
 
+// `untangle-cli --help`, `untangle-cli help`, and `--help` after a command (`repair --help`), which
+// is where a user of git or cmake types it.
 bool asks_for_help(int argc, char** argv) {
-  if (argc < 2) return false;
-  const std::string word = argv[1];
-  return word == "--help" || word == "-h" || word == "help";
+  if (argc >= 2 && std::string(argv[1]) == "help") return true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--help" || word == "-h") return true;
+  }
+  return false;
 }
 
 }  // namespace

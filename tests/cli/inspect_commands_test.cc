@@ -83,6 +83,16 @@ TEST(VerifyCommand, ReportsWhenAndWhereStraightSlerpPenetrates) {
   EXPECT_NE(run.summary["segments"].get<std::string>().find(" and "), std::string::npos);
 }
 
+// Help is asked for before or after the command, and is not an error.
+TEST(Help, BeforeOrAfterTheCommandPrintsTheUsageAndExitsZero) {
+  for (const char* arguments : {"--help", "help", "repair --help", "interpolate a.glb -h"}) {
+    const CliRun run = run_cli(arguments);
+    EXPECT_EQ(run.exit_code, 0) << arguments << ": " << run.err;
+    EXPECT_NE(run.out.find("repair CLIP.glb -o FIXED.glb"), std::string::npos) << arguments;
+    EXPECT_EQ(run.err.find("unknown option"), std::string::npos) << arguments;
+  }
+}
+
 TEST(BadInput, MissingFileIsNamedAndExitsTwo) {
   const CliRun run = run_cli("info /nonexistent/pose.glb");
   EXPECT_EQ(run.exit_code, 2);
