@@ -14,6 +14,7 @@ add_library(untangle_solver STATIC
   pose_drag.cc
   repair.cc
   repair_keys.cc
+  repair_pull.cc
   repair_reroute.cc
   repair_smooth.cc
   separate.cc

@@ -1,5 +1,6 @@
 #pragma once
 // PRIVATE to clip repair (repair.cc): the keys repair works on and what it knows about each.
+#include <functional>
 #include <set>
 #include <vector>
 
@@ -101,6 +102,17 @@ bool no_rougher(const ClipSmoothness& before, const ClipSmoothness& after, const
 void smooth_change(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
                    double ta, double tb, double margin, const std::vector<std::vector<rig::Pin>>& holds,
                    rig::KeyedMotion& motion);
+
+// Whether pose q may stand at key i (its held joints where the clip has them).
+using KeyHold = std::function<bool(size_t i, const VecX& q)>;
+
+// Pulls keys 1..n-2 of `keys` (its first and last stay) toward the clip at their instants, as far
+// as they and their intervals stay `margin` clear, `held` and the joints' limits keep, and no
+// move turns sharper than the clip or adds jitter where it moves them (no_rougher): first joint by
+// joint over all the keys, by one fraction at every key; then all joints by a fraction smooth in
+// time (repair_pull.cc). `poses` are the keys' coordinates, kept in step.
+void pull_toward_clip(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
+                      double margin, const KeyHold& held, std::vector<VecX>& poses, rig::KeyedMotion& keys);
 
 // What replaced one span's keys when pushing out could not clear it.
 struct Reroute {
