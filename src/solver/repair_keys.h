@@ -127,7 +127,7 @@ struct Reroute {
 // between keys a and b of `motion` by a clear route from key a's pose to key b's (the solver's
 // interpolation on capsules grown by half the margin, smoothed), timed over the same interval and
 // keyed at least kDenseSpacing apart, then pulls it toward the clip as far as it stays clear and
-// no rougher (repair_reroute.cc, ClipPull), so the result strays as little as the route allows.
+// no rougher (pull_toward_clip), so the result strays as little as the route allows.
 // `pins` hold along the whole route. Key a and key b must be clear; `motion` is left as it was
 // when no route is found.
 Reroute reroute_span(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip, size_t a,

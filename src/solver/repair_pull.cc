@@ -75,9 +75,9 @@ double cubic_bspline(double x) {
 
 // Pulls the inner keys toward the clip at their instants as far as they and their intervals stay
 // clear by the margin, the joints' limits and the holds keep, and no move makes the keys rougher
-// where it moves them (no_rougher). Pulled key by key, each as far as it alone stays clear, the route got
-// cliffs where one key could follow the clip and its neighbour could not: corners of 6-59 rad/s
-// on the bench slerps, whose own sharpest is 2.3-3.1. Here the pull is smooth in time:
+// where it moves them (no_rougher). Pulled key by key, each as far as it alone stays clear, a
+// route got cliffs where one key could follow the clip and its neighbour could not: corners of
+// 6-59 rad/s on the bench slerps, whose own sharpest is 2.3-3.1. Here the pull is smooth in time:
 // 1. joint by joint over the whole route, the same fraction at every key (so the joint follows the
 //    clip's own curve): the route moves every joint, and those that do not bear on the contact
 //    (the legs, for a hand through the chest) go back to the clip outright;
