@@ -13,8 +13,6 @@ namespace untangle::solver::repair_detail {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// Key times are rounded: an interval this much longer than the dense spacing is not split for it.
-constexpr double kSpacingSlack = 1e-6;
 // Instants at which two clips are compared over a span.
 constexpr int kDeviationSamples = 64;
 // A corner may read this fraction above its bound (rounding).
@@ -66,6 +64,10 @@ bool no_rougher(const ClipSmoothness& before, const ClipSmoothness& after, const
                 bool count_jitter) {
   return after.sharpest_corner <= std::max(clip.sharpest_corner, before.sharpest_corner) * (1.0 + kCornerRounding) &&
          (!count_jitter || after.jitter <= std::max(clip.jitter, before.jitter));
+}
+
+bool within_limits(const rig::Skeleton& skeleton, const VecX& q) {
+  return (rig::clamp_to_limits(skeleton, q) - q).cwiseAbs().maxCoeff() <= kLimitRounding;
 }
 
 VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, const VecX& reference) {

@@ -42,6 +42,9 @@ struct Problems {
 // key and 180 degrees at the next and the solver could not move between them.
 VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, const VecX& reference);
 std::vector<Quat> rotations_of(const rig::Skeleton& skeleton, const VecX& q);
+// Whether q's free coordinates are inside their limits (as clamp_to_limits reads them), up to the
+// rounding of a key stored as floats.
+bool within_limits(const rig::Skeleton& skeleton, const VecX& q);
 
 KeyStates initial_states(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, const MotionChecker& checker,
                          double margin);
@@ -69,6 +72,8 @@ double deviation(const rig::KeyedMotion& motion, const rig::KeyedMotion& clip, d
 
 // Seconds: repair's keys are at least this dense where it changes the clip (a clip's frames at 30 fps).
 constexpr double kDenseSpacing = 1.0 / 30.0;
+// Key times are rounded: an interval this fraction longer than kDenseSpacing is not split for it.
+constexpr double kSpacingSlack = 1e-6;
 
 // Pulled or smoothed keys keep pinned joints within this of their spots (metres).
 constexpr double kPinHold = 1e-3;

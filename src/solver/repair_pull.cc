@@ -25,13 +25,6 @@ constexpr double kPullFractions[] = {1.0, 0.5, 0.25, 0.125};
 // (radians), is not worth a check.
 constexpr double kFullPull = 1e-3;
 constexpr double kSmallestMove = 1e-6;
-// Radians: a rotation stored as floats reads back within this of its joint's limits.
-constexpr double kLimitRounding = 1e-6;
-
-bool within_limits(const rig::Skeleton& skeleton, const VecX& q) {
-  return (rig::clamp_to_limits(skeleton, q) - q).cwiseAbs().maxCoeff() <= kLimitRounding;
-}
-
 // Per joint, the turn from `from` to `to` (from^-1 to), signed like `previous` (the same joint's at
 // the key before) so that the turns vary continuously from key to key, or the short way round
 // when there is no previous key.
@@ -153,20 +146,27 @@ class ClipPull {
         sum += value[k] * cubic_bspline(x - k);
       return sum;
     };
+    // Per knot, the inner keys it reaches (lo > hi: none) and the clip's smoothness near them.
+    std::vector<size_t> lo(knots + 3, n_), hi(knots + 3, 0);
+    std::vector<ClipSmoothness> bound(knots + 3);
+    for (int k = 0; k <= knots + 2; ++k) {
+      const double t_knot = ta + (k - 1) * spacing;
+      for (size_t i = 1; i + 1 < n_; ++i)
+        if (std::abs(route_.times[i] - t_knot) < 2.0 * spacing) lo[k] = std::min(lo[k], i), hi[k] = std::max(hi[k], i);
+      if (lo[k] > hi[k]) continue;
+      bound[k] = measure_smoothness_near(clip_, grid_, route_.times[lo[k] - 1], route_.times[hi[k] + 1]);
+      bound[k].sharpest_corner = clip_corner_;
+    }
     for (int pass = 0; pass < kPullPasses; ++pass) {
       bool moved = false;
       for (int k = 0; k <= knots + 2; ++k) {
-        if (value[k] >= 1.0 - kFullPull) continue;
-        // The inner keys this knot reaches.
-        const double t_knot = ta + (k - 1) * spacing;
-        size_t lo = n_, hi = 0;
-        for (size_t i = 1; i + 1 < n_; ++i)
-          if (std::abs(route_.times[i] - t_knot) < 2.0 * spacing) lo = std::min(lo, i), hi = std::max(hi, i);
-        if (lo > hi) continue;
+        if (value[k] >= 1.0 - kFullPull || lo[k] > hi[k]) continue;
         const double kept = value[k];
+        const ClipSmoothness before =
+            measure_smoothness_near(route_, grid_, route_.times[lo[k] - 1], route_.times[hi[k] + 1]);
         for (const double fraction : kPullFractions) {
           value[k] = kept + fraction * (1.0 - kept);
-          const Move move = try_keys(lo, hi, pull_at);
+          const Move move = try_keys(lo[k], hi[k], pull_at, before, bound[k]);
           if (move == Move::kTaken) {
             moved = true;
             break;
@@ -181,13 +181,11 @@ class ClipPull {
 
   enum class Move { kTaken, kRefused, kNotWorthIt };
 
-  // Moves keys lo..hi each by the fraction pull(i) of its turn, and keeps the move if allowed.
+  // Moves keys lo..hi each by the fraction pull(i) of its turn, and keeps the move if allowed:
+  // `before` is the route's smoothness near them now, `bound` the clip's (no_rougher).
   template <typename Pull>
-  Move try_keys(size_t lo, size_t hi, const Pull& pull) {
+  Move try_keys(size_t lo, size_t hi, const Pull& pull, const ClipSmoothness& before, const ClipSmoothness& bound) {
     const std::vector<double>& times = route_.times;
-    const ClipSmoothness before = measure_smoothness_near(route_, grid_, times[lo - 1], times[hi + 1]);
-    ClipSmoothness bound = measure_smoothness_near(clip_, grid_, times[lo - 1], times[hi + 1]);
-    bound.sharpest_corner = clip_corner_;
     const std::vector<VecX> saved_path(path_.begin() + lo, path_.begin() + hi + 1);
     const std::vector<std::vector<Quat>> saved_rotations(route_.rotation.begin() + lo, route_.rotation.begin() + hi + 1);
     bool worth = false, holds = true;

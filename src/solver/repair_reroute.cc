@@ -15,8 +15,6 @@ namespace untangle::solver::repair_detail {
 
 namespace {
 
-// Key spacings are rounded: an interval this fraction longer than kDenseSpacing is not split for it.
-constexpr double kSpacingRounding = 1e-6;
 // Capsule growth tried for the route, in margins (each capsule grows by this, a pair by twice it).
 constexpr double kGrowths[] = {0.5, 0.25, 0.0};
 // Interpolation step lengths tried for a route (radians; the first is the solver's default).
@@ -78,7 +76,7 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
   // short (between two equal poses it is one interval): the added keys lie on the route as glTF
   // plays it.
   for (size_t i = times.size() - 1; i-- > 0;) {
-    const int pieces = static_cast<int>(std::ceil((times[i + 1] - times[i]) / kDenseSpacing - kSpacingRounding));
+    const int pieces = static_cast<int>(std::ceil((times[i + 1] - times[i]) / kDenseSpacing - kSpacingSlack));
     for (int p = pieces - 1; p >= 1; --p) {
       const double u = double(p) / pieces;
       std::vector<Quat> between(rotations[i].size());
