@@ -46,7 +46,7 @@ untangle_test_module(solver_tests
 
 # --- io (glTF) tests: block owned by the io work ---
 untangle_test_module(mesh_tests
-  SOURCES mesh/capsule_fit_test.cc
+  SOURCES mesh/capsule_fit_test.cc mesh/skin_weld_test.cc
   LIBS untangle_mesh)
 
 # nlohmann-json only for the test helper that edits glTF files (glb_edit.cc); io's own use stays private.
@@ -64,7 +64,7 @@ target_compile_definitions(io_tests PRIVATE
 untangle_test_module(cli_tests
   SOURCES cli/cli_runner.cc cli/export_vtk_test.cc cli/inspect_commands_test.cc cli/solve_commands_test.cc
           cli/real_rig_cli_test.cc cli/hostile_input_cli_test.cc cli/limits_cli_test.cc
-          cli/output_faults_cli_test.cc cli/repair_cli_test.cc cli/mesh_helper_test.cc io/glb_edit.cc
+          cli/output_faults_cli_test.cc cli/repair_cli_test.cc cli/real_rig_repair_test.cc cli/mesh_helper_test.cc io/glb_edit.cc
   LIBS untangle_io untangle_solver untangle_mesh_gen untangle_real_rigs nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE UNTANGLE_CLI="$<TARGET_FILE:untangle-cli>")
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -10,6 +10,7 @@
 #include "io/node_transform.h"
 #include "io/read_parts.h"
 #include "mesh/capsule_fit.h"
+#include "mesh/skin_weld.h"
 #include "rig/body.h"
 #include "rig/forward_kinematics.h"
 #include "rig/human_limits.h"
@@ -168,6 +169,7 @@ StatusOr<Character> load_character(const std::string& path, const std::vector<Li
   ch.node_scale = bound->node_scale;
   ch.skeleton = rig::Skeleton(joints, root_frame);
   ch.skin = place_skin(*raw, *skins, *bound, parents, world);
+  mesh::weld_coincident_vertices(ch.skin);  // capsules and statistics must not depend on how the file cut the skin
 
   fit_missing_capsules(bound->extras, joints, root_frame, ch);
   if (Status s = apply_limits(limits, joints, root_frame, path, ch); !s.is_ok()) return s;

@@ -5,7 +5,8 @@ add_library(untangle_mesh STATIC
   capsule_fit.cc
   capsule_fit_area.cc
   capsule_mesh.cc
-  character_model.cc)
+  character_model.cc
+  skin_weld.cc)
 target_link_libraries(untangle_mesh PUBLIC untangle_rig)
 target_compile_options(untangle_mesh PRIVATE ${UNTANGLE_WARNINGS})
 

@@ -20,6 +20,34 @@ constexpr double kGrowths[] = {0.5, 0.25, 0.0};
 // Interpolation step lengths tried for a route (radians; the first is the solver's default).
 constexpr double kRouteSteps[] = {0.05, 0.035, 0.07};
 
+// Route keys closer than this in time are thinned (seconds): a route that starts with the
+// solver's tiny first steps, timed by arc length, puts keys 1e-12 s apart, which glTF's float key
+// times cannot hold. A millisecond is a thirtieth of a 30 fps frame, and floats resolve it in
+// clips of up to two hours.
+constexpr double kMinRouteKeySpacing = 1e-3;
+
+// Drops the route's inner keys that fall within kMinRouteKeySpacing of the key kept before them
+// or of the last key; the route's ends stay. What is left is checked as glTF plays it afterwards,
+// like every route key.
+void drop_crowded_keys(std::vector<double>& times, std::vector<std::vector<Quat>>& rotations, std::vector<VecX>& path) {
+  size_t kept = 1;
+  auto keep = [&](size_t i) {
+    if (i != kept) {
+      times[kept] = times[i];
+      rotations[kept] = std::move(rotations[i]);
+      path[kept] = std::move(path[i]);
+    }
+    ++kept;
+  };
+  const size_t last = times.size() - 1;
+  for (size_t i = 1; i < last; ++i)
+    if (times[i] - times[kept - 1] >= kMinRouteKeySpacing && times[last] - times[i] >= kMinRouteKeySpacing) keep(i);
+  keep(last);
+  times.resize(kept);
+  rotations.resize(kept);
+  path.resize(kept);
+}
+
 Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
                                 size_t a, size_t b, double growth, const std::vector<rig::Pin>& pins,
                                 rig::KeyedMotion& motion) {
@@ -70,19 +98,22 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
   times.back() = tb;
   rotations.front() = motion.rotation[a];
   rotations.back() = motion.rotation[b];
-  for (size_t i = 1; i < times.size(); ++i)
-    if (!(times[i] > times[i - 1])) return out;  // a route too fine for the span's time
+  drop_crowded_keys(times, rotations, path);
   // Keys at least as dense as the clip's, so that the pull has keys to move where the route is
   // short (between two equal poses it is one interval): the added keys lie on the route as glTF
   // plays it.
+  // Each interval is split from its far end back, between its own two keys (not the key just
+  // inserted after them, which would pile the new keys up against the first).
   for (size_t i = times.size() - 1; i-- > 0;) {
-    const int pieces = static_cast<int>(std::ceil((times[i + 1] - times[i]) / kDenseSpacing - kSpacingSlack));
+    const double t0 = times[i], t1 = times[i + 1];
+    const std::vector<Quat> r0 = rotations[i], r1 = rotations[i + 1];
+    const int pieces = static_cast<int>(std::ceil((t1 - t0) / kDenseSpacing - kSpacingSlack));
     for (int p = pieces - 1; p >= 1; --p) {
       const double u = double(p) / pieces;
-      std::vector<Quat> between(rotations[i].size());
-      for (size_t j = 0; j < between.size(); ++j) between[j] = rotations[i][j].slerp(u, rotations[i + 1][j]).normalized();
+      std::vector<Quat> between(r0.size());
+      for (size_t j = 0; j < between.size(); ++j) between[j] = r0[j].slerp(u, r1[j]).normalized();
       const auto at = static_cast<std::ptrdiff_t>(i + 1);
-      times.insert(times.begin() + at, times[i] + u * (times[i + 1] - times[i]));
+      times.insert(times.begin() + at, t0 + u * (t1 - t0));
       path.insert(path.begin() + at, pose_near(skeleton, between, path[i]));
       rotations.insert(rotations.begin() + at, between);
     }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <map>
 
 #include "io/character.h"
 #include "io/glb_edit.h"
@@ -102,6 +103,52 @@ TEST_P(RealRigCapsules, DoNotDependOnWhereTheRootIs) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Exporters, RealRigCapsules, ::testing::Range(0, static_cast<int>(testing::exporter_styles().size())),
+                         [](const ::testing::TestParamInfo<int>& info) { return testing::exporter_styles()[info.param].name; });
+
+}  // namespace
+}  // namespace untangle
+
+namespace untangle {
+namespace {
+
+// The same character in every exporter's layout has the same capsules as in the plainest one
+// (COLLADA2GLTF's: one skin, identity frames): radii are fitted from the skin, so they must not
+// depend on how the file cuts it into meshes (Ready Player Me repeats the vertices along every cut,
+// which made thin fingers look well supported: 34 capsules there against 31), nor on frames, names
+// or scale.
+class RealRigLayouts : public ::testing::TestWithParam<int> {};
+
+TEST_P(RealRigLayouts, GiveTheSameCapsules) {
+  const testing::ExporterStyle e = testing::exporter_styles()[GetParam()];
+  const test::TempDir dir("layouts");
+  testing::RealRigShape shape;
+  shape.fingers = true;
+  const mesh::CharacterModel model = testing::real_rig_model(shape);
+  const io::Character plain = test::load_ok(testing::write_rig(model, testing::collada2gltf_style(), dir.path, "plain"));
+  const io::Character other = test::load_ok(testing::write_rig(model, e.style, dir.path, e.name));
+  EXPECT_EQ(other.skin.positions.size(), plain.skin.positions.size()) << "skin vertices";
+  // Segments named in the model's terms: layouts name (and, with helper bones, number) joints apart.
+  auto radii = [&](const io::Character& ch, const io::WriteStyle& style) {
+    std::map<std::string, std::string> model_name;
+    for (const rig::Joint& j : model.joints) model_name[testing::loaded_name(model, style, j.name)] = j.name;
+    auto named = [&](int joint) {
+      const std::string& n = ch.skeleton.joint(joint).name;
+      return model_name.count(n) ? model_name[n] : n;
+    };
+    std::map<std::string, double> out;
+    for (const rig::Segment& s : rig::build_body(ch.skeleton).segments)
+      out[named(s.joint) + (s.child < 0 ? " tip" : "->" + named(s.child))] = s.radius;
+    return out;
+  };
+  const std::map<std::string, double> a = radii(plain, testing::collada2gltf_style()), b = radii(other, e.style);
+  EXPECT_EQ(b.size(), a.size());
+  for (const auto& [name, radius] : a) {
+    ASSERT_TRUE(b.count(name)) << name << " has no capsule in " << e.name << "'s layout";
+    EXPECT_NEAR(b.at(name), radius, 1e-6) << name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Exporters, RealRigLayouts, ::testing::Range(0, static_cast<int>(testing::exporter_styles().size())),
                          [](const ::testing::TestParamInfo<int>& info) { return testing::exporter_styles()[info.param].name; });
 
 }  // namespace

@@ -33,17 +33,6 @@ Rig fingered_rig(const std::string& dir, const io::WriteStyle& style) {
   return rig;
 }
 
-// The left arm forward, the forearm folded back so that the hand sits inside the chest: the
-// wrist 5 cm inside the chest's surface, the hand's capsule beyond it about 12 cm deep.
-VecX hand_in_chest(const rig::Skeleton& s, const VecX& q, const mesh::CharacterModel& m, const io::WriteStyle& style) {
-  const Vec3 d1 = Vec3(0, -0.3, 1).normalized();
-  const Vec3 elbow = Vec3(0.19, 1.47, 0) + 0.28 * d1;
-  const Vec3 d2 = (Vec3(0.02, 1.32, 0.02) - elbow).normalized();
-  // Arm and forearm bones point along +x at rest (T-pose, left = +x).
-  return testing::turn_bones(s, q, {{testing::loaded_name(m, style, "LeftArm"), from_to(Vec3::UnitX(), d1)},
-                                    {testing::loaded_name(m, style, "LeftForeArm"), from_to(Vec3::UnitX(), d2)}});
-}
-
 class RealRigCli : public ::testing::TestWithParam<int> {};
 
 TEST_P(RealRigCli, AHandInsideTheChestIsRefused) {
@@ -54,7 +43,7 @@ TEST_P(RealRigCli, AHandInsideTheChestIsRefused) {
   const mesh::CharacterModel model = testing::real_rig_model(shape);
   const std::string rig_file = testing::write_rig(model, e.style, dir.path, e.name);
   const io::Character ch = load_ok(rig_file);
-  const VecX q = hand_in_chest(ch.skeleton, ch.pose, model, e.style);
+  const VecX q = testing::hand_in_chest(ch.skeleton, ch.pose, model, e.style);
   const rig::Body body = rig::build_body(ch.skeleton);
   const solver::EnergySample sample = solver::RepulsiveEnergy(ch.skeleton, body).evaluate(q);
   EXPECT_LT(sample.min_clearance, -0.08) << "the hand's capsules are deep in the chest's";

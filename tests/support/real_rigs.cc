@@ -209,6 +209,16 @@ VecX turn_bones(const rig::Skeleton& skeleton, const VecX& q, const std::vector<
   return out;
 }
 
+VecX hand_in_chest(const rig::Skeleton& skeleton, const VecX& q, const mesh::CharacterModel& model,
+                   const io::WriteStyle& style) {
+  const Vec3 d1 = Vec3(0, -0.3, 1).normalized();
+  const Vec3 elbow = Vec3(0.19, 1.47, 0) + 0.28 * d1;
+  const Vec3 d2 = (Vec3(0.02, 1.32, 0.02) - elbow).normalized();
+  // Arm and forearm bones point along +x at rest (T-pose, left = +x).
+  return turn_bones(skeleton, q, {{loaded_name(model, style, "LeftArm"), Quat::FromTwoVectors(Vec3::UnitX(), d1)},
+                                  {loaded_name(model, style, "LeftForeArm"), Quat::FromTwoVectors(Vec3::UnitX(), d2)}});
+}
+
 VecX within_limits(const rig::Skeleton& skeleton, const VecX& q) {
   VecX out = q;
   for (int j = 1; j < skeleton.joint_count(); ++j) {

@@ -47,6 +47,12 @@ std::vector<ExporterStyle> exporter_styles();
 // local rotations from `q`). What an animator means by "swing the arm forward 40 degrees".
 VecX turn_bones(const rig::Skeleton& skeleton, const VecX& q, const std::vector<std::pair<std::string, Quat>>& turns);
 
+// The left arm forward, the forearm folded back so that the hand sits inside the chest: the wrist
+// 5 cm inside the chest's surface, the hand's capsule beyond it about 12 cm deep. Joints of
+// `model` written in `style` (names as loaded_name gives them).
+VecX hand_in_chest(const rig::Skeleton& skeleton, const VecX& q, const mesh::CharacterModel& model,
+                   const io::WriteStyle& style);
+
 // The legal pose nearest to q: each joint with limits gets the coordinates inside its box (locked
 // axes at their value) whose rotation is nearest to q's, trying both Euler solutions.
 VecX within_limits(const rig::Skeleton& skeleton, const VecX& q);
