@@ -50,7 +50,8 @@ ClipSmoothness measure_samples(const rig::KeyedMotion& clip, const SmoothnessGri
       if (i >= 2) out.sharpest_corner = std::max(out.sharpest_corner, (velocity - before_previous).norm());
       out.sharpest_corner = std::max(out.sharpest_corner, change.norm());
       if (change.norm() > floor) {
-        if (last_change.dot(change) < 0.0) ++out.jitter;
+        const double smaller = std::min(last_change.norm(), change.norm()), larger = std::max(last_change.norm(), change.norm());
+        if (last_change.dot(change) < 0.0 && smaller >= kJitterComparable * larger) ++out.jitter;
         last_change = change;
       }
       before_previous = previous;

@@ -24,6 +24,10 @@ namespace untangle::solver {
 
 constexpr double kSmoothnessRate = 120.0;  // samples per second: finer than any display's frames
 constexpr double kJitterFloor = 0.02;      // rad/s: velocity changes below this are noise, not jitter
+// A reversal is back and forth only between changes of like size: the smaller at least this
+// fraction of the larger. A limb's gentle curve beside a kink points against the kink (0.02 rad/s
+// against 1.1 on a repaired swing, a fiftieth); a wobble on a sway alternates 0.2 and 1.0.
+constexpr double kJitterComparable = 0.1;
 
 struct ClipSmoothness {
   double sharpest_corner = 0.0;  // rad/s: the largest change of one joint's angular velocity between samples

@@ -115,8 +115,11 @@ class ClipPull {
   void pull_joint(int j) {
     const double ta = route_.times.front(), tb = route_.times.back();
     const ClipSmoothness before = joint_smoothness(route_, j, ta, tb);
-    // The joint's corners are held to the clip's sharpest of any joint, its jitter to its own.
-    ClipSmoothness bound = joint_smoothness(clip_, j, ta, tb);
+    // The joint's corners are held to the clip's sharpest of any joint. Its jitter is not held
+    // here: held to its own it often could not follow the clip at all (bench pair 1 changed the
+    // clip by 0.40 rad, against 0.25, and reversed more: 13 against 8); the B-spline pull after
+    // this holds every joint's jitter, and verify's figures are what the report gives.
+    ClipSmoothness bound;
     bound.sharpest_corner = clip_corner_;
     const std::vector<VecX> saved_path = path_;
     for (const double fraction : kJointPullFractions) {
@@ -126,7 +129,7 @@ class ClipPull {
         path_[i] = pose_near(skeleton_, route_.rotation[i], path_[i]);
         holds = allowed(i, path_[i]);
       }
-      if (holds && no_rougher(before, joint_smoothness(route_, j, ta, tb), bound, true) &&
+      if (holds && no_rougher(before, joint_smoothness(route_, j, ta, tb), bound, false) &&
           clear_between(checker_, route_.times, route_.rotation, 1, n_ - 2, route_.interpolation, margin_))
         return;
       path_ = saved_path;
