@@ -12,7 +12,7 @@ namespace untangle::mesh {
 // with the same weights, in any order) into the first of them, and points every triangle at the
 // merged vertices; triangles that lose a corner to the merge, or that name a vertex the skin does
 // not have, are dropped. Copies that differ by float rounding stay apart: exporters write the
-// copies of one vertex from the same floats.
+// copies of one vertex from the same floats. Vertices at no finite position are left as they are.
 // Returns how many vertices were merged away.
 int weld_coincident_vertices(rig::SkinMesh& skin);
 

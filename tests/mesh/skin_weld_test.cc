@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 namespace untangle::mesh {
 namespace {
 
@@ -49,6 +52,14 @@ TEST(SkinWeld, DifferentWeightsOrPositionsStayApart) {
   skin.positions[4].x() = std::nextafter(1.0, 2.0);  // the second copy of c, off by one float step
   EXPECT_EQ(weld_coincident_vertices(skin), 0);
   EXPECT_EQ(skin.positions.size(), 6u);
+}
+
+TEST(SkinWeld, VerticesAtNoFinitePositionAreLeftAlone) {
+  rig::SkinMesh skin = split_square();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  skin.positions[0] = skin.positions[3] = Vec3(nan, 0, 0);
+  EXPECT_EQ(weld_coincident_vertices(skin), 1) << "only c's copies";
+  EXPECT_EQ(skin.positions.size(), 5u);
 }
 
 TEST(SkinWeld, TrianglesThatCollapseOrPointOutsideAreDropped) {
