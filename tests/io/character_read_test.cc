@@ -52,9 +52,11 @@ TEST(LoadCharacter, BenchRig) {
   EXPECT_TRUE(s.joint(s.find("LeftForeArm")).offset.isApprox(Vec3(0.28, 0, 0), 1e-12));
   const auto p = positions_by_name(s, rig.pose);
   EXPECT_NEAR(p.at("HeadEnd").y(), 1.0 + 0.1 + 0.2 + 0.2 + 0.1 + 0.2, 1e-9);
-  // The skin: one primitive of the capsule body, weights normalised, joints in range.
-  EXPECT_EQ(rig.skin.positions.size(), 2100u);
-  EXPECT_EQ(rig.skin.triangles.size(), 11340u / 3);
+  // The skin: one primitive of the capsule body, weights normalised, joints in range. The file's
+  // 2,100 vertices repeat 148 where capsules' seams meet (welded, mesh/skin_weld.h), and 96 of its
+  // 3,780 triangles have no area (two of their corners are copies of one vertex).
+  EXPECT_EQ(rig.skin.positions.size(), 2100u - 148u);
+  EXPECT_EQ(rig.skin.triangles.size(), 11340u / 3 - 96u);
   for (size_t v = 0; v < rig.skin.weights.size(); ++v) {
     EXPECT_NEAR(rig.skin.weights[v].sum(), 1.0, 1e-6);
     for (int k = 0; k < 4; ++k) EXPECT_LT(rig.skin.joints[v][k], 22);
@@ -217,15 +219,11 @@ TEST(LoadCharacter, SeveralMeshesAndPrimitivesShareTheSkin) {
   split.write_glb(tmp.path + "/split.glb");
   const Character a = load_ok(tmp.path + "/one.glb");
   const Character b = load_ok(tmp.path + "/split.glb");
-  ASSERT_EQ(b.skin.positions.size(), 4 * a.skin.positions.size());
+  // Every primitive is read; the copies' vertices are the first's (welded), so each copy's
+  // triangles name the first copy's vertices.
+  ASSERT_EQ(b.skin.positions.size(), a.skin.positions.size());
   ASSERT_EQ(b.skin.triangles.size(), 4 * a.skin.triangles.size());
-  const int n = static_cast<int>(a.skin.positions.size());
-  for (size_t t = 0; t < b.skin.triangles.size(); ++t) {
-    const int part = static_cast<int>(t / a.skin.triangles.size());  // which copy this triangle belongs to
-    for (int k = 0; k < 3; ++k) {
-      EXPECT_EQ(b.skin.triangles[t][k] - part * n, a.skin.triangles[t % a.skin.triangles.size()][k]);
-    }
-  }
+  for (size_t t = 0; t < b.skin.triangles.size(); ++t) EXPECT_EQ(b.skin.triangles[t], a.skin.triangles[t % a.skin.triangles.size()]);
   // Duplicated vertices leave the fitted radii where they were.
   for (const char* name : {"LeftForeArm", "LeftLeg"}) {
     const int j = a.skeleton.find(name);
@@ -315,7 +313,7 @@ TEST(LoadCharacter, ReadsStridedVertexData) {
   const Character plain = load_ok(bench("rig.glb"));
   const Character c = load_ok(dir + "/strided.glb");
   ASSERT_EQ(c.skin.positions.size(), plain.skin.positions.size());
-  for (size_t v = 0; v < count; v += 97) EXPECT_EQ(c.skin.positions[v], plain.skin.positions[v]) << v;
+  for (size_t v = 0; v < c.skin.positions.size(); v += 97) EXPECT_EQ(c.skin.positions[v], plain.skin.positions[v]) << v;
 }
 
 }  // namespace
