@@ -4,8 +4,8 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
-#include <tuple>
 #include <numeric>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -41,8 +41,8 @@ int weld_coincident_vertices(rig::SkinMesh& skin) {
   if (n < 2 || skin.joints.size() != skin.positions.size() || skin.weights.size() != skin.positions.size()) return 0;
   // Sorted by a hash of the position's bits, copies are neighbours; sorting integers keeps this a
   // small part of loading a character (it runs on every load: 60 us of the 2.2 ms that loading a
-  // 2,000-vertex benchmark pose takes).
-  // A vertex at no finite position is no copy of anything (and would break the ordering).
+  // 2,000-vertex benchmark pose takes). A vertex at no finite position is no copy of anything (and
+  // would break the ordering).
   std::vector<std::pair<std::uint64_t, int>> order;
   order.reserve(n);
   for (int v = 0; v < n; ++v)

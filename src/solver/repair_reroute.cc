@@ -20,10 +20,10 @@ constexpr double kGrowths[] = {0.5, 0.25, 0.0};
 // Interpolation step lengths tried for a route (radians; the first is the solver's default).
 constexpr double kRouteSteps[] = {0.05, 0.035, 0.07};
 
-// Route keys closer than this in time are thinned (seconds): a route that starts with the
-// solver's tiny first steps, timed by arc length, puts keys 1e-12 s apart, which glTF's float key
-// times cannot hold. A millisecond is a thirtieth of a 30 fps frame, and floats resolve it in
-// clips of up to two hours.
+// Route keys closer than this in time are thinned (seconds): two route poses nearly alike, timed by
+// arc length, would get key times closer than glTF's float times hold, and the clip could not be
+// written ("key times collide in float"). A millisecond is a thirtieth of a 30 fps frame, and
+// floats resolve it in clips of up to two hours.
 constexpr double kMinRouteKeySpacing = 1e-3;
 
 // Drops the route's inner keys that fall within kMinRouteKeySpacing of the key kept before them
