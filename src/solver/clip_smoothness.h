@@ -13,8 +13,9 @@
 //   turns by its whole jump in speed.
 // - jitter is the velocity changing back and forth: per joint, the times a_i points against the
 //   joint's previous velocity change (an angle over 90 degrees) and is of like size to it
-//   (kJitterComparable), counting only changes larger than kJitterFloor (a sway reverses twice a period, a limb swinging round a curve never; a clip that
-//   wobbles around its path reverses at nearly every key).
+//   (kJitterComparable), counting only changes larger than kJitterFloor (a sway reverses twice a
+//   period, a limb swinging round a curve never; a clip that wobbles around its path reverses at
+//   nearly every key).
 #include <vector>
 
 #include "core/types.h"
