@@ -74,9 +74,7 @@ class RealRigCapsules : public ::testing::TestWithParam<int> {};
 TEST_P(RealRigCapsules, DoNotDependOnWhereTheRootIs) {
   const testing::ExporterStyle e = testing::exporter_styles()[GetParam()];
   const test::TempDir dir("root_moved");
-  testing::RealRigShape shape;
-  shape.fingers = true;
-  const std::string file = testing::write_rig(testing::real_rig_model(shape), e.style, dir.path, "rig");
+  const std::string file = testing::write_rig(testing::fingered_rig_model(), e.style, dir.path, "rig");
   test::GltfParts parts = test::GltfParts::read_glb(file);
   auto& hips = parts.json["nodes"][testing::root_node_index(e.style)];
   const Quat turn(Eigen::AngleAxisd(20.0 * kDegToRad, Vec3(0.3, 1.0, 0.2).normalized()));
@@ -121,9 +119,7 @@ class RealRigLayouts : public ::testing::TestWithParam<int> {};
 TEST_P(RealRigLayouts, GiveTheSameCapsules) {
   const testing::ExporterStyle e = testing::exporter_styles()[GetParam()];
   const test::TempDir dir("layouts");
-  testing::RealRigShape shape;
-  shape.fingers = true;
-  const mesh::CharacterModel model = testing::real_rig_model(shape);
+  const mesh::CharacterModel model = testing::fingered_rig_model();
   const io::Character plain = test::load_ok(testing::write_rig(model, testing::collada2gltf_style(), dir.path, "plain"));
   const io::Character other = test::load_ok(testing::write_rig(model, e.style, dir.path, e.name));
   EXPECT_EQ(other.skin.positions.size(), plain.skin.positions.size()) << "skin vertices";

@@ -26,9 +26,7 @@ struct Rig {
 };
 
 Rig fingered_rig(const std::string& dir, const io::WriteStyle& style) {
-  testing::RealRigShape shape;
-  shape.fingers = true;
-  Rig rig{testing::real_rig_model(shape), style, {}};
+  Rig rig{testing::fingered_rig_model(), style, {}};
   rig.character = load_ok(testing::write_rig(rig.model, style, dir, "rig"));
   return rig;
 }
@@ -38,9 +36,7 @@ class RealRigCli : public ::testing::TestWithParam<int> {};
 TEST_P(RealRigCli, AHandInsideTheChestIsRefused) {
   const testing::ExporterStyle e = testing::exporter_styles()[GetParam()];
   const TempDir dir("hand_in_chest");
-  testing::RealRigShape shape;
-  shape.fingers = true;
-  const mesh::CharacterModel model = testing::real_rig_model(shape);
+  const mesh::CharacterModel model = testing::fingered_rig_model();
   const std::string rig_file = testing::write_rig(model, e.style, dir.path, e.name);
   const io::Character ch = load_ok(rig_file);
   const VecX q = testing::hand_in_chest(ch.skeleton, ch.pose, model, e.style);

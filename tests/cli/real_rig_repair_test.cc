@@ -17,9 +17,7 @@ class RealRigRepair : public ::testing::TestWithParam<int> {};
 TEST_P(RealRigRepair, AHandSwungThroughTheChestIsRepairedAsSmoothAsItWas) {
   const testing::ExporterStyle e = testing::exporter_styles()[GetParam()];
   const TempDir dir("real_repair");
-  testing::RealRigShape shape;
-  shape.fingers = true;
-  const mesh::CharacterModel model = testing::real_rig_model(shape);
+  const mesh::CharacterModel model = testing::fingered_rig_model();
   const io::Character ch = load_ok(testing::write_rig(model, e.style, dir.path, e.name));
   rig::Motion swing;
   swing.fps = 1.0;

@@ -131,6 +131,12 @@ io::WriteStyle bare_style(const char* generator) {
 }
 }  // namespace
 
+mesh::CharacterModel fingered_rig_model() {
+  RealRigShape shape;
+  shape.fingers = true;
+  return real_rig_model(shape);
+}
+
 io::WriteStyle blender_mixamo_style() {
   io::WriteStyle s = bare_style("Khronos glTF Blender I/O (shape only)");
   s.prefix = "mixamorig:";

@@ -22,6 +22,8 @@ struct RealRigShape {
 // A humanoid (T-pose, y up, metres, facing +z, left = +x) with Mixamo's joint names, its VTK
 // surface and OpenMesh skin weights. Rest rotations identity; no limits.
 mesh::CharacterModel real_rig_model(const RealRigShape& shape);
+// The 65-joint Mixamo-shaped rig with skinned fingers: the shape most tests write in each layout.
+mesh::CharacterModel fingered_rig_model();
 
 struct ExporterStyle {
   std::string name;
