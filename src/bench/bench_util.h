@@ -14,7 +14,8 @@ double ms_since(Clock::time_point t);
 // The middle value (the mean of the two middle ones for an even count); 0 for none.
 double median(std::vector<double> v);
 
-// Loads a benchmark file, or exits 2 naming it: a missing benchmark leaves nothing to measure.
+// Loads a benchmark file without its skin mesh (io::LoadParts), or exits 2 naming it: a missing
+// benchmark leaves nothing to measure.
 io::Character load_or_die(const std::string& path);
 
 // DIR/FOLDER/pose_00I.glb

@@ -13,9 +13,9 @@
 namespace untangle::cli {
 
 namespace {
-StatusOr<LoadedPose> load_one_input(const Options& options) {
+StatusOr<LoadedPose> load_one_input(const Options& options, const io::LoadParts& parts) {
   if (options.inputs.size() != 1) return invalid_input(options.command + " takes one file; see untangle-cli --help");
-  return load_pose(options.inputs[0], options);
+  return load_pose(options.inputs[0], options, parts);
 }
 
 // A check that ran out of its budget decided nothing: the motion is neither clean nor shown to
@@ -48,7 +48,7 @@ int report_undecided(const Options& options, const rig::Body& body, const io::Na
 
 int run_verify(const Options& options) {
   const auto start = std::chrono::steady_clock::now();
-  StatusOr<LoadedPose> loaded = load_one_input(options);
+  StatusOr<LoadedPose> loaded = load_one_input(options, kCapsulesOnly);
   if (!loaded.is_ok()) return report_error(loaded.status(), options.json);
   const std::string& path = options.inputs[0];
   const io::Character* character = &loaded->character;
@@ -101,7 +101,7 @@ int run_verify(const Options& options) {
 }
 
 int run_info(const Options& options) {
-  StatusOr<LoadedPose> loaded = load_one_input(options);
+  StatusOr<LoadedPose> loaded = load_one_input(options, {});  // info measures the skin's coverage
   if (!loaded.is_ok()) return report_error(loaded.status(), options.json);
   const std::string& path = options.inputs[0];
   const io::Character* character = &loaded->character;

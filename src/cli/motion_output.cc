@@ -24,7 +24,8 @@ Status require_clear(const LoadedPose& loaded, const VecX& q, const std::string&
   return invalid_input(m.str());
 }
 
-StatusOr<io::Character> load_character_with_limits(const std::string& path, const Options& options) {
+StatusOr<io::Character> load_character_with_limits(const std::string& path, const Options& options,
+                                                   const io::LoadParts& parts) {
   std::vector<io::LimitOverride> limits;
   if (!options.limits_file.empty()) {
     auto read = io::read_limits_file(options.limits_file);
@@ -34,11 +35,11 @@ StatusOr<io::Character> load_character_with_limits(const std::string& path, cons
   io::LoadLimits bounds;
   bounds.max_joints = options.max_joints;
   bounds.max_keys = options.max_keys;
-  return io::load_character(path, limits, bounds);
+  return io::load_character(path, limits, bounds, parts);
 }
 
-StatusOr<LoadedPose> load_pose(const std::string& path, const Options& options) {
-  StatusOr<io::Character> character = load_character_with_limits(path, options);
+StatusOr<LoadedPose> load_pose(const std::string& path, const Options& options, const io::LoadParts& parts) {
+  StatusOr<io::Character> character = load_character_with_limits(path, options, parts);
   if (!character.is_ok()) return character.status();
   LoadedPose loaded{std::move(character.value()), {}};
   loaded.body = rig::build_body(loaded.character.skeleton);
@@ -57,8 +58,8 @@ Status require_clear_start(const LoadedPose& loaded) {
   return require_clear(loaded, loaded.character.pose, path);
 }
 
-StatusOr<LoadedPose> load_clear_pose(const std::string& path, const Options& options) {
-  StatusOr<LoadedPose> read = load_pose(path, options);
+StatusOr<LoadedPose> load_clear_pose(const std::string& path, const Options& options, const io::LoadParts& parts) {
+  StatusOr<LoadedPose> read = load_pose(path, options, parts);
   if (!read.is_ok()) return read.status();
   const Status clear = require_clear_start(*read);
   if (!clear.is_ok()) return clear;

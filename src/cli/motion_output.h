@@ -20,19 +20,23 @@ struct LoadedPose {
   rig::Body body;
 };
 
+// What the commands that only pose capsules load: no skin mesh unless capsules are fitted from it.
+inline constexpr io::LoadParts kCapsulesOnly{false};
+
 // Loads `path` (with the --limits file of `options`, if any); fails naming the file when it cannot
 // be read.
-StatusOr<io::Character> load_character_with_limits(const std::string& path, const Options& options);
+StatusOr<io::Character> load_character_with_limits(const std::string& path, const Options& options,
+                                                   const io::LoadParts& parts = {});
 
 // load_character_with_limits, and builds the body.
-StatusOr<LoadedPose> load_pose(const std::string& path, const Options& options);
+StatusOr<LoadedPose> load_pose(const std::string& path, const Options& options, const io::LoadParts& parts = {});
 
 // Fails, naming the file, when the body has no pair or the loaded pose already has two capsules
 // touching or overlapping.
 Status require_clear_start(const LoadedPose& loaded);
 
 // load_pose, then require_clear_start.
-StatusOr<LoadedPose> load_clear_pose(const std::string& path, const Options& options);
+StatusOr<LoadedPose> load_clear_pose(const std::string& path, const Options& options, const io::LoadParts& parts = {});
 
 // Checks that `q` of `path` is clear, naming the two closest segments if not.
 Status require_clear(const LoadedPose& loaded, const VecX& q, const std::string& path);

@@ -28,7 +28,8 @@ struct Character {
   std::string path;                    // the file it came from, for messages
   rig::Skeleton skeleton;              // radii filled (from extras or fitted from the skin)
   VecX pose;                           // q of the file's node rotations (skeleton.h)
-  rig::SkinMesh skin;                  // every skinned primitive of the character's skins, rest pose (q = 0), world
+  rig::SkinMesh skin;                  // every skinned primitive of the character's skins, rest pose (q = 0), world;
+                                       // empty when the load asked for no skin (LoadParts) and fitted none
   std::vector<NamedAnimation> animations;
   std::vector<std::string> notes;      // what the loader folded, fitted, merged or skipped
   std::vector<int> joint_nodes;        // glTF node index of each skeleton joint
@@ -60,11 +61,21 @@ struct LoadLimits {
   int max_keys = kDefaultMaxKeys;      // animation key times of the file, each animation's union counted
 };
 
+// What a caller needs of the skin beyond the capsules. Placing it in the rest pose and welding it
+// is nearly half of a load's time (0.65 of the 1.4 ms a 2,000-vertex benchmark pose takes), and
+// the solving commands only pose capsules. Either way the skin is read and checked (its weights decide the
+// skeleton), so a file is refused or taken alike.
+struct LoadParts {
+  // Character::skin filled (the editor draws it, info measures its coverage, export-vtk writes
+  // it). Off, it is filled only when capsules are fitted from it, and is otherwise empty.
+  bool skin = true;
+};
+
 // Reads a .glb or .gltf (embedded or external buffers). Errors name the file and the problem.
 // `limits` (optional) override the named joints' limits; a name the skeleton lacks is an error.
 // A file past `bounds` is refused with a sentence naming the bound, the count found and the flag.
 StatusOr<Character> load_character(const std::string& path, const std::vector<LimitOverride>& limits = {},
-                                   const LoadLimits& bounds = {});
+                                   const LoadLimits& bounds = {}, const LoadParts& parts = {});
 
 // Two files hold one character when each bone's length (Joint::offset norm) and capsule radius
 // (Joint::radius) agree within the larger of these. Exporters round (single precision, a few

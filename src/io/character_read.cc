@@ -26,20 +26,32 @@ constexpr double kLimitSlack = 1e-6;
 
 // Capsules the file does not give come from the skin. A file that gives capsule radii states its
 // capsules: tips are then only those it gives.
-void fit_missing_capsules(const std::vector<JointExtras>& extras, std::vector<rig::Joint>& joints,
+struct CapsulesToFit {
+  std::vector<int> missing;  // joints whose segment has no radius in the file
+  bool tips = false;         // the file gives no radius and no tip: every tip is fitted
+  bool any() const { return tips || !missing.empty(); }
+};
+
+CapsulesToFit capsules_to_fit(const std::vector<JointExtras>& extras) {
+  CapsulesToFit out;
+  bool any_radius = false, any_tip = false;
+  for (size_t j = 1; j < extras.size(); ++j) {
+    any_radius = any_radius || extras[j].has_radius;
+    if (!extras[j].has_radius) out.missing.push_back(static_cast<int>(j));
+  }
+  for (const JointExtras& e : extras) any_tip = any_tip || e.has_tip;
+  out.tips = !any_radius && !any_tip;
+  return out;
+}
+
+void fit_missing_capsules(const CapsulesToFit& to_fit, std::vector<rig::Joint>& joints,
                           const Eigen::Isometry3d& root_frame, Character& ch) {
   const int count = static_cast<int>(joints.size());
   ch.radius_fitted.assign(count, false);
   ch.tip_fitted.assign(count, false);
-  bool any_radius = false, any_tip = false;
-  std::vector<int> missing;
-  for (int j = 1; j < count; ++j) {
-    any_radius = any_radius || extras[j].has_radius;
-    if (!extras[j].has_radius) missing.push_back(j);
-  }
-  for (int j = 0; j < count; ++j) any_tip = any_tip || extras[j].has_tip;
-  const bool fit_tips = !any_radius && !any_tip;
-  if (!missing.empty() || fit_tips) {
+  const std::vector<int>& missing = to_fit.missing;
+  const bool fit_tips = to_fit.tips;
+  if (to_fit.any()) {
     const double min_length = rig::kMinSegmentFraction * rig::rest_height(ch.skeleton);
     int refused = 0;
     const mesh::CapsuleFit fit = mesh::fit_capsules_area_weighted(ch.skeleton, ch.skin, min_length, nullptr, &refused);
@@ -134,7 +146,7 @@ void note_pose_outside_limits(Character& ch) {
 }  // namespace
 
 StatusOr<Character> load_character(const std::string& path, const std::vector<LimitOverride>& limits,
-                                   const LoadLimits& bounds) {
+                                   const LoadLimits& bounds, const LoadParts& parts) {
   // A motion-capture take opens as the character import-bvh would make of it (bvh_import.h).
   if (has_bvh_extension(path)) return load_bvh_character(path, limits, bounds);
   auto doc_or = read_document(path, bounds.max_joints);
@@ -168,10 +180,12 @@ StatusOr<Character> load_character(const std::string& path, const std::vector<Li
   const Eigen::Isometry3d& root_frame = bound->root_frame;
   ch.node_scale = bound->node_scale;
   ch.skeleton = rig::Skeleton(joints, root_frame);
-  ch.skin = place_skin(*raw, *skins, *bound, parents, world);
-  mesh::weld_coincident_vertices(ch.skin);  // capsules and statistics must not depend on how the file cut the skin
-
-  fit_missing_capsules(bound->extras, joints, root_frame, ch);
+  const CapsulesToFit to_fit = capsules_to_fit(bound->extras);
+  if (parts.skin || to_fit.any()) {
+    ch.skin = place_skin(*raw, *skins, *bound, parents, world);
+    mesh::weld_coincident_vertices(ch.skin);  // capsules and statistics must not depend on how the file cut the skin
+  }
+  fit_missing_capsules(to_fit, joints, root_frame, ch);
   if (Status s = apply_limits(limits, joints, root_frame, path, ch); !s.is_ok()) return s;
   const SkeletonMap& map = bound->map;
   ch.pose = VecX::Zero(ch.skeleton.coordinate_count());

@@ -144,9 +144,12 @@ StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& ski
             if (w > 0.0) influences.emplace_back(w, s);
           }
         }
-        // More than four influences: keep the four strongest (SkinMesh holds four).
-        std::stable_sort(influences.begin(), influences.end(),
-                         [](const Influence& a, const Influence& b) { return a.first > b.first; });
+        // More than four influences: keep the four strongest (SkinMesh holds four). Strongest
+        // first, equal weights in the file's order: an insertion sort, since std::stable_sort
+        // asks the heap for a buffer at every vertex.
+        for (size_t a = 1; a < influences.size(); ++a)
+          for (size_t b = a; b > 0 && influences[b].first > influences[b - 1].first; --b)
+            std::swap(influences[b], influences[b - 1]);
         std::array<int, 4> nodes{-1, -1, -1, -1};
         Vec4 weights = Vec4::Zero();
         for (int k = 0; k < 4 && k < static_cast<int>(influences.size()); ++k) {
@@ -200,6 +203,9 @@ rig::SkinMesh place_skin(const RawSkin& raw, const CharacterSkins& skins, const 
   };
   rig::SkinMesh skin;
   skin.triangles = raw.triangles;
+  skin.positions.reserve(raw.positions.size());
+  skin.joints.reserve(raw.positions.size());
+  skin.weights.reserve(raw.positions.size());
   for (size_t v = 0; v < raw.positions.size(); ++v) {
     Vec3 placed = Vec3::Zero();
     std::array<int, 4> js{0, 0, 0, 0};

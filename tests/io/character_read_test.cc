@@ -198,6 +198,34 @@ TEST(LoadCharacter, MissingRadiiAreFittedFromTheSkin) {
   for (int j = 0; j < s.joint_count(); ++j) EXPECT_LT(s.joint(j).tip_radius, 0.0) << s.joint(j).name;
 }
 
+// The solving commands load no skin mesh (LoadParts): the same character either way, and the skin
+// still comes when capsules are fitted from it.
+TEST(LoadCharacter, CapsulesOnlyLoadGivesTheSameCharacterWithoutTheSkin) {
+  const test::TempDir tmp("parts");
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  parts.json["nodes"][parts.node("LeftForeArm")]["extras"].erase("radius");
+  parts.write_glb(tmp.path + "/one_fitted.glb");
+  for (const std::string path : {bench("pairs/pose_006.glb"), tmp.path + "/one_fitted.glb"}) {
+    const Character full = load_ok(path);
+    auto light = load_character(path, {}, {}, LoadParts{false});
+    ASSERT_TRUE(light.is_ok()) << light.status().message();
+    const rig::Skeleton &a = full.skeleton, &b = light->skeleton;
+    ASSERT_EQ(a.joint_count(), b.joint_count()) << path;
+    for (int j = 0; j < a.joint_count(); ++j) {
+      EXPECT_EQ(a.joint(j).name, b.joint(j).name);
+      EXPECT_EQ(a.joint(j).radius, b.joint(j).radius) << path << " " << a.joint(j).name;
+      EXPECT_EQ(a.joint(j).tip_radius, b.joint(j).tip_radius) << path << " " << a.joint(j).name;
+      EXPECT_EQ(a.joint(j).offset, b.joint(j).offset);
+    }
+    EXPECT_EQ(full.pose, light->pose);
+    EXPECT_EQ(full.notes, light->notes) << path;
+    EXPECT_EQ(full.radius_fitted, light->radius_fitted);
+    EXPECT_FALSE(full.skin.positions.empty());
+    const bool fitted = path != bench("pairs/pose_006.glb");
+    EXPECT_EQ(light->skin.positions.size(), fitted ? full.skin.positions.size() : 0u) << path;
+  }
+}
+
 // Blender and Mixamo split a body over several meshes and primitives sharing one skin: all of them
 // make up the skin, each primitive's triangles index its own vertices, and fitting sees all.
 TEST(LoadCharacter, SeveralMeshesAndPrimitivesShareTheSkin) {

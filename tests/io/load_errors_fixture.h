@@ -19,7 +19,8 @@ class LoadErrors : public ::testing::Test {
   void SetUp() override { dir_ = make_temp_dir("errors"); }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
-  // Loads `path` and checks it fails with `code` and a message holding the path and `words`.
+  // Loads `path` and checks it fails with `code` and a message holding the path and `words`;
+  // loading without the skin mesh (io::LoadParts, as the solving commands do) fails alike.
   void expect_error(const std::string& path, StatusCode code, std::vector<std::string> words) {
     auto c = io::load_character(path);
     ASSERT_FALSE(c.is_ok()) << path << " loaded";
@@ -27,6 +28,9 @@ class LoadErrors : public ::testing::Test {
     const std::string& m = c.status().message();
     EXPECT_EQ(m.rfind(path, 0), 0u) << "message must start with the path: " << m;
     for (const std::string& w : words) EXPECT_NE(m.find(w), std::string::npos) << "'" << w << "' not in: " << m;
+    auto light = io::load_character(path, {}, {}, io::LoadParts{false});
+    ASSERT_FALSE(light.is_ok()) << path << " loaded without its skin mesh";
+    EXPECT_EQ(light.status().message(), m);
   }
 
   // A variant of the rig: edit its JSON/binary, write it, expect the error.
