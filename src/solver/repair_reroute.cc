@@ -20,6 +20,9 @@ constexpr double kGrowths[] = {0.5, 0.25, 0.0};
 // Interpolation step lengths tried for a route (radians; the first is the solver's default).
 constexpr double kRouteSteps[] = {0.05, 0.035, 0.07};
 
+// A route slowed at an end to the clip's speed there keeps at least this share of its even speed:
+// what it gives up at the ends it makes up in the middle (at most 2 - 2 kMinEndShare above even).
+constexpr double kMinEndShare = 0.25;
 // Route keys closer than this in time are thinned (seconds): two route poses nearly alike, timed by
 // arc length, would get key times closer than glTF's float times hold, and the clip could not be
 // written ("key times collide in float"). A millisecond is a thirtieth of a 30 fps frame, and
@@ -46,6 +49,31 @@ void drop_crowded_keys(std::vector<double>& times, std::vector<std::vector<Quat>
   times.resize(kept);
   rotations.resize(kept);
   path.resize(kept);
+}
+
+// The fastest any joint turns over [t0, t1] of the clip as glTF plays it, from its rotations at the
+// two instants (rad/s).
+double fastest_turn(const std::vector<Quat>& r0, const std::vector<Quat>& r1, double seconds) {
+  double fastest = 0.0;
+  for (size_t j = 0; j < r0.size(); ++j) fastest = std::max(fastest, rig::rotation_angle_between(r0[j], r1[j]));
+  return seconds > 0.0 ? fastest / seconds : 0.0;
+}
+
+// Where along [0, 1] of the route's time a pose at arc fraction `sigma` falls, when the route's
+// speed is share_a, share_b (of the even speed) at its ends and rises smoothly between them:
+// w(u) = share_a (1 - u) + share_b u + (2 - share_a - share_b) sin^2(pi u), whose mean is 1, so
+// the route still takes the whole span. Its integral is inverted by bisection (it only grows).
+double time_at_arc(double sigma, double share_a, double share_b) {
+  const double bump = 2.0 - share_a - share_b;
+  auto covered = [&](double u) {
+    return share_a * (u - 0.5 * u * u) + 0.5 * share_b * u * u + bump * (0.5 * u - std::sin(2.0 * kPi * u) / (4.0 * kPi));
+  };
+  double lo = 0.0, hi = 1.0;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (covered(mid) < sigma ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
@@ -84,16 +112,31 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
   rig::JointFrames pin_frames;
   auto pins_held = [&](const VecX& q) { return worst_pin_drift(skeleton, q, pins, pin_frames) <= kPinHold; };
 
-  // The route's poses timed evenly by arc length over [t_a, t_b]; the ends are keys a and b.
+  // The route's poses timed by arc length over [t_a, t_b]; the ends are keys a and b. A route
+  // around is longer than the clip's way, so timed evenly it can leave key a and reach key b faster
+  // than the clip moves there: a corner sharper than the clip's where the two meet (the bench
+  // slerps 0 and 2 stopped at 1.21-1.23 times the slerp's speed). There it moves no faster than
+  // the clip does (at least kMinEndShare of the even speed) and makes up the time in the middle.
   const double ta = motion.times[a], tb = motion.times[b];
   std::vector<double> arc(path.size(), 0.0);
   for (size_t i = 1; i < path.size(); ++i) arc[i] = arc[i - 1] + (path[i] - path[i - 1]).norm();
-  std::vector<double> times;
   std::vector<std::vector<Quat>> rotations;
-  for (size_t i = 0; i < path.size(); ++i) {
-    times.push_back(arc.back() > 0.0 ? ta + (tb - ta) * arc[i] / arc.back() : ta + (tb - ta) * i / (path.size() - 1));
-    rotations.push_back(rotations_of(skeleton, path[i]));
+  for (const VecX& q : path) rotations.push_back(rotations_of(skeleton, q));
+  double share_a = 1.0, share_b = 1.0;
+  if (arc.back() > 0.0 && path.size() > 2) {
+    const double h = 1.0 / kSmoothnessRate, even = (tb - ta) / arc.back();  // seconds per radian of route
+    const double clip_a = fastest_turn(sample_clip(clip, ta), sample_clip(clip, std::min(tb, ta + h)), std::min(h, tb - ta));
+    const double clip_b = fastest_turn(sample_clip(clip, std::max(ta, tb - h)), sample_clip(clip, tb), std::min(h, tb - ta));
+    const size_t n = path.size();
+    const double route_a = fastest_turn(rotations[0], rotations[1], even * arc[1]);
+    const double route_b = fastest_turn(rotations[n - 2], rotations[n - 1], even * (arc[n - 1] - arc[n - 2]));
+    if (route_a > clip_a) share_a = std::max(kMinEndShare, clip_a / route_a);
+    if (route_b > clip_b) share_b = std::max(kMinEndShare, clip_b / route_b);
   }
+  std::vector<double> times;
+  for (size_t i = 0; i < path.size(); ++i)
+    times.push_back(arc.back() > 0.0 ? ta + (tb - ta) * time_at_arc(arc[i] / arc.back(), share_a, share_b)
+                                     : ta + (tb - ta) * i / (path.size() - 1));
   times.front() = ta;
   times.back() = tb;
   rotations.front() = motion.rotation[a];

@@ -20,9 +20,10 @@ namespace {
 constexpr int kSamples = 101;
 constexpr double kSlerpSeconds = 1.0;
 // The repaired slerp's sharpest corner against the slerp's own (its start and stop at full speed):
-// measured 1.00 on four pairs and 1.21-1.23 on pairs 0 and 2, where the route arrives faster than
-// the slerp did. Pulled key by key it was up to 19 times the slerp's.
-constexpr double kCornerRatio = 1.25;
+// no sharper, up to the rounding of float keys. It was 1.21-1.23 times the slerp's on pairs 0 and
+// 2 while the route around, timed evenly, arrived faster than the slerp did; pulled key by key it
+// was up to 19 times.
+constexpr double kCornerRatio = 1.0 + 1e-6;
 
 // Local rotations of a keyed motion at time t, as glTF plays it.
 std::vector<Quat> sample(const rig::KeyedMotion& m, double t) {
