@@ -21,7 +21,8 @@ constexpr double kGrowths[] = {0.5, 0.25, 0.0};
 constexpr double kRouteSteps[] = {0.05, 0.035, 0.07};
 
 // A route slowed at an end to the clip's speed there keeps at least this share of its even speed:
-// what it gives up at the ends it makes up in the middle (at most 2 - 2 kMinEndShare above even).
+// what it gives up at the ends it makes up in the middle (peaking at up to 2 - kMinEndShare times
+// the even speed, time_at_arc).
 constexpr double kMinEndShare = 0.25;
 // Route keys closer than this in time are thinned (seconds): two route poses nearly alike, timed by
 // arc length, would get key times closer than glTF's float times hold, and the clip could not be
@@ -51,8 +52,7 @@ void drop_crowded_keys(std::vector<double>& times, std::vector<std::vector<Quat>
   path.resize(kept);
 }
 
-// The fastest any joint turns over [t0, t1] of the clip as glTF plays it, from its rotations at the
-// two instants (rad/s).
+// The fastest any joint turns from local rotations r0 to r1 in `seconds` (rad/s).
 double fastest_turn(const std::vector<Quat>& r0, const std::vector<Quat>& r1, double seconds) {
   double fastest = 0.0;
   for (size_t j = 0; j < r0.size(); ++j) fastest = std::max(fastest, rig::rotation_angle_between(r0[j], r1[j]));
