@@ -103,7 +103,9 @@ bool no_rougher(const ClipSmoothness& before, const ClipSmoothness& after, const
 // every such key's change toward the change its neighbours' make at its instant (which zeroes the
 // jump of the change's velocity there: no corner, no wobble added) as far as the key and its two
 // intervals stay `margin` clear and its held joints (`holds`, per key of `motion`: where the clip
-// has them) stay within kPinHold, or as close as they were. Keys that stay put keep their values.
+// has them) stay within kPinHold, or as close as they were; then blocks of neighbouring keys move
+// together toward the straight change between the keys on either side, by the same rules and
+// adding no jitter. Keys that stay put keep their values.
 void smooth_change(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
                    double ta, double tb, double margin, const std::vector<std::vector<rig::Pin>>& holds,
                    rig::KeyedMotion& motion);

@@ -17,6 +17,10 @@ namespace {
 // Passes over the keys, each trying these fractions of the way to the smooth change.
 constexpr int kSmoothPasses = 100;
 constexpr double kSmoothFractions[] = {1.0, 0.5, 0.25, 0.125, 0.0625};
+// Then blocks of this many neighbouring keys move together, for at most kBlockRounds rounds (see
+// ChangeSmoother::block_rounds).
+constexpr size_t kBlockWidths[] = {2, 3, 5, 8};
+constexpr int kBlockRounds = 20;
 // A separation target no pair falls below: separation then only brings pins back.
 constexpr double kNoClearanceAsked = -1e9;
 // A move smaller than this (radians, the most any joint would turn) is not worth a check.
@@ -25,6 +29,197 @@ constexpr double kSmallestMove = 1e-4;
 double pin_drift(const rig::Skeleton& skeleton, const VecX& q, const std::vector<rig::Pin>& pins) {
   rig::JointFrames frames;
   return worst_pin_drift(skeleton, q, pins, frames);
+}
+
+// The state of one smooth_change: the keys first..last that may move, their coordinates, how
+// clear each must stay and how far its held joints may drift, and the clip at every key.
+class ChangeSmoother {
+ public:
+  ChangeSmoother(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip, double ta,
+                 double tb, double margin, const std::vector<std::vector<rig::Pin>>& holds, size_t first, size_t last,
+                 rig::KeyedMotion& motion);
+
+  // Each key toward its neighbours' change at its instant, until no key moves.
+  void key_passes();
+  // Blocks of kBlockWidths keys toward the straight change between the keys on either side.
+  void block_rounds();
+
+ private:
+  // Joint j's change at key k as a rotation: the clip's, then this.
+  Quat change(size_t k, size_t j) const { return clip_at_[k][j].conjugate() * motion_.rotation[k][j]; }
+  // The clip at key k followed by the change slerped from key lo's to key hi's at k's instant
+  // (in rotations, not Euler coordinates: near gimbal lock an average of coordinates can turn a
+  // joint the long way round). Returns how far that is from key k now (the most any joint turns).
+  double smooth_target(size_t k, size_t lo, size_t hi, std::vector<Quat>& target) const;
+  // Key k moved `fraction` of the way to `target`, within the limits, its held joints brought back
+  // (a step holds them only to first order); false when they still drift further than allowed.
+  bool trial_pose(size_t k, const std::vector<Quat>& target, double fraction, VecX& trial) const;
+  // Whether keys lo + 1 .. hi - 1, already set to the trial, keep the motion no rougher than
+  // `before` over [t_lo, t_hi] and stay clear; otherwise they are put back to `saved`.
+  bool keep_or_restore(size_t lo, size_t hi, const ClipSmoothness& before, bool count_jitter, double required,
+                       const std::vector<std::vector<Quat>>& saved);
+
+  const rig::Skeleton& skeleton_;
+  const MotionChecker& checker_;
+  const std::vector<std::vector<rig::Pin>>& holds_;
+  rig::KeyedMotion& motion_;
+  const size_t first_, last_;
+  std::vector<VecX> pose_;
+  std::vector<double> required_, allowed_drift_;
+  std::vector<std::vector<Quat>> clip_at_;
+  SmoothnessGrid grid_;
+  ClipSmoothness clip_smoothness_;
+};
+
+ChangeSmoother::ChangeSmoother(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
+                               double ta, double tb, double margin, const std::vector<std::vector<rig::Pin>>& holds,
+                               size_t first, size_t last, rig::KeyedMotion& motion)
+    : skeleton_(skeleton), checker_(checker), holds_(holds), motion_(motion), first_(first), last_(last) {
+  const std::vector<double>& times = motion.times;
+  const size_t keys = times.size();
+  // Coordinates of the keys from first - 1 to last + 1, each nearest the one before.
+  pose_.resize(keys);
+  pose_[first - 1] = pose_from_rotations(skeleton, motion.rotation[first - 1]);
+  for (size_t i = first; i <= last + 1; ++i) pose_[i] = pose_near(skeleton, motion.rotation[i], pose_[i - 1]);
+  // A key clear by the margin stays so; one that was clear only of contact stays clear of that.
+  required_.assign(keys, margin);
+  allowed_drift_.assign(keys, kPinHold);
+  for (size_t i = first; i <= last; ++i) {
+    if (!clear_around(checker, times, motion.rotation, i, motion.interpolation, margin)) required_[i] = 0.0;
+    allowed_drift_[i] = std::max(kPinHold, pin_drift(skeleton, pose_[i], holds[i]));
+  }
+  clip_at_.resize(keys);
+  for (size_t i = first - 1; i <= last + 1; ++i) clip_at_[i] = sample_clip(clip, times[i]);
+  grid_ = smoothness_grid(ta, tb);
+  clip_smoothness_ = measure_smoothness(clip, ta, tb);
+}
+
+double ChangeSmoother::smooth_target(size_t k, size_t lo, size_t hi, std::vector<Quat>& target) const {
+  const std::vector<double>& times = motion_.times;
+  const double u = (times[k] - times[lo]) / (times[hi] - times[lo]);
+  target.resize(clip_at_[k].size());
+  double distance = 0.0;
+  for (size_t j = 0; j < target.size(); ++j) {
+    target[j] = (clip_at_[k][j] * change(lo, j).slerp(u, change(hi, j))).normalized();
+    distance = std::max(distance, rig::rotation_angle_between(target[j], motion_.rotation[k][j]));
+  }
+  return distance;
+}
+
+bool ChangeSmoother::trial_pose(size_t k, const std::vector<Quat>& target, double fraction, VecX& trial) const {
+  std::vector<Quat> toward(target.size());
+  for (size_t j = 0; j < target.size(); ++j) toward[j] = motion_.rotation[k][j].slerp(fraction, target[j]).normalized();
+  trial = rig::clamp_to_limits(skeleton_, pose_near(skeleton_, toward, pose_[k]));
+  if (pin_drift(skeleton_, trial, holds_[k]) > kPinHold) {
+    SeparationOptions back;
+    back.target = kNoClearanceAsked;
+    back.pins = holds_[k];
+    trial = separate(skeleton_, checker_.energy().body(), trial, back).pose;
+  }
+  return pin_drift(skeleton_, trial, holds_[k]) <= allowed_drift_[k];
+}
+
+bool ChangeSmoother::keep_or_restore(size_t lo, size_t hi, const ClipSmoothness& before, bool count_jitter,
+                                     double required, const std::vector<std::vector<Quat>>& saved) {
+  const std::vector<double>& times = motion_.times;
+  // Counted, jitter may not grow where the keys move: the clip's own jitter is over the whole span,
+  // and a window held only to that gathered reversals (the bench slerps' spans allow 16).
+  ClipSmoothness bound = clip_smoothness_;
+  if (count_jitter) bound.jitter = 0;
+  if (no_rougher(before, measure_smoothness_near(motion_, grid_, times[lo], times[hi]), bound, count_jitter) &&
+      clear_between(checker_, times, motion_.rotation, lo + 1, hi - 1, motion_.interpolation, required))
+    return true;
+  for (size_t k = lo + 1; k < hi; ++k) motion_.rotation[k] = saved[k - lo - 1];
+  return false;
+}
+
+// No move may turn sharper where it moves the clip (no_rougher): a move toward the neighbours'
+// change that contact stops part way can leave a cliff (on the bench slerps' routes, corners of
+// 13-47 rad/s without this, where the slerps' are 2.3-3.1). Jitter is not counted: a wobble is
+// taken out through moves that each add a reversal before the next removes two (on the
+// crossed-legs fixture, counting it left corners of 4.7 rad/s where the clip's are 1.6).
+void ChangeSmoother::key_passes() {
+  const size_t keys = motion_.times.size();
+  // A key that could not move is tried again only once a neighbour (or itself) has moved.
+  std::vector<bool> moved_last(keys, true), moved_now(keys, false);
+  std::vector<Quat> smooth;
+  VecX trial;
+  for (int pass = 0; pass < kSmoothPasses; ++pass) {
+    bool moved = false;
+    std::fill(moved_now.begin(), moved_now.end(), false);
+    for (size_t i = first_; i <= last_; ++i) {
+      if (!moved_last[i - 1] && !moved_last[i] && !moved_last[i + 1] && !moved_now[i - 1]) continue;
+      if (smooth_target(i, i - 1, i + 1, smooth) < kSmallestMove) continue;
+      const ClipSmoothness before = measure_smoothness_near(motion_, grid_, motion_.times[i - 1], motion_.times[i + 1]);
+      for (const double fraction : kSmoothFractions) {
+        if (!trial_pose(i, smooth, fraction, trial)) continue;
+        const std::vector<std::vector<Quat>> saved{motion_.rotation[i]};
+        motion_.rotation[i] = rotations_of(skeleton_, trial);
+        if (keep_or_restore(i - 1, i + 1, before, false, required_[i], saved)) {
+          pose_[i] = trial;
+          moved = moved_now[i] = true;
+          break;
+        }
+      }
+    }
+    if (!moved) break;
+    moved_last.swap(moved_now);
+  }
+}
+
+// Key by key, a kink the neighbours share stays: where repair inserted keys milliseconds apart
+// (the crossed legs sweep through each other fast), every move of the key beside the kink toward
+// its neighbours' change makes the kink sharper (2.02 -> 2.03-2.12 rad/s), so the passes stop at
+// 2.0 against the clip's 1.6. A block moved together toward the straight change between the keys
+// on either side takes such a kink out in one move. Jitter is counted here: a block removes a
+// wobble whole, and without the count the blocks traded corners for reversals (34 against 25).
+void ChangeSmoother::block_rounds() {
+  const size_t keys = motion_.times.size();
+  // A block is tried again only once one of its keys or the keys either side has moved.
+  std::vector<bool> moved_last(keys, true), moved_now(keys, false);
+  auto touched = [&](size_t lo, size_t hi) {
+    for (size_t k = lo; k <= hi; ++k)
+      if (moved_last[k] || moved_now[k]) return true;
+    return false;
+  };
+  for (int round = 0; round < kBlockRounds; ++round) {
+    bool moved = false;
+    std::fill(moved_now.begin(), moved_now.end(), false);
+    for (const size_t width : kBlockWidths) {
+      for (size_t i = first_; i + width - 1 <= last_; ++i) {
+        const size_t lo = i - 1, hi = i + width;  // the keys either side, which stay
+        if (!touched(lo, hi)) continue;
+        std::vector<std::vector<Quat>> target(width), saved(width);
+        double distance = 0.0, required = required_[i];
+        for (size_t b = 0; b < width; ++b) {
+          distance = std::max(distance, smooth_target(i + b, lo, hi, target[b]));
+          required = std::min(required, required_[i + b]);
+        }
+        if (distance < kSmallestMove) continue;
+        const ClipSmoothness before = measure_smoothness_near(motion_, grid_, motion_.times[lo], motion_.times[hi]);
+        std::vector<VecX> trial(width);
+        for (const double fraction : kSmoothFractions) {
+          bool held = true;
+          for (size_t b = 0; b < width && held; ++b) held = trial_pose(i + b, target[b], fraction, trial[b]);
+          if (!held) continue;
+          for (size_t b = 0; b < width; ++b) {
+            saved[b] = motion_.rotation[i + b];
+            motion_.rotation[i + b] = rotations_of(skeleton_, trial[b]);
+          }
+          if (keep_or_restore(lo, hi, before, true, required, saved)) {
+            for (size_t b = 0; b < width; ++b) {
+              pose_[i + b] = trial[b];
+              moved_now[i + b] = true;
+            }
+            moved = true;
+            break;
+          }
+        }
+      }
+    }
+    if (!moved) break;
+    moved_last.swap(moved_now);
+  }
 }
 
 }  // namespace
@@ -39,74 +234,9 @@ void smooth_change(const rig::Skeleton& skeleton, const MotionChecker& checker, 
   while (first <= last && times[first] <= ta) ++first;
   while (last >= first && times[last] >= tb) --last;
   if (first > last) return;
-  // Coordinates of the keys from first - 1 to last + 1, each nearest the one before.
-  std::vector<VecX> pose(keys);
-  pose[first - 1] = pose_from_rotations(skeleton, motion.rotation[first - 1]);
-  for (size_t i = first; i <= last + 1; ++i) pose[i] = pose_near(skeleton, motion.rotation[i], pose[i - 1]);
-  // A key clear by the margin stays so; one that was clear only of contact stays clear of that.
-  std::vector<double> required(keys, margin);
-  std::vector<double> allowed_drift(keys, kPinHold);
-  for (size_t i = first; i <= last; ++i) {
-    if (!clear_around(checker, times, motion.rotation, i, motion.interpolation, margin)) required[i] = 0.0;
-    allowed_drift[i] = std::max(kPinHold, pin_drift(skeleton, pose[i], holds[i]));
-  }
-  std::vector<std::vector<Quat>> clip_at(keys);
-  for (size_t i = first - 1; i <= last + 1; ++i) clip_at[i] = sample_clip(clip, times[i]);
-  // No move may turn sharper where it moves the clip (no_rougher): a move toward the neighbours'
-  // change that contact stops part way can leave a cliff (on the bench slerps' routes, corners of
-  // 13-47 rad/s without this, where the slerps' are 2.3-3.1). Jitter is not counted: a wobble is
-  // taken out through moves that each add a reversal before the next removes two (on the
-  // crossed-legs fixture, counting it left corners of 4.7 rad/s where the clip's are 1.6).
-  const SmoothnessGrid grid = smoothness_grid(ta, tb);
-  const ClipSmoothness clip_smoothness = measure_smoothness(clip, ta, tb);
-  // Joint j's change at key k as a rotation: the clip's, then this.
-  auto change = [&](size_t k, size_t j) { return clip_at[k][j].conjugate() * motion.rotation[k][j]; };
-  // A key that could not move is tried again only once a neighbour (or itself) has moved.
-  std::vector<bool> moved_last(keys, true), moved_now(keys, false);
-  for (int pass = 0; pass < kSmoothPasses; ++pass) {
-    bool moved = false;
-    std::fill(moved_now.begin(), moved_now.end(), false);
-    for (size_t i = first; i <= last; ++i) {
-      if (!moved_last[i - 1] && !moved_last[i] && !moved_last[i + 1] && !moved_now[i - 1]) continue;
-      // The smooth change at key i: its neighbours' changes slerped to its instant, joint by joint
-      // (in rotations, not Euler coordinates: near gimbal lock an average of coordinates can turn a
-      // joint the long way round).
-      const double u = (times[i] - times[i - 1]) / (times[i + 1] - times[i - 1]);
-      std::vector<Quat> smooth(clip_at[i].size());
-      double distance = 0.0;
-      for (size_t j = 0; j < smooth.size(); ++j) {
-        smooth[j] = (clip_at[i][j] * change(i - 1, j).slerp(u, change(i + 1, j))).normalized();
-        distance = std::max(distance, rig::rotation_angle_between(smooth[j], motion.rotation[i][j]));
-      }
-      if (distance < kSmallestMove) continue;
-      const ClipSmoothness before = measure_smoothness_near(motion, grid, times[i - 1], times[i + 1]);
-      for (const double fraction : kSmoothFractions) {
-        std::vector<Quat> toward(smooth.size());
-        for (size_t j = 0; j < smooth.size(); ++j) toward[j] = motion.rotation[i][j].slerp(fraction, smooth[j]).normalized();
-        VecX trial = rig::clamp_to_limits(skeleton, pose_near(skeleton, toward, pose[i]));
-        // The step holds pins only to first order: bring them back (no clearance asked).
-        if (pin_drift(skeleton, trial, holds[i]) > kPinHold) {
-          SeparationOptions back;
-          back.target = kNoClearanceAsked;
-          back.pins = holds[i];
-          trial = separate(skeleton, checker.energy().body(), trial, back).pose;
-        }
-        if (pin_drift(skeleton, trial, holds[i]) > allowed_drift[i]) continue;
-        const std::vector<Quat> saved = motion.rotation[i];
-        motion.rotation[i] = rotations_of(skeleton, trial);
-        if (no_rougher(before, measure_smoothness_near(motion, grid, times[i - 1], times[i + 1]), clip_smoothness,
-                       false) &&
-            clear_around(checker, times, motion.rotation, i, motion.interpolation, required[i])) {
-          pose[i] = trial;
-          moved = moved_now[i] = true;
-          break;
-        }
-        motion.rotation[i] = saved;
-      }
-    }
-    if (!moved) break;
-    moved_last.swap(moved_now);
-  }
+  ChangeSmoother smoother(skeleton, checker, clip, ta, tb, margin, holds, first, last, motion);
+  smoother.key_passes();
+  smoother.block_rounds();
 }
 
 }  // namespace untangle::solver::repair_detail

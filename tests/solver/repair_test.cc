@@ -20,9 +20,6 @@ namespace {
 constexpr double kFps = 30.0;
 // Rounding room on "no sharper corner than the clip's" (the measure is a maximum over samples).
 constexpr double kCornerSlack = 1e-3;
-// With a planted foot held, the smoothed change still turns harder than the clip where the foot's
-// hold and the clearance both bind (measured 2.19 against 1.63 rad/s; unsmoothed, 50).
-constexpr double kPlantedCornerRatio = 1.4;
 
 struct Fixture {
   rig::Skeleton skeleton = testing::make_humanoid();
@@ -249,7 +246,11 @@ TEST(RepairClip, SmoothingTakesOutTheCornersOfPushingOutKeyByKey) {
     const RepairSpan& s = smooth.spans[i];
     const RepairSpan& r = rough.spans[i];
     EXPECT_LT(s.smoothness_after.sharpest_corner, 0.25 * r.smoothness_after.sharpest_corner);
-    EXPECT_LE(s.smoothness_after.sharpest_corner, s.smoothness_before.sharpest_corner * kPlantedCornerRatio);
+    // With a planted foot held: no sharper than the clip (key by key alone, 2.02 against its 1.63
+    // rad/s, where keys inserted milliseconds apart share a kink), and most of the reversals that
+    // pushing out key by key adds taken out again (59 unsmoothed; 25 key by key alone).
+    EXPECT_LE(s.smoothness_after.sharpest_corner, s.smoothness_before.sharpest_corner * (1.0 + kCornerSlack));
+    EXPECT_LT(4 * s.smoothness_after.jitter, r.smoothness_after.jitter);
     RecordProperty("corner_rad_s", std::to_string(s.smoothness_before.sharpest_corner) + " -> " +
                                        std::to_string(s.smoothness_after.sharpest_corner) + " (unsmoothed " +
                                        std::to_string(r.smoothness_after.sharpest_corner) + ")");
