@@ -171,8 +171,9 @@ void ChangeSmoother::key_passes() {
 // (the crossed legs sweep through each other fast), every move of the key beside the kink toward
 // its neighbours' change makes the kink sharper (2.02 -> 2.03-2.12 rad/s), so the passes stop at
 // 2.0 against the clip's 1.6. A block moved together toward the straight change between the keys
-// on either side takes such a kink out in one move. Jitter is counted here: a block removes a
-// wobble whole, and without the count the blocks traded corners for reversals (34 against 25).
+// on either side takes such a kink out in one move. Jitter is counted here, since a block removes
+// a wobble whole: on the crossed legs the blocks left 26 reversals uncounted (25 key by key
+// alone), 15 held to the whole span's count, 8 held to their window's own (keep_or_restore).
 void ChangeSmoother::block_rounds() {
   const size_t keys = motion_.times.size();
   // A block is tried again only once one of its keys or the keys either side has moved.
