@@ -104,12 +104,15 @@ StatusOr<InterpolateRun> interpolate_and_write(const Options& options, std::chro
   if (Status s = require_output(options, 2); !s.is_ok()) return s;
   StatusOr<LoadedPose> a = load_pose(options.inputs[0], options, kCapsulesOnly);
   if (!a.is_ok()) return a.status();
-  StatusOr<io::Character> b = load_character_with_limits(options.inputs[1], options, kCapsulesOnly);
-  if (!b.is_ok()) return b.status();
   // Both poses are judged on A's capsules. Only once B is known to be A's character (so that A's
   // body is B's too) may a contact of B's pose on that body be blamed on B; a different character
-  // is the error, whatever its pose.
-  StatusOr<VecX> qb = io::match_pose(a->character, *b);
+  // is the error, whatever its pose. B's file is let go once its pose is read: what it held is
+  // reused by the solve and the write, where a fresh process pays for every page it touches.
+  const StatusOr<VecX> qb = [&]() -> StatusOr<VecX> {
+    StatusOr<io::Character> b = load_character_with_limits(options.inputs[1], options, kCapsulesOnly);
+    if (!b.is_ok()) return b.status();
+    return io::match_pose(a->character, *b);
+  }();
   if (!qb.is_ok()) return qb.status();
   if (Status clear = require_clear_start(*a); !clear.is_ok()) return clear;
   if (Status clear = require_clear(*a, *qb, options.inputs[1]); !clear.is_ok()) return clear;
