@@ -14,8 +14,8 @@ double median(std::vector<double> v) {
 }
 
 io::Character load_or_die(const std::string& path) {
-  // The benchmarks pose capsules only, as untangle-cli's solving commands do (kCapsulesOnly).
-  StatusOr<io::Character> c = io::load_character(path, {}, {}, io::LoadParts{false});
+  // The benchmarks pose capsules only, as untangle-cli's solving commands do.
+  StatusOr<io::Character> c = io::load_character(path, {}, {}, io::kCapsulesOnly);
   if (!c.is_ok()) {
     std::fprintf(stderr, "untangle-bench: %s\n", c.status().message().c_str());
     std::exit(2);

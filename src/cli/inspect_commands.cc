@@ -48,7 +48,7 @@ int report_undecided(const Options& options, const rig::Body& body, const io::Na
 
 int run_verify(const Options& options) {
   const auto start = std::chrono::steady_clock::now();
-  StatusOr<LoadedPose> loaded = load_one_input(options, kCapsulesOnly);
+  StatusOr<LoadedPose> loaded = load_one_input(options, io::kCapsulesOnly);
   if (!loaded.is_ok()) return report_error(loaded.status(), options.json);
   const std::string& path = options.inputs[0];
   const io::Character* character = &loaded->character;

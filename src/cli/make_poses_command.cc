@@ -15,7 +15,7 @@ int run_make_poses(const Options& options) {
   if (options.inputs.size() != 2 || options.output.empty())
     return report_error(invalid_input("make-poses takes CHARACTER.glb SCRIPT.txt -o DIR; see untangle-cli --help"),
                         options.json);
-  StatusOr<LoadedPose> loaded = load_pose(options.inputs[0], options, kCapsulesOnly);
+  StatusOr<LoadedPose> loaded = load_pose(options.inputs[0], options, io::kCapsulesOnly);
   if (!loaded.is_ok()) return report_error(loaded.status(), options.json);
   std::ifstream in(options.inputs[1]);
   if (!in) return report_error(Status(StatusCode::kNotFound, options.inputs[1] + ": cannot be read"), options.json);

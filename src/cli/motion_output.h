@@ -20,9 +20,6 @@ struct LoadedPose {
   rig::Body body;
 };
 
-// What the commands that only pose capsules load: no skin mesh unless capsules are fitted from it.
-inline constexpr io::LoadParts kCapsulesOnly{false};
-
 // Loads `path` (with the --limits file of `options`, if any); fails naming the file when it cannot
 // be read.
 StatusOr<io::Character> load_character_with_limits(const std::string& path, const Options& options,

@@ -92,7 +92,7 @@ int run_repair(const Options& options) {
   if (options.inputs.size() != 1) return report_error(invalid_input("repair takes one clip; see untangle-cli --help"), options.json);
   if (options.output.empty())
     return report_error(invalid_input("repair: say where to write the repaired clip with -o FILE"), options.json);
-  StatusOr<LoadedPose> loaded = load_pose(options.inputs[0], options, kCapsulesOnly);
+  StatusOr<LoadedPose> loaded = load_pose(options.inputs[0], options, io::kCapsulesOnly);
   if (!loaded.is_ok()) return report_error(loaded.status(), options.json);
   const io::Character& character = loaded->character;
   auto clips = chosen_clips(character, options);

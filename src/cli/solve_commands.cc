@@ -49,7 +49,7 @@ void describe_motion(Summary& s, const WrittenMotion& w) {
 int run_unfold(const Options& options) {
   if (Status s = require_output(options, 1); !s.is_ok()) return report_error(s, options.json);
   const auto start = std::chrono::steady_clock::now();
-  StatusOr<LoadedPose> loaded = load_clear_pose(options.inputs[0], options, kCapsulesOnly);
+  StatusOr<LoadedPose> loaded = load_clear_pose(options.inputs[0], options, io::kCapsulesOnly);
   if (!loaded.is_ok()) return report_error(loaded.status(), options.json);
   const io::Character& character = loaded->character;
 
@@ -102,14 +102,14 @@ int run_unfold(const Options& options) {
 
 StatusOr<InterpolateRun> interpolate_and_write(const Options& options, std::chrono::steady_clock::time_point start) {
   if (Status s = require_output(options, 2); !s.is_ok()) return s;
-  StatusOr<LoadedPose> a = load_pose(options.inputs[0], options, kCapsulesOnly);
+  StatusOr<LoadedPose> a = load_pose(options.inputs[0], options, io::kCapsulesOnly);
   if (!a.is_ok()) return a.status();
   // Both poses are judged on A's capsules. Only once B is known to be A's character (so that A's
   // body is B's too) may a contact of B's pose on that body be blamed on B; a different character
   // is the error, whatever its pose. B's file is let go once its pose is read: what it held is
   // reused by the solve and the write, where a fresh process pays for every page it touches.
   const StatusOr<VecX> qb = [&]() -> StatusOr<VecX> {
-    StatusOr<io::Character> b = load_character_with_limits(options.inputs[1], options, kCapsulesOnly);
+    StatusOr<io::Character> b = load_character_with_limits(options.inputs[1], options, io::kCapsulesOnly);
     if (!b.is_ok()) return b.status();
     return io::match_pose(a->character, *b);
   }();

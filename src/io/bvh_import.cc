@@ -251,7 +251,7 @@ bool has_bvh_extension(const std::string& path) {
 }
 
 StatusOr<Character> load_bvh_character(const std::string& path, const std::vector<LimitOverride>& limits,
-                                       const LoadLimits& bounds) {
+                                       const LoadLimits& bounds, const LoadParts& parts) {
   auto take = read_bvh(path);
   if (!take.is_ok()) return take.status();
   auto imported = import_bvh(*take, {});
@@ -265,7 +265,7 @@ StatusOr<Character> load_bvh_character(const std::string& path, const std::vecto
   const std::string animation = imported->model.name;
   Status saved = save_bvh_import(*imported, animation, temp);
   if (!saved.is_ok()) return saved;
-  auto character = load_character(temp, limits, bounds);
+  auto character = load_character(temp, limits, bounds, parts);
   std::filesystem::remove(temp, error);
   if (!character.is_ok()) return character.status();
   character->path = path;  // messages name the take, not the temporary file

@@ -50,6 +50,6 @@ bool has_bvh_extension(const std::string& path);
 // What the editor opens for a .bvh: the take imported with the defaults, written to a temporary
 // file, loaded as any character (then the temporary file is removed). Errors name `path`.
 StatusOr<Character> load_bvh_character(const std::string& path, const std::vector<LimitOverride>& limits,
-                                       const LoadLimits& bounds = {});
+                                       const LoadLimits& bounds = {}, const LoadParts& parts = {});
 
 }  // namespace untangle::io

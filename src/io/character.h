@@ -63,13 +63,15 @@ struct LoadLimits {
 
 // What a caller needs of the skin beyond the capsules. Placing it in the rest pose and welding it
 // is nearly half of a load's time (0.65 of the 1.4 ms a 2,000-vertex benchmark pose takes), and
-// the solving commands only pose capsules. Either way the skin is read and checked (its weights decide the
-// skeleton), so a file is refused or taken alike.
+// the solving commands only pose capsules. Either way the skin is read and checked (its weights
+// decide the skeleton), so a file is refused or taken alike.
 struct LoadParts {
   // Character::skin filled (the editor draws it, info measures its coverage, export-vtk writes
   // it). Off, it is filled only when capsules are fitted from it, and is otherwise empty.
   bool skin = true;
 };
+// What the solving commands and the benchmarks load: no skin mesh unless capsules are fitted from it.
+inline constexpr LoadParts kCapsulesOnly{false};
 
 // Reads a .glb or .gltf (embedded or external buffers). Errors name the file and the problem.
 // `limits` (optional) override the named joints' limits; a name the skeleton lacks is an error.

@@ -148,7 +148,7 @@ void note_pose_outside_limits(Character& ch) {
 StatusOr<Character> load_character(const std::string& path, const std::vector<LimitOverride>& limits,
                                    const LoadLimits& bounds, const LoadParts& parts) {
   // A motion-capture take opens as the character import-bvh would make of it (bvh_import.h).
-  if (has_bvh_extension(path)) return load_bvh_character(path, limits, bounds);
+  if (has_bvh_extension(path)) return load_bvh_character(path, limits, bounds, parts);
   auto doc_or = read_document(path, bounds.max_joints);
   if (!doc_or.is_ok()) return doc_or.status();
   const std::shared_ptr<Document> doc = *doc_or;

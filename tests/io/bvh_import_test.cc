@@ -164,6 +164,14 @@ TEST(BvhImport, LoadCharacterOpensATakeDirectly) {
   EXPECT_EQ(ch->animations[0].name, "walk");
   EXPECT_EQ(ch->animations[0].keys.times.size(), 120u);
   EXPECT_TRUE(ch->document != nullptr) << "the character can be written like any other";
+  // As the solving commands open it: the same capsules, no skin mesh placed (the import gives every radius).
+  auto light = load_character(path, {}, {}, kCapsulesOnly);
+  ASSERT_TRUE(light.is_ok()) << light.status().message();
+  EXPECT_FALSE(ch->skin.positions.empty());
+  EXPECT_TRUE(light->skin.positions.empty());
+  ASSERT_EQ(light->skeleton.joint_count(), ch->skeleton.joint_count());
+  for (int j = 0; j < ch->skeleton.joint_count(); ++j)
+    EXPECT_EQ(light->skeleton.joint(j).radius, ch->skeleton.joint(j).radius) << ch->skeleton.joint(j).name;
   // Only the take is left behind: the temporary glTF is gone.
   for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::temp_directory_path()))
     EXPECT_EQ(entry.path().filename().string().find("untangle-bvh-" + std::to_string(::getpid()) + "-"), std::string::npos);

@@ -207,7 +207,7 @@ TEST(LoadCharacter, CapsulesOnlyLoadGivesTheSameCharacterWithoutTheSkin) {
   parts.write_glb(tmp.path + "/one_fitted.glb");
   for (const std::string path : {bench("pairs/pose_006.glb"), tmp.path + "/one_fitted.glb"}) {
     const Character full = load_ok(path);
-    auto light = load_character(path, {}, {}, LoadParts{false});
+    auto light = load_character(path, {}, {}, kCapsulesOnly);
     ASSERT_TRUE(light.is_ok()) << light.status().message();
     const rig::Skeleton &a = full.skeleton, &b = light->skeleton;
     ASSERT_EQ(a.joint_count(), b.joint_count()) << path;

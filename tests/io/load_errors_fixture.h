@@ -28,7 +28,7 @@ class LoadErrors : public ::testing::Test {
     const std::string& m = c.status().message();
     EXPECT_EQ(m.rfind(path, 0), 0u) << "message must start with the path: " << m;
     for (const std::string& w : words) EXPECT_NE(m.find(w), std::string::npos) << "'" << w << "' not in: " << m;
-    auto light = io::load_character(path, {}, {}, io::LoadParts{false});
+    auto light = io::load_character(path, {}, {}, io::kCapsulesOnly);
     ASSERT_FALSE(light.is_ok()) << path << " loaded without its skin mesh";
     EXPECT_EQ(light.status().message(), m);
   }
