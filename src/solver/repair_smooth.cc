@@ -54,10 +54,10 @@ class ChangeSmoother {
   // Key k moved `fraction` of the way to `target`, within the limits, its held joints brought back
   // (a step holds them only to first order); false when they still drift further than allowed.
   bool trial_pose(size_t k, const std::vector<Quat>& target, double fraction, VecX& trial) const;
-  // Whether keys lo + 1 .. hi - 1, already set to the trial, keep the motion no rougher than
-  // `before` over [t_lo, t_hi] and stay clear; otherwise they are put back to `saved`.
-  bool keep_or_restore(size_t lo, size_t hi, const ClipSmoothness& before, bool count_jitter, double required,
-                       const std::vector<std::vector<Quat>>& saved);
+  // Moves keys i .. i + width - 1 together toward the change slerped between the keys either side,
+  // by the largest of kSmoothFractions that keeps the motion no rougher there (jitter counted or
+  // not), the keys and their intervals clear and the held joints held; false when none does.
+  bool move_block(size_t i, size_t width, bool count_jitter);
 
   const rig::Skeleton& skeleton_;
   const MotionChecker& checker_;
@@ -119,17 +119,37 @@ bool ChangeSmoother::trial_pose(size_t k, const std::vector<Quat>& target, doubl
   return pin_drift(skeleton_, trial, holds_[k]) <= allowed_drift_[k];
 }
 
-bool ChangeSmoother::keep_or_restore(size_t lo, size_t hi, const ClipSmoothness& before, bool count_jitter,
-                                     double required, const std::vector<std::vector<Quat>>& saved) {
+bool ChangeSmoother::move_block(size_t i, size_t width, bool count_jitter) {
   const std::vector<double>& times = motion_.times;
+  const size_t lo = i - 1, hi = i + width;  // the keys either side, which stay
+  std::vector<std::vector<Quat>> target(width), saved(width);
+  double distance = 0.0, required = required_[i];
+  for (size_t b = 0; b < width; ++b) {
+    distance = std::max(distance, smooth_target(i + b, lo, hi, target[b]));
+    required = std::min(required, required_[i + b]);
+  }
+  if (distance < kSmallestMove) return false;
+  const ClipSmoothness before = measure_smoothness_near(motion_, grid_, times[lo], times[hi]);
   // Counted, jitter may not grow where the keys move: the clip's own jitter is over the whole span,
   // and a window held only to that gathered reversals (the bench slerps' spans allow 16).
   ClipSmoothness bound = clip_smoothness_;
   if (count_jitter) bound.jitter = 0;
-  if (no_rougher(before, measure_smoothness_near(motion_, grid_, times[lo], times[hi]), bound, count_jitter) &&
-      clear_between(checker_, times, motion_.rotation, lo + 1, hi - 1, motion_.interpolation, required))
-    return true;
-  for (size_t k = lo + 1; k < hi; ++k) motion_.rotation[k] = saved[k - lo - 1];
+  std::vector<VecX> trial(width);
+  for (const double fraction : kSmoothFractions) {
+    bool held = true;
+    for (size_t b = 0; b < width && held; ++b) held = trial_pose(i + b, target[b], fraction, trial[b]);
+    if (!held) continue;
+    for (size_t b = 0; b < width; ++b) {
+      saved[b] = motion_.rotation[i + b];
+      motion_.rotation[i + b] = rotations_of(skeleton_, trial[b]);
+    }
+    if (no_rougher(before, measure_smoothness_near(motion_, grid_, times[lo], times[hi]), bound, count_jitter) &&
+        clear_between(checker_, times, motion_.rotation, i, hi - 1, motion_.interpolation, required)) {
+      for (size_t b = 0; b < width; ++b) pose_[i + b] = trial[b];
+      return true;
+    }
+    for (size_t b = 0; b < width; ++b) motion_.rotation[i + b] = saved[b];
+  }
   return false;
 }
 
@@ -142,25 +162,12 @@ void ChangeSmoother::key_passes() {
   const size_t keys = motion_.times.size();
   // A key that could not move is tried again only once a neighbour (or itself) has moved.
   std::vector<bool> moved_last(keys, true), moved_now(keys, false);
-  std::vector<Quat> smooth;
-  VecX trial;
   for (int pass = 0; pass < kSmoothPasses; ++pass) {
     bool moved = false;
     std::fill(moved_now.begin(), moved_now.end(), false);
     for (size_t i = first_; i <= last_; ++i) {
       if (!moved_last[i - 1] && !moved_last[i] && !moved_last[i + 1] && !moved_now[i - 1]) continue;
-      if (smooth_target(i, i - 1, i + 1, smooth) < kSmallestMove) continue;
-      const ClipSmoothness before = measure_smoothness_near(motion_, grid_, motion_.times[i - 1], motion_.times[i + 1]);
-      for (const double fraction : kSmoothFractions) {
-        if (!trial_pose(i, smooth, fraction, trial)) continue;
-        const std::vector<std::vector<Quat>> saved{motion_.rotation[i]};
-        motion_.rotation[i] = rotations_of(skeleton_, trial);
-        if (keep_or_restore(i - 1, i + 1, before, false, required_[i], saved)) {
-          pose_[i] = trial;
-          moved = moved_now[i] = true;
-          break;
-        }
-      }
+      if (move_block(i, 1, false)) moved = moved_now[i] = true;
     }
     if (!moved) break;
     moved_last.swap(moved_now);
@@ -173,7 +180,7 @@ void ChangeSmoother::key_passes() {
 // 2.0 against the clip's 1.6. A block moved together toward the straight change between the keys
 // on either side takes such a kink out in one move. Jitter is counted here, since a block removes
 // a wobble whole: on the crossed legs the blocks left 26 reversals uncounted (25 key by key
-// alone), 15 held to the whole span's count, 8 held to their window's own (keep_or_restore).
+// alone), 15 held to the whole span's count, 8 held to their window's own (move_block).
 void ChangeSmoother::block_rounds() {
   const size_t keys = motion_.times.size();
   // A block is tried again only once one of its keys or the keys either side has moved.
@@ -188,34 +195,9 @@ void ChangeSmoother::block_rounds() {
     std::fill(moved_now.begin(), moved_now.end(), false);
     for (const size_t width : kBlockWidths) {
       for (size_t i = first_; i + width - 1 <= last_; ++i) {
-        const size_t lo = i - 1, hi = i + width;  // the keys either side, which stay
-        if (!touched(lo, hi)) continue;
-        std::vector<std::vector<Quat>> target(width), saved(width);
-        double distance = 0.0, required = required_[i];
-        for (size_t b = 0; b < width; ++b) {
-          distance = std::max(distance, smooth_target(i + b, lo, hi, target[b]));
-          required = std::min(required, required_[i + b]);
-        }
-        if (distance < kSmallestMove) continue;
-        const ClipSmoothness before = measure_smoothness_near(motion_, grid_, motion_.times[lo], motion_.times[hi]);
-        std::vector<VecX> trial(width);
-        for (const double fraction : kSmoothFractions) {
-          bool held = true;
-          for (size_t b = 0; b < width && held; ++b) held = trial_pose(i + b, target[b], fraction, trial[b]);
-          if (!held) continue;
-          for (size_t b = 0; b < width; ++b) {
-            saved[b] = motion_.rotation[i + b];
-            motion_.rotation[i + b] = rotations_of(skeleton_, trial[b]);
-          }
-          if (keep_or_restore(lo, hi, before, true, required, saved)) {
-            for (size_t b = 0; b < width; ++b) {
-              pose_[i + b] = trial[b];
-              moved_now[i + b] = true;
-            }
-            moved = true;
-            break;
-          }
-        }
+        if (!touched(i - 1, i + width) || !move_block(i, width, true)) continue;
+        for (size_t b = 0; b < width; ++b) moved_now[i + b] = true;
+        moved = true;
       }
     }
     if (!moved) break;
