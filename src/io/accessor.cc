@@ -63,10 +63,6 @@ const char* component_name(int component_type) {
   }
 }
 
-bool contains(const std::vector<int>& list, int value) {
-  return list.empty() || std::find(list.begin(), list.end(), value) != list.end();
-}
-
 // One component at p (little-endian, as glTF stores it), normalized if asked.
 double read_component(const unsigned char* p, int component_type, bool normalized) {
   switch (component_type) {
@@ -124,7 +120,7 @@ StatusOr<AccessorLayout> check_accessor(const tinygltf::Model& model, int index,
   const int bytes = out.component_bytes;
   if (out.components == 0 || bytes == 0)
     return file_error(path, label + " has an invalid type or component type");
-  if (!contains(spec.types, a.type) || !contains(spec.component_types, a.componentType))
+  if (!spec.types.accepts(a.type) || !spec.component_types.accepts(a.componentType))
     return file_error(path, label + " is " + type_name(a.type) + " of " + component_name(a.componentType) +
                                 ", which is not allowed here");
   const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;

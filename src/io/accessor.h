@@ -2,6 +2,8 @@
 // PRIVATE to the io module. Reading accessors with every byte checked against its buffer view and
 // buffer, so that a broken file gives a message instead of a crash.
 #include <cstdint>
+#include <initializer_list>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -11,10 +13,35 @@
 
 namespace untangle::io {
 
-// What a caller accepts; empty lists accept anything.
+// A few glTF codes, of which an accessor's must be one; an empty list accepts anything. A literal
+// type, so that the readers' specs are fixed at compile time: as std::vectors they were built by
+// static constructors, whose code and heap pages every start-up of every command touched.
+class CodeList {
+ public:
+  constexpr CodeList() = default;
+  constexpr CodeList(std::initializer_list<int> codes) {
+    for (int code : codes) {
+      if (count_ == kCapacity) throw std::length_error("CodeList holds at most 6 codes");  // at compile time: an error
+      codes_[count_++] = code;
+    }
+  }
+  bool accepts(int code) const {
+    if (count_ == 0) return true;
+    for (int i = 0; i < count_; ++i)
+      if (codes_[i] == code) return true;
+    return false;
+  }
+
+ private:
+  static constexpr int kCapacity = 6;  // glTF's rotation outputs allow five component types
+  int codes_[kCapacity] = {};
+  int count_ = 0;
+};
+
+// What a caller accepts.
 struct AccessorSpec {
-  std::vector<int> types;            // TINYGLTF_TYPE_*
-  std::vector<int> component_types;  // TINYGLTF_COMPONENT_TYPE_*
+  CodeList types;            // TINYGLTF_TYPE_*
+  CodeList component_types;  // TINYGLTF_COMPONENT_TYPE_*
   bool require_normalized_integers = false;  // integer data must be `normalized` (weights, rotations)
 };
 

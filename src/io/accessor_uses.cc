@@ -32,9 +32,9 @@ AccessorSpec attribute_spec(const std::string& name) {
     spec.types = {TINYGLTF_TYPE_VEC4};
     spec.component_types = {kFloat};
   } else if (starts_with(name, "TEXCOORD_") || starts_with(name, "COLOR_") || starts_with(name, "WEIGHTS_")) {
-    spec.types = starts_with(name, "TEXCOORD_") ? std::vector<int>{TINYGLTF_TYPE_VEC2}
-                 : starts_with(name, "COLOR_")  ? std::vector<int>{TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}
-                                                : std::vector<int>{TINYGLTF_TYPE_VEC4};
+    spec.types = starts_with(name, "TEXCOORD_") ? CodeList{TINYGLTF_TYPE_VEC2}
+                 : starts_with(name, "COLOR_")  ? CodeList{TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}
+                                                : CodeList{TINYGLTF_TYPE_VEC4};
     spec.component_types = {kFloat, kUnsignedByte, kUnsignedShort};
     spec.require_normalized_integers = true;
   } else if (starts_with(name, "JOINTS_")) {

@@ -20,12 +20,12 @@ struct Channel {
   std::vector<Quat> values;  // one per time (CUBICSPLINE: the value points only)
 };
 
-const AccessorSpec kTimeSpec{{TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false};
-const AccessorSpec kRotationSpec{{TINYGLTF_TYPE_VEC4},
-                                 {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
-                                  TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
-                                  TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-                                 true};
+constexpr AccessorSpec kTimeSpec{{TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false};
+constexpr AccessorSpec kRotationSpec{{TINYGLTF_TYPE_VEC4},
+                                     {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
+                                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                                     true};
 
 // The channel's rotation at time t: held before the first and after the last key.
 Quat evaluate(const Channel& c, double t) {

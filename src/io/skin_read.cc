@@ -13,18 +13,18 @@ namespace untangle::io {
 
 namespace {
 
-const AccessorSpec kPositionSpec{{TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false};
-const AccessorSpec kJointsSpec{{TINYGLTF_TYPE_VEC4},
-                               {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-                               false};
-const AccessorSpec kWeightsSpec{{TINYGLTF_TYPE_VEC4},
-                                {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                                 TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-                                true};
-const AccessorSpec kIndexSpec{{TINYGLTF_TYPE_SCALAR},
-                              {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
-                              false};
+constexpr AccessorSpec kPositionSpec{{TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false};
+constexpr AccessorSpec kJointsSpec{{TINYGLTF_TYPE_VEC4},
+                                   {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                                   false};
+constexpr AccessorSpec kWeightsSpec{{TINYGLTF_TYPE_VEC4},
+                                    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                                    true};
+constexpr AccessorSpec kIndexSpec{{TINYGLTF_TYPE_SCALAR},
+                                  {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                                  false};
 
 int attribute(const tinygltf::Primitive& p, const char* name) {
   const auto it = p.attributes.find(name);
