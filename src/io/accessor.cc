@@ -163,27 +163,42 @@ StatusOr<AccessorLayout> check_accessor(const tinygltf::Model& model, int index,
   return out;
 }
 
-StatusOr<AccessorData> read_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
+double AccessorView::value(size_t element, int component) const {
+  if (!layout_.data) return 0.0;  // no buffer view: zeros
+  return read_component(layout_.data + element * layout_.stride + component * layout_.component_bytes, component_type_,
+                        normalized_);
+}
+
+StatusOr<AccessorView> view_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
                                      const std::string& path, const std::string& what) {
   auto layout = check_accessor(model, index, spec, path, what);
   if (!layout.is_ok()) return layout.status();
   const tinygltf::Accessor& a = model.accessors[index];
-  const int components = layout->components, bytes = layout->component_bytes;
+  AccessorView view;
+  view.layout_ = *layout;
+  view.count_ = a.count;
+  view.component_type_ = a.componentType;
+  view.normalized_ = a.normalized;
+  // Only floats can be NaN or infinite.
+  if (layout->data && a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
+    for (size_t i = 0; i < a.count; ++i)
+      for (int c = 0; c < layout->components; ++c)
+        if (!std::isfinite(view.value(i, c)))
+          return file_error(path, "accessor " + std::to_string(index) + " (" + what + ") holds NaN or infinity (element " +
+                                      std::to_string(i) + ")");
+  return view;
+}
+
+StatusOr<AccessorData> read_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
+                                     const std::string& path, const std::string& what) {
+  auto view = view_accessor(model, index, spec, path, what);
+  if (!view.is_ok()) return view.status();
   AccessorData out;
-  out.components = components;
-  out.count = a.count;
-  out.values.assign(a.count * components, 0.0);
-  if (!layout->data) return out;  // no buffer view: zeros
-  for (size_t i = 0; i < a.count; ++i) {
-    const unsigned char* e = layout->data + i * layout->stride;
-    for (int c = 0; c < components; ++c) {
-      const double v = read_component(e + c * bytes, a.componentType, a.normalized);
-      if (!std::isfinite(v))
-        return file_error(path, "accessor " + std::to_string(index) + " (" + what + ") holds NaN or infinity (element " +
-                                    std::to_string(i) + ")");
-      out.values[i * components + c] = v;
-    }
-  }
+  out.components = view->components();
+  out.count = view->count();
+  out.values.resize(out.count * out.components);
+  for (size_t i = 0; i < out.count; ++i)
+    for (int c = 0; c < out.components; ++c) out.values[i * out.components + c] = view->value(i, c);
   return out;
 }
 

@@ -64,9 +64,32 @@ struct AccessorData {
 StatusOr<AccessorLayout> check_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
                                         const std::string& path, const std::string& what);
 
+// An accessor checked as read_accessor checks it, whose values are read where they lie instead of
+// copied out: the skin's accessors are most of a character file, and a reader that only checks
+// them or keeps a little of each (a capsules-only load) would otherwise fill, and in a fresh
+// process fault in, an array of doubles for each.
+class AccessorView {
+ public:
+  int components() const { return layout_.components; }
+  size_t count() const { return count_; }
+  // read_accessor's values[element * components() + component].
+  double value(size_t element, int component) const;
+
+ private:
+  friend StatusOr<AccessorView> view_accessor(const tinygltf::Model&, int, const AccessorSpec&, const std::string&,
+                                              const std::string&);
+  AccessorLayout layout_;
+  size_t count_ = 0;
+  int component_type_ = 0;
+  bool normalized_ = false;
+};
+
 // `what` says what the accessor is for ("POSITION of mesh 'Body' primitive 0"); messages read
 // "PATH: accessor 4 (WHAT): problem". Float data is checked for NaN and infinity. Sparse accessors
 // are refused.
+StatusOr<AccessorView> view_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
+                                     const std::string& path, const std::string& what);
+// The view's values copied out.
 StatusOr<AccessorData> read_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
                                      const std::string& path, const std::string& what);
 

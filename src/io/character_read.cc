@@ -19,8 +19,6 @@ namespace untangle::io {
 
 namespace {
 
-// Below this a vertex weight is rounding, not skinning.
-constexpr double kWeightEpsilon = 1e-4;
 // Radians: the float rotations of a pose that sits at a limit.
 constexpr double kLimitSlack = 1e-6;
 
@@ -164,12 +162,9 @@ StatusOr<Character> load_character(const std::string& path, const std::vector<Li
   const std::vector<int>& parents = *parents_or;
   auto skins = read_character_skins(m, bounds.max_joints, path, &ch.notes);
   if (!skins.is_ok()) return skins.status();
-  auto raw = read_raw_skin(*doc, skins->skins, &ch.notes);
+  auto raw = read_raw_skin(*doc, skins->skins, parts.skin, &ch.notes);
   if (!raw.is_ok()) return raw.status();
-  std::vector<bool> weighted(m.nodes.size(), false);
-  for (size_t v = 0; v < raw->positions.size(); ++v)
-    for (int k = 0; k < 4; ++k)
-      if (raw->nodes[v][k] >= 0 && raw->weights[v][k] > kWeightEpsilon) weighted[raw->nodes[v][k]] = true;
+  const std::vector<bool> weighted(raw->weighted.begin(), raw->weighted.end());
 
   auto nodes = skeleton_nodes(m, skins->skins, parents, weighted, path, &ch.notes);
   if (!nodes.is_ok()) return nodes.status();
@@ -182,6 +177,9 @@ StatusOr<Character> load_character(const std::string& path, const std::vector<Li
   ch.skeleton = rig::Skeleton(joints, root_frame);
   const CapsulesToFit to_fit = capsules_to_fit(bound->extras);
   if (parts.skin || to_fit.any()) {
+    // A file that leaves capsules to fit is read again for its geometry (it read clean once).
+    if (!raw->has_geometry) raw = read_raw_skin(*doc, skins->skins, true, nullptr);
+    if (!raw.is_ok()) return raw.status();
     ch.skin = place_skin(*raw, *skins, *bound, parents, world);
     mesh::weld_coincident_vertices(ch.skin);  // capsules and statistics must not depend on how the file cut the skin
   }

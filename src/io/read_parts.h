@@ -14,10 +14,18 @@
 
 namespace untangle::io {
 
+// Below this a vertex weight is rounding, not skinning.
+constexpr double kWeightEpsilon = 1e-4;
+
 // The skinned triangles of every mesh node that uses one of the character's skins, as stored:
 // positions in the mesh's own space (the glTF rule places a skinned vertex by its joints alone,
-// never by the mesh node's transform), influences on glTF node indices.
+// never by the mesh node's transform), influences on glTF node indices. Without its geometry (a
+// capsules-only load that fits no capsule) only the counts and `weighted` are filled: the checks
+// are the same either way.
 struct RawSkin {
+  bool has_geometry = false;                 // the per-vertex and triangle arrays are filled
+  size_t vertex_count = 0;
+  std::vector<char> weighted;                // #nodes: some vertex weighs the node above kWeightEpsilon
   std::vector<Vec3> positions;               // #vertices, POSITION as stored
   std::vector<int> skin;                     // #vertices, the glTF skin the vertex belongs to
   std::vector<std::array<int, 4>> nodes;     // #vertices, joint nodes of the four strongest influences (-1: none)
@@ -36,8 +44,10 @@ bool extras_number_table(const tinygltf::Node& node, const char* key, size_t row
 Status check_joint_count(const tinygltf::Model& m, const std::vector<int>& skins, int max_joints,
                          const std::string& path);
 
-// Reads every triangle primitive of every mesh node whose skin is in `skins`.
-StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& skins, std::vector<std::string>* notes);
+// Reads every triangle primitive of every mesh node whose skin is in `skins`; its geometry only
+// when asked (messages and notes are the same either way).
+StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& skins, bool geometry,
+                                std::vector<std::string>* notes);
 
 // How the skeleton maps onto the document, for the readers that come after it.
 struct SkeletonMap {

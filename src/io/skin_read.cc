@@ -43,10 +43,13 @@ Status check_joint_count(const tinygltf::Model& m, const std::vector<int>& skins
   return too_many_joints(path, joints.size(), max_joints);
 }
 
-StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& skins, std::vector<std::string>* notes) {
+StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& skins, bool geometry,
+                                std::vector<std::string>* notes) {
   const tinygltf::Model& m = doc.model;
   const std::string& path = doc.path;
   RawSkin out;
+  out.has_geometry = geometry;
+  out.weighted.assign(m.nodes.size(), 0);
   int zero_weight_vertices = 0;
   bool merged_extra_influences = false;
   for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n) {
@@ -71,69 +74,68 @@ StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& ski
         if (notes) notes->push_back("skipped " + label + ": no POSITION, JOINTS_0 or WEIGHTS_0");
         continue;
       }
-      auto positions = read_accessor(m, position_id, kPositionSpec, path, "POSITION of " + label);
+      auto positions = view_accessor(m, position_id, kPositionSpec, path, "POSITION of " + label);
       if (!positions.is_ok()) return positions.status();
-      const size_t count = positions->count;
-      std::vector<AccessorData> joint_sets, weight_sets;
+      const size_t count = positions->count();
+      std::vector<AccessorView> joint_sets, weight_sets;
       for (int set = 0;; ++set) {
         const std::string suffix = "_" + std::to_string(set);
         const int jid = attribute(prim, ("JOINTS" + suffix).c_str()), wid = attribute(prim, ("WEIGHTS" + suffix).c_str());
         if (jid < 0 || wid < 0) break;
-        auto j = read_accessor(m, jid, kJointsSpec, path, "JOINTS" + suffix + " of " + label);
+        auto j = view_accessor(m, jid, kJointsSpec, path, "JOINTS" + suffix + " of " + label);
         if (!j.is_ok()) return j.status();
-        auto w = read_accessor(m, wid, kWeightsSpec, path, "WEIGHTS" + suffix + " of " + label);
+        auto w = view_accessor(m, wid, kWeightsSpec, path, "WEIGHTS" + suffix + " of " + label);
         if (!w.is_ok()) return w.status();
-        if (j->count != count || w->count != count)
+        if (j->count() != count || w->count() != count)
           return file_error(path, label + ": JOINTS" + suffix + "/WEIGHTS" + suffix + " count differs from POSITION's");
-        joint_sets.push_back(std::move(*j));
-        weight_sets.push_back(std::move(*w));
+        joint_sets.push_back(*j);
+        weight_sets.push_back(*w);
       }
       merged_extra_influences = merged_extra_influences || joint_sets.size() > 1;
 
-      std::vector<std::array<int, 3>> triangles;
+      const int base = static_cast<int>(out.vertex_count);
+      out.vertex_count += count;
       if (prim.indices >= 0) {
-        auto idx = read_accessor(m, prim.indices, kIndexSpec, path, "indices of " + label);
+        auto idx = view_accessor(m, prim.indices, kIndexSpec, path, "indices of " + label);
         if (!idx.is_ok()) return idx.status();
-        if (idx->count % 3 != 0)
+        if (idx->count() % 3 != 0)
           return file_error(path, "accessor " + std::to_string(prim.indices) + " (indices of " + label + ") has " +
-                                      std::to_string(idx->count) + " indices, not a multiple of 3");
-        triangles.reserve(idx->count / 3);
-        for (size_t t = 0; t < idx->count; t += 3) {
+                                      std::to_string(idx->count()) + " indices, not a multiple of 3");
+        if (geometry) out.triangles.reserve(out.triangles.size() + idx->count() / 3);
+        for (size_t t = 0; t < idx->count(); t += 3) {
           std::array<int, 3> tri{};
           for (int k = 0; k < 3; ++k) {
-            const double v = idx->values[t + k];
+            const double v = idx->value(t + k, 0);
             if (v >= static_cast<double>(count))
               return file_error(path, "accessor " + std::to_string(prim.indices) + " (indices of " + label +
                                           ") has index " + std::to_string(static_cast<long long>(v)) + " for " +
                                           std::to_string(count) + " vertices");
-            tri[k] = static_cast<int>(v);
+            tri[k] = base + static_cast<int>(v);
           }
-          triangles.push_back(tri);
+          if (geometry) out.triangles.push_back(tri);
         }
       } else {
         if (count % 3 != 0) return file_error(path, label + ": unindexed triangles whose vertex count is not a multiple of 3");
-        for (size_t t = 0; t < count; t += 3)
-          triangles.push_back({static_cast<int>(t), static_cast<int>(t + 1), static_cast<int>(t + 2)});
+        if (geometry)
+          for (size_t t = 0; t < count; t += 3) out.triangles.push_back({base + int(t), base + int(t + 1), base + int(t + 2)});
       }
 
-      const int base = static_cast<int>(out.positions.size());
       const int joint_count = static_cast<int>(skin_joints.size());
       // Grown once per primitive: growing by doubling copies (and, in a fresh process, faults in)
       // every vertex array again and again.
-      out.positions.reserve(out.positions.size() + count);
-      out.skin.reserve(out.skin.size() + count);
-      out.nodes.reserve(out.nodes.size() + count);
-      out.weights.reserve(out.weights.size() + count);
-      out.triangles.reserve(out.triangles.size() + triangles.size());
+      if (geometry) {
+        out.positions.reserve(out.positions.size() + count);
+        out.skin.reserve(out.skin.size() + count);
+        out.nodes.reserve(out.nodes.size() + count);
+        out.weights.reserve(out.weights.size() + count);
+      }
       std::vector<Influence> influences;
       for (size_t v = 0; v < count; ++v) {
-        out.positions.emplace_back(positions->values[3 * v], positions->values[3 * v + 1], positions->values[3 * v + 2]);
-        out.skin.push_back(node.skin);
         influences.clear();
         for (size_t set = 0; set < joint_sets.size(); ++set) {
           for (int k = 0; k < 4; ++k) {
-            const double w = weight_sets[set].values[4 * v + k];
-            const int s = static_cast<int>(joint_sets[set].values[4 * v + k]);
+            const double w = weight_sets[set].value(v, k);
+            const int s = static_cast<int>(joint_sets[set].value(v, k));
             if (s >= joint_count) {
               // Exporters pad unused influences with arbitrary indices; only a weighted one is wrong.
               if (w > 0.0)
@@ -162,17 +164,21 @@ StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& ski
         } else {
           ++zero_weight_vertices;
         }
+        for (int k = 0; k < 4; ++k)
+          if (nodes[k] >= 0 && weights[k] > kWeightEpsilon) out.weighted[nodes[k]] = 1;
+        if (!geometry) continue;
+        out.positions.emplace_back(positions->value(v, 0), positions->value(v, 1), positions->value(v, 2));
+        out.skin.push_back(node.skin);
         out.nodes.push_back(nodes);
         out.weights.push_back(weights);
       }
-      for (const auto& t : triangles) out.triangles.push_back({base + t[0], base + t[1], base + t[2]});
     }
   }
   if (notes && merged_extra_influences)
     notes->push_back("vertices with more than 4 influences keep their 4 strongest");
   if (notes && zero_weight_vertices > 0)
     notes->push_back(std::to_string(zero_weight_vertices) + " skin vertices have no weight (kept with zero weights)");
-  if (notes && out.positions.empty()) notes->push_back("no skinned triangle mesh uses the skin: radii cannot be fitted");
+  if (notes && out.vertex_count == 0) notes->push_back("no skinned triangle mesh uses the skin: radii cannot be fitted");
   return out;
 }
 
