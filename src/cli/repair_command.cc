@@ -73,6 +73,8 @@ void describe_clip(const rig::Body& body, const std::string& name, const solver:
     item.set("sharpest_corner_after", span.smoothness_after.sharpest_corner);
     item.set("jitter_before", span.smoothness_before.jitter);
     item.set("jitter_after", span.smoothness_after.jitter);
+    item.set("back_and_forth_before", span.smoothness_before.back_and_forth);
+    item.set("back_and_forth_after", span.smoothness_after.back_and_forth);
     clip.append("spans", item);
     human << "  '" << name << "' " << span.begin << "-" << span.end << " s: ";
     const std::vector<std::string> names = pair_names(body, span.pairs);
@@ -81,6 +83,8 @@ void describe_clip(const rig::Body& body, const std::string& name, const solver:
           << " deg, largest move " << span.max_displacement * 1000.0 << " mm, sharpest corner "
           << span.smoothness_before.sharpest_corner << " -> " << span.smoothness_after.sharpest_corner
           << " rad/s, jitter " << span.smoothness_before.jitter << " -> " << span.smoothness_after.jitter
+          << ", back-and-forth " << span.smoothness_before.back_and_forth << " -> " << span.smoothness_after.back_and_forth
+          << " rad/s"
           << (span.rerouted ? " (rerouted)" : "") << (span.fixed ? "" : " — NOT FIXED") << "\n";
   }
   json.append("animations", clip);

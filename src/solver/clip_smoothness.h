@@ -16,6 +16,12 @@
 //   (kJitterComparable), counting only changes larger than kJitterFloor (a sway reverses twice a
 //   period, a limb swinging round a curve never; a clip that wobbles around its path reverses at
 //   nearly every key).
+// - back_and_forth is how far a joint's velocity strays and comes back within kBackAndForthWindow:
+//   over every v_i - v_i-k and v_i+k - v_i (k samples, both within half the window either side)
+//   that point against each other, the largest smaller of the two. A limb that checks for a moment
+//   and goes on, or a wobble, strays by its whole change of speed; a stop and a start half a second
+//   apart, a slerp, or a route bending round an obstacle over tenths of a second hardly at all.
+//   (Jitter counts the stop as a reversal like the hitch; the corner is as large for both.)
 #include <vector>
 
 #include "core/types.h"
@@ -29,10 +35,14 @@ constexpr double kJitterFloor = 0.02;      // rad/s: velocity changes below this
 // fraction of the larger. A limb's gentle curve beside a kink points against the kink (0.02 rad/s
 // against 1.1 on a repaired swing, a fiftieth); a wobble on a sway alternates 0.2 and 1.0.
 constexpr double kJitterComparable = 0.1;
+// Seconds: changes of velocity taken back faster than this are one back-and-forth. Faster than the
+// 6 Hz below which biomechanics keeps human motion when it filters motion capture.
+constexpr double kBackAndForthWindow = 1.0 / 12.0;
 
 struct ClipSmoothness {
   double sharpest_corner = 0.0;  // rad/s: the largest change of one joint's angular velocity between samples
   int jitter = 0;                // reversals of joints' velocity changes (summed over joints)
+  double back_and_forth = 0.0;   // rad/s: the most a joint's velocity strays and comes back within kBackAndForthWindow
 };
 
 // Over [ta, tb] plus one sample either side (so a velocity that jumps at ta or tb counts).
@@ -46,7 +56,7 @@ struct SmoothnessGrid {
 };
 SmoothnessGrid smoothness_grid(double ta, double tb);
 
-// The measure on the grid's samples near [t0, t1] only (those from two before t0 to two after t1):
+// The measure on the grid's samples near [t0, t1] only (from a little before t0 to a little after t1):
 // what a solver moving the keys of [t0, t1] can change of measure_smoothness over the grid's
 // span, read on the same instants. For comparing a move's before and after.
 ClipSmoothness measure_smoothness_near(const rig::KeyedMotion& clip, const SmoothnessGrid& grid, double t0, double t1,

@@ -17,6 +17,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kDeviationSamples = 64;
 // A corner may read this fraction above its bound (rounding).
 constexpr double kCornerRounding = 1e-9;
+// rad/s: a still clip's back_and_forth is rounding (1e-13 on the bench slerps), not 0.
+constexpr double kBackAndForthRounding = 1e-9;
 // Radians: a rotation stored as floats reads back within this of the coordinates it was written from.
 constexpr double kLimitRounding = 1e-6;
 
@@ -63,6 +65,8 @@ bool clear_between(const MotionChecker& checker, const std::vector<double>& time
 bool no_rougher(const ClipSmoothness& before, const ClipSmoothness& after, const ClipSmoothness& clip,
                 bool count_jitter) {
   return after.sharpest_corner <= std::max(clip.sharpest_corner, before.sharpest_corner) * (1.0 + kCornerRounding) &&
+         after.back_and_forth <= std::max(clip.back_and_forth, before.back_and_forth) * (1.0 + kCornerRounding) +
+                                     kBackAndForthRounding &&
          (!count_jitter || after.jitter <= std::max(clip.jitter, before.jitter));
 }
 

@@ -92,7 +92,10 @@ inline bool clear_around(const MotionChecker& checker, const std::vector<double>
 
 // Whether a move left the motion no rougher where it moved it, `before` and `after` read on the
 // same instants (clip_smoothness.h): no corner sharper than the clip's (`clip`, its sharpest) or
-// than before, and, counting jitter, no more of it than the clip or the motion before had there.
+// than before, no back-and-forth larger than the clip's or than before (a corner as large as the
+// clip's own stop, taken back within a twelfth of a second, is a hitch: on bench slerp 0 the left
+// arm slowed from 5.3 to 0.5 rad/s and sped up again in 0.1 s), and, counting jitter, no more of
+// it than the clip or the motion before had there.
 // Pulling and smoothing key by key, each move as far as contact lets it, otherwise leaves cliffs
 // where one key could follow and its neighbour could not.
 bool no_rougher(const ClipSmoothness& before, const ClipSmoothness& after, const ClipSmoothness& clip,

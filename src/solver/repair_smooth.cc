@@ -69,6 +69,7 @@ class ChangeSmoother {
   std::vector<std::vector<Quat>> clip_at_;
   SmoothnessGrid grid_;
   ClipSmoothness clip_smoothness_;
+  double start_back_and_forth_ = 0.0;  // the span's, as pushing out and routing left it
 };
 
 ChangeSmoother::ChangeSmoother(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
@@ -92,6 +93,7 @@ ChangeSmoother::ChangeSmoother(const rig::Skeleton& skeleton, const MotionChecke
   for (size_t i = first - 1; i <= last + 1; ++i) clip_at_[i] = sample_clip(clip, times[i]);
   grid_ = smoothness_grid(ta, tb);
   clip_smoothness_ = measure_smoothness(clip, ta, tb);
+  start_back_and_forth_ = measure_smoothness(motion, ta, tb).back_and_forth;
 }
 
 double ChangeSmoother::smooth_target(size_t k, size_t lo, size_t hi, std::vector<Quat>& target) const {
@@ -134,6 +136,14 @@ bool ChangeSmoother::move_block(size_t i, size_t width, bool count_jitter) {
   // and a window held only to that gathered reversals (the bench slerps' spans allow 16).
   ClipSmoothness bound = clip_smoothness_;
   if (count_jitter) bound.jitter = 0;
+  // A span that pushing out left rough (hitches larger than any corner of the clip: 43 rad/s on
+  // the crossed legs, whose sharpest is 1.6) is evened key by key through moves that check a limb
+  // for a moment before the next move evens it; held to the clip's back-and-forth there, the
+  // crossed legs kept a 2.0 rad/s corner. Those key passes may go as far as the span started
+  // with. A smooth route (0.3-0.9 on the bench slerps against corners of 2.3-3.1) is not made
+  // rougher at all: let go so, the key passes left hitches of 0.4-1.0 rad/s that no block took out.
+  if (!count_jitter && start_back_and_forth_ > clip_smoothness_.sharpest_corner)
+    bound.back_and_forth = std::max(bound.back_and_forth, start_back_and_forth_);
   std::vector<VecX> trial(width);
   for (const double fraction : kSmoothFractions) {
     bool held = true;

@@ -62,12 +62,14 @@ TEST(ImportBvhCli, ImportedTakeVerifiesFindsTheHandInTheBellyAndRepairs) {
   // take swings the hand in and out, so it turns there already.
   EXPECT_GT(span["sharpest_corner_before"].get<double>(), 0.0);
   EXPECT_GT(span["sharpest_corner_after"].get<double>(), 0.0);
-  EXPECT_GE(span["jitter_before"].get<int>(), 0);
-  EXPECT_GE(span["jitter_after"].get<int>(), 0);
+  // And no hitch the take does not have: its own strays by 11 rad/s where the hand swings.
+  EXPECT_LE(span["back_and_forth_after"].get<double>(), span["back_and_forth_before"].get<double>());
   RecordProperty("sharpest_corner_rad_s", std::to_string(span["sharpest_corner_before"].get<double>()) + " -> " +
                                               std::to_string(span["sharpest_corner_after"].get<double>()));
   RecordProperty("jitter", std::to_string(span["jitter_before"].get<int>()) + " -> " +
                                std::to_string(span["jitter_after"].get<int>()));
+  RecordProperty("back_and_forth_rad_s", std::to_string(span["back_and_forth_before"].get<double>()) + " -> " +
+                                             std::to_string(span["back_and_forth_after"].get<double>()));
   const CliRun clean = run_cli("verify " + fixed + " --json");
   EXPECT_EQ(clean.exit_code, 0) << clean.out << clean.err;
 }

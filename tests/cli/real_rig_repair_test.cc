@@ -39,6 +39,8 @@ TEST_P(RealRigRepair, AHandSwungThroughTheChestIsRepairedAsSmoothAsItWas) {
                                                 std::to_string(span["sharpest_corner_after"].get<double>()));
     RecordProperty("jitter", std::to_string(span["jitter_before"].get<int>()) + " -> " +
                                  std::to_string(span["jitter_after"].get<int>()));
+    RecordProperty("back_and_forth_rad_s", std::to_string(span["back_and_forth_before"].get<double>()) + " -> " +
+                                               std::to_string(span["back_and_forth_after"].get<double>()));
   }
   EXPECT_EQ(run_cli("verify " + fixed).exit_code, 0);
 }

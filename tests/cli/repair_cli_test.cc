@@ -13,6 +13,7 @@
 #include "rig/euler.h"
 #include "rig/forward_kinematics.h"
 #include "rig/motion.h"
+#include "solver/clip_smoothness.h"
 
 namespace untangle::test {
 namespace {
@@ -87,6 +88,13 @@ TEST_P(RepairBench, RepairsTheSlerpOfAPairWithLessChangeThanInterpolate) {
                                                 std::to_string(span["sharpest_corner_after"].get<double>()));
     RecordProperty("jitter", std::to_string(span["jitter_before"].get<int>()) + " -> " +
                                  std::to_string(span["jitter_after"].get<int>()));
+    // No hitch: the slerp never strays (its back-and-forth is 0), and the repaired clip no more
+    // than a tenth of the slerp's sharpest change of speed (a route timed into the slerp's second
+    // checked limbs by 0.5-4 rad/s within a twelfth of a second before moves were held to it).
+    EXPECT_LT(span["back_and_forth_after"].get<double>(),
+              solver::kJitterComparable * span["sharpest_corner_before"].get<double>());
+    RecordProperty("back_and_forth_rad_s", std::to_string(span["back_and_forth_before"].get<double>()) + " -> " +
+                                               std::to_string(span["back_and_forth_after"].get<double>()));
   }
   const CliRun verify = run_cli("verify " + fixed + " --json");
   EXPECT_EQ(verify.exit_code, 0) << verify.out;

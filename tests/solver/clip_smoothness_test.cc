@@ -65,8 +65,32 @@ TEST(ClipSmoothness, AWobbleIsJitterASwayIsNot) {
   EXPECT_LE(s.jitter, 4) << "the sway reverses twice a period";
   const int keys_inside = static_cast<int>((tb - ta) * kFps);
   EXPECT_GE(w.jitter, keys_inside - 2) << "the wobble reverses at every key";
+  // The wobble's velocity swings by 2 kWobble a key interval each way, and back at the next key.
+  // The sway's strays only as its own curve does: at its fastest, 0.3 w (1 - cos(w / 24)) within
+  // half a window either side (w = 2 pi), twice that with the keys' corners.
+  EXPECT_GT(w.back_and_forth, 0.9 * 4 * kWobble * kFps) << "the wobble takes back each key's turn at the next";
+  const double sway_strays = 0.3 * 2 * pi * (1.0 - std::cos(2 * pi * 0.5 * kBackAndForthWindow));
+  EXPECT_LT(s.back_and_forth, 2.0 * sway_strays);
   // Each key of the wobble turns its velocity by 4 kWobble per key interval.
   EXPECT_GT(w.sharpest_corner, s.sharpest_corner + 0.9 * 4 * kWobble * kFps);
+}
+
+// A limb that checks for 60 ms and goes on is a back-and-forth as large as its speed; one that
+// stops and stays still for half a second before going on is not, though both reverse once.
+TEST(ClipSmoothness, AHitchIsABackAndForthAStopIsNot) {
+  constexpr double kSpeed = 3.0;  // rad/s
+  auto stopping = [&](double stop, double rest) {
+    return keyed({0.0, stop, stop + rest, 1.0 + rest}, [=](double t) {
+      return kSpeed * (t <= stop ? t : t <= stop + rest ? stop : t - rest);
+    });
+  };
+  const ClipSmoothness hitch = measure_smoothness(stopping(0.5, 0.06), 0.2, 0.9);
+  const ClipSmoothness stop = measure_smoothness(stopping(0.5, 0.5), 0.2, 1.3);
+  EXPECT_EQ(hitch.jitter, 1);
+  EXPECT_EQ(stop.jitter, 1);
+  EXPECT_NEAR(hitch.back_and_forth, kSpeed, 1e-6);
+  EXPECT_LT(stop.back_and_forth, 1e-9);
+  EXPECT_NEAR(stop.sharpest_corner, kSpeed, 1e-6) << "the corner sees both alike";
 }
 
 TEST(ClipSmoothness, APopIsACornerAsLargeAsItsJumpInSpeed) {
@@ -82,11 +106,26 @@ TEST(ClipSmoothness, NearAMovedKeyTheMeasureReadsWhatTheWholeReadsThere) {
   const SmoothnessGrid grid = smoothness_grid(0.2, 0.8);
   const ClipSmoothness whole = measure_smoothness(pop, 0.2, 0.8);
   EXPECT_NEAR(measure_smoothness_near(pop, grid, 0.45, 0.55).sharpest_corner, whole.sharpest_corner, 1e-9);
-  EXPECT_NEAR(measure_smoothness_near(pop, grid, 0.25, 0.4).sharpest_corner, 0.0, 1e-9);
-  EXPECT_NEAR(measure_smoothness_near(pop, grid, 0.6, 0.75).sharpest_corner, 0.0, 1e-9);
+  EXPECT_NEAR(measure_smoothness_near(pop, grid, 0.25, 0.35).sharpest_corner, 0.0, 1e-9);
+  EXPECT_NEAR(measure_smoothness_near(pop, grid, 0.65, 0.75).sharpest_corner, 0.0, 1e-9);
   const ClipSmoothness all = measure_smoothness_near(pop, grid, 0.2, 0.8);
   EXPECT_EQ(all.sharpest_corner, whole.sharpest_corner);
   EXPECT_EQ(all.jitter, whole.jitter);
+  EXPECT_EQ(all.back_and_forth, whole.back_and_forth);
+}
+
+// A move just beside a hitch can change how far the velocity strays there: the measure near it
+// reads the hitch whole (a window that stopped two samples out read none of it, and the repair's
+// moves raised the bench slerps' back-and-forth to 2.4 rad/s unseen).
+TEST(ClipSmoothness, NearAHitchTheMeasureReadsItsBackAndForth) {
+  const rig::KeyedMotion hitch = keyed({0.0, 0.5, 0.56, 1.06}, [](double t) {
+    return 3.0 * (t <= 0.5 ? t : t <= 0.56 ? 0.5 : t - 0.06);
+  });
+  const SmoothnessGrid grid = smoothness_grid(0.2, 0.9);
+  const double whole = measure_smoothness(hitch, 0.2, 0.9).back_and_forth;
+  EXPECT_NEAR(whole, 3.0, 1e-6);
+  EXPECT_EQ(measure_smoothness_near(hitch, grid, 0.58, 0.6).back_and_forth, whole);
+  EXPECT_EQ(measure_smoothness_near(hitch, grid, 0.46, 0.48).back_and_forth, whole);
 }
 
 TEST(ClipSmoothness, SamplesTheClipAsGltfPlaysIt) {

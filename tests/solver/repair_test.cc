@@ -222,9 +222,12 @@ TEST(RepairClip, AddsNoCornerAndNoJitterToAHandThroughTheChest) {
     EXPECT_GT(span.smoothness_before.sharpest_corner, 0.0) << "the clip's ramps turn";
     EXPECT_LE(span.smoothness_after.sharpest_corner, span.smoothness_before.sharpest_corner * (1.0 + kCornerSlack));
     EXPECT_LE(span.smoothness_after.jitter, span.smoothness_before.jitter);
+    EXPECT_LE(span.smoothness_after.back_and_forth, span.smoothness_before.back_and_forth * (1.0 + kCornerSlack));
     RecordProperty("corner_rad_s", std::to_string(span.smoothness_before.sharpest_corner) + " -> " +
                                        std::to_string(span.smoothness_after.sharpest_corner));
     RecordProperty("jitter", std::to_string(span.smoothness_before.jitter) + " -> " + std::to_string(span.smoothness_after.jitter));
+    RecordProperty("back_and_forth_rad_s", std::to_string(span.smoothness_before.back_and_forth) + " -> " +
+                                               std::to_string(span.smoothness_after.back_and_forth));
   }
 }
 
@@ -256,6 +259,9 @@ TEST(RepairClip, SmoothingTakesOutTheCornersOfPushingOutKeyByKey) {
                                        std::to_string(r.smoothness_after.sharpest_corner) + ")");
     RecordProperty("jitter", std::to_string(s.smoothness_before.jitter) + " -> " + std::to_string(s.smoothness_after.jitter) +
                                  " (unsmoothed " + std::to_string(r.smoothness_after.jitter) + ")");
+    RecordProperty("back_and_forth_rad_s", std::to_string(s.smoothness_before.back_and_forth) + " -> " +
+                                               std::to_string(s.smoothness_after.back_and_forth) + " (unsmoothed " +
+                                               std::to_string(r.smoothness_after.back_and_forth) + ")");
   }
 }
 
