@@ -31,54 +31,49 @@ std::vector<Quat> sample_clip(const rig::KeyedMotion& clip, double t) {
 
 namespace {
 
-// The measure over the grid's samples first..last (indices from -1 to pieces + 1).
 // Samples either side of an instant that back_and_forth compares it with: half the window.
 int back_and_forth_reach(double h) { return static_cast<int>(std::lround(0.5 * kBackAndForthWindow / h)); }
 
-// The largest back_and_forth of one joint's velocities v (clip_smoothness.h), `reach` samples either side.
-double back_and_forth_of(const std::vector<Vec3>& v, int reach) {
+// The largest back_and_forth of joint j (clip_smoothness.h), `reach` samples either side; v[i][j]
+// is its velocity over sample i.
+double back_and_forth_of(const std::vector<std::vector<Vec3>>& v, size_t j, int reach) {
   double most2 = 0.0;  // squared
   const int n = static_cast<int>(v.size());
   for (int i = 1; i + 1 < n; ++i)
     for (int k = 1; k <= reach && i - k >= 0 && i + k < n; ++k) {
-      const Vec3 in = v[i] - v[i - k], out = v[i + k] - v[i];
+      const Vec3 in = v[i][j] - v[i - k][j], out = v[i + k][j] - v[i][j];
       if (in.dot(out) < 0.0) most2 = std::max(most2, std::min(in.squaredNorm(), out.squaredNorm()));
     }
   return std::sqrt(most2);
 }
 
-ClipSmoothness measure_samples(const rig::KeyedMotion& clip, const SmoothnessGrid& grid, int first, int last,
-                               double floor) {
+// The measure of per-sample velocities v[i][j] (joint j over sample i), samples h apart.
+ClipSmoothness measure_velocities(const std::vector<std::vector<Vec3>>& v, double h, double floor) {
   ClipSmoothness out;
-  std::vector<std::vector<Quat>> at;
-  for (int i = first; i <= last; ++i) at.push_back(sample_clip(clip, grid.ta + i * grid.h));
-  if (at.size() < 3) return out;
-  const double h = grid.h;
-  const size_t joints = at.front().size();
+  if (v.size() < 2) return out;
   const int reach = back_and_forth_reach(h);
-  std::vector<Vec3> velocities;
-  for (size_t j = 0; j < joints; ++j) {
+  for (size_t j = 0; j < v.front().size(); ++j) {
     Vec3 last_change = Vec3::Zero();  // the last velocity change above the floor
-    Vec3 before_previous = Vec3::Zero(), previous = turn_between(at[0][j], at[1][j]) / h;
-    velocities.assign(1, previous);
-    for (size_t i = 1; i + 1 < at.size(); ++i) {
-      const Vec3 velocity = turn_between(at[i][j], at[i + 1][j]) / h;
-      velocities.push_back(velocity);
-      const Vec3 change = velocity - previous;
+    for (size_t i = 1; i < v.size(); ++i) {
+      const Vec3 change = v[i][j] - v[i - 1][j];
       // A key between two samples splits its turn over two changes: the corner spans both.
-      if (i >= 2) out.sharpest_corner = std::max(out.sharpest_corner, (velocity - before_previous).norm());
+      if (i >= 2) out.sharpest_corner = std::max(out.sharpest_corner, (v[i][j] - v[i - 2][j]).norm());
       out.sharpest_corner = std::max(out.sharpest_corner, change.norm());
       if (change.norm() > floor) {
         const double smaller = std::min(last_change.norm(), change.norm()), larger = std::max(last_change.norm(), change.norm());
         if (last_change.dot(change) < 0.0 && smaller >= kJitterComparable * larger) ++out.jitter;
         last_change = change;
       }
-      before_previous = previous;
-      previous = velocity;
     }
-    out.back_and_forth = std::max(out.back_and_forth, back_and_forth_of(velocities, reach));
+    out.back_and_forth = std::max(out.back_and_forth, back_and_forth_of(v, j, reach));
   }
   return out;
+}
+
+std::vector<Vec3> velocities_between(const std::vector<Quat>& a, const std::vector<Quat>& b, double h) {
+  std::vector<Vec3> v(a.size());
+  for (size_t j = 0; j < a.size(); ++j) v[j] = turn_between(a[j], b[j]) / h;
+  return v;
 }
 
 }  // namespace
@@ -91,22 +86,55 @@ SmoothnessGrid smoothness_grid(double ta, double tb) {
   return grid;
 }
 
-ClipSmoothness measure_smoothness(const rig::KeyedMotion& clip, double ta, double tb, double floor) {
-  if (clip.times.empty() || !(tb >= ta)) return {};
-  const SmoothnessGrid grid = smoothness_grid(ta, tb);
-  return measure_samples(clip, grid, -1, grid.pieces + 1, floor);
-}
-
-ClipSmoothness measure_smoothness_near(const rig::KeyedMotion& clip, const SmoothnessGrid& grid, double t0, double t1,
-                                       double floor) {
-  if (clip.times.empty()) return {};
+NearSmoothness::NearSmoothness(const SmoothnessGrid& grid, double t0, double t1, double floor)
+    : grid_(grid), t0_(t0), t1_(t1), floor_(floor) {
   // Samples from two before t0 to two after t1, so that every velocity and change t0..t1 touches is
   // read; and twice back_and_forth's reach further, so is every comparison of velocities that
   // reaches one of them (from an instant up to the reach outside, as far again).
   const int margin = 2 + 2 * back_and_forth_reach(grid.h);
-  const int first = std::max(-1, static_cast<int>(std::floor((t0 - grid.ta) / grid.h)) - margin);
-  const int last = std::min(grid.pieces + 1, static_cast<int>(std::ceil((t1 - grid.ta) / grid.h)) + margin);
-  return measure_samples(clip, grid, first, last, floor);
+  first_ = std::max(-1, static_cast<int>(std::floor((t0 - grid.ta) / grid.h)) - margin);
+  last_ = std::min(grid.pieces + 1, static_cast<int>(std::ceil((t1 - grid.ta) / grid.h)) + margin);
+}
+
+ClipSmoothness NearSmoothness::measure(const rig::KeyedMotion& motion) {
+  if (motion.times.empty()) return {};
+  at_.clear();
+  for (int i = first_; i <= last_; ++i) at_.push_back(sample_clip(motion, grid_.ta + i * grid_.h));
+  velocity_.clear();
+  for (size_t i = 0; i + 1 < at_.size(); ++i) velocity_.push_back(velocities_between(at_[i], at_[i + 1], grid_.h));
+  return measure_velocities(velocity_, grid_.h, floor_);
+}
+
+ClipSmoothness NearSmoothness::remeasure(const rig::KeyedMotion& motion) {
+  if (at_.empty()) return measure(motion);
+  // Keys strictly inside (t0, t1) change the motion there only: the instants outside, and the
+  // velocities between two of them, are as measure() read them.
+  std::vector<bool> moved(at_.size(), false);
+  for (size_t i = 0; i < at_.size(); ++i) {
+    const double t = grid_.ta + (first_ + static_cast<int>(i)) * grid_.h;
+    if (t > t0_ && t < t1_) {
+      at_[i] = sample_clip(motion, t);
+      moved[i] = true;
+    }
+  }
+  for (size_t i = 0; i + 1 < at_.size(); ++i)
+    if (moved[i] || moved[i + 1]) velocity_[i] = velocities_between(at_[i], at_[i + 1], grid_.h);
+  return measure_velocities(velocity_, grid_.h, floor_);
+}
+
+ClipSmoothness measure_smoothness(const rig::KeyedMotion& clip, double ta, double tb, double floor) {
+  if (clip.times.empty() || !(tb >= ta)) return {};
+  const SmoothnessGrid grid = smoothness_grid(ta, tb);
+  std::vector<std::vector<Quat>> at;
+  for (int i = -1; i <= grid.pieces + 1; ++i) at.push_back(sample_clip(clip, grid.ta + i * grid.h));
+  std::vector<std::vector<Vec3>> velocity;
+  for (size_t i = 0; i + 1 < at.size(); ++i) velocity.push_back(velocities_between(at[i], at[i + 1], grid.h));
+  return measure_velocities(velocity, grid.h, floor);
+}
+
+ClipSmoothness measure_smoothness_near(const rig::KeyedMotion& clip, const SmoothnessGrid& grid, double t0, double t1,
+                                       double floor) {
+  return NearSmoothness(grid, t0, t1, floor).measure(clip);
 }
 
 }  // namespace untangle::solver

@@ -62,6 +62,23 @@ SmoothnessGrid smoothness_grid(double ta, double tb);
 ClipSmoothness measure_smoothness_near(const rig::KeyedMotion& clip, const SmoothnessGrid& grid, double t0, double t1,
                                        double floor = kJitterFloor);
 
+// measure_smoothness_near kept sampled, for a solver that tries several moves of the same keys:
+// after keys strictly inside (t0, t1) have moved, remeasure samples again only the instants
+// inside (outside them the motion is as it was), with the same figures as a fresh measure.
+class NearSmoothness {
+ public:
+  NearSmoothness(const SmoothnessGrid& grid, double t0, double t1, double floor = kJitterFloor);
+  ClipSmoothness measure(const rig::KeyedMotion& motion);
+  ClipSmoothness remeasure(const rig::KeyedMotion& motion);
+
+ private:
+  SmoothnessGrid grid_;
+  double t0_, t1_, floor_;
+  int first_ = 0, last_ = 0;                  // the grid's samples read
+  std::vector<std::vector<Quat>> at_;         // per sample: every joint's rotation
+  std::vector<std::vector<Vec3>> velocity_;   // per sample but the last: every joint's velocity to the next
+};
+
 // The clip's local rotations at time t, as glTF plays it (slerp or hold between keys).
 std::vector<Quat> sample_clip(const rig::KeyedMotion& clip, double t);
 

@@ -165,11 +165,11 @@ class ClipPull {
       for (int k = 0; k <= knots + 2; ++k) {
         if (value[k] >= 1.0 - kFullPull || lo[k] > hi[k]) continue;
         const double kept = value[k];
-        const ClipSmoothness before =
-            measure_smoothness_near(route_, grid_, route_.times[lo[k] - 1], route_.times[hi[k] + 1]);
+        NearSmoothness near(grid_, route_.times[lo[k] - 1], route_.times[hi[k] + 1]);
+        const ClipSmoothness before = near.measure(route_);
         for (const double fraction : kPullFractions) {
           value[k] = kept + fraction * (1.0 - kept);
-          const Move move = try_keys(lo[k], hi[k], pull_at, before, bound[k]);
+          const Move move = try_keys(lo[k], hi[k], pull_at, before, bound[k], near);
           if (move == Move::kTaken) {
             moved = true;
             break;
@@ -185,9 +185,11 @@ class ClipPull {
   enum class Move { kTaken, kRefused, kNotWorthIt };
 
   // Moves keys lo..hi each by the fraction pull(i) of its turn, and keeps the move if allowed:
-  // `before` is the route's smoothness near them now, `bound` the clip's (no_rougher).
+  // `before` is the route's smoothness near them now (as `near` measured it), `bound` the clip's
+  // (no_rougher).
   template <typename Pull>
-  Move try_keys(size_t lo, size_t hi, const Pull& pull, const ClipSmoothness& before, const ClipSmoothness& bound) {
+  Move try_keys(size_t lo, size_t hi, const Pull& pull, const ClipSmoothness& before, const ClipSmoothness& bound,
+                NearSmoothness& near) {
     const std::vector<double>& times = route_.times;
     const std::vector<VecX> saved_path(path_.begin() + lo, path_.begin() + hi + 1);
     const std::vector<std::vector<Quat>> saved_rotations(route_.rotation.begin() + lo, route_.rotation.begin() + hi + 1);
@@ -203,7 +205,7 @@ class ClipPull {
       route_.rotation[i] = rotations_of(skeleton_, trial);
     }
     if (worth && holds &&
-        no_rougher(before, measure_smoothness_near(route_, grid_, times[lo - 1], times[hi + 1]), bound, true) &&
+        no_rougher(before, near.remeasure(route_), bound, true) &&
         clear_between(checker_, times, route_.rotation, lo, hi, route_.interpolation, margin_))
       return Move::kTaken;
     std::copy(saved_path.begin(), saved_path.end(), path_.begin() + lo);

@@ -131,7 +131,8 @@ bool ChangeSmoother::move_block(size_t i, size_t width, bool count_jitter) {
     required = std::min(required, required_[i + b]);
   }
   if (distance < kSmallestMove) return false;
-  const ClipSmoothness before = measure_smoothness_near(motion_, grid_, times[lo], times[hi]);
+  NearSmoothness near(grid_, times[lo], times[hi]);
+  const ClipSmoothness before = near.measure(motion_);
   // Counted, jitter may not grow where the keys move: the clip's own jitter is over the whole span,
   // and a window held only to that gathered reversals (the bench slerps' spans allow 16).
   ClipSmoothness bound = clip_smoothness_;
@@ -153,7 +154,7 @@ bool ChangeSmoother::move_block(size_t i, size_t width, bool count_jitter) {
       saved[b] = motion_.rotation[i + b];
       motion_.rotation[i + b] = rotations_of(skeleton_, trial[b]);
     }
-    if (no_rougher(before, measure_smoothness_near(motion_, grid_, times[lo], times[hi]), bound, count_jitter) &&
+    if (no_rougher(before, near.remeasure(motion_), bound, count_jitter) &&
         clear_between(checker_, times, motion_.rotation, i, hi - 1, motion_.interpolation, required)) {
       for (size_t b = 0; b < width; ++b) pose_[i + b] = trial[b];
       return true;

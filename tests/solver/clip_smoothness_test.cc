@@ -128,6 +128,24 @@ TEST(ClipSmoothness, NearAHitchTheMeasureReadsItsBackAndForth) {
   EXPECT_EQ(measure_smoothness_near(hitch, grid, 0.46, 0.48).back_and_forth, whole);
 }
 
+// A solver trying moves of the keys inside a window reads it again only there: the figures are
+// those of a fresh measure, move after move, kept or put back.
+TEST(ClipSmoothness, RemeasuringAfterAMoveGivesTheFreshFigures) {
+  rig::KeyedMotion clip = keyed(frames(1.0), [](double t) { return 0.8 * std::sin(3.0 * t); });
+  const SmoothnessGrid grid = smoothness_grid(0.0, 1.0);
+  const double t0 = clip.times[10], t1 = clip.times[14];
+  NearSmoothness near(grid, t0, t1);
+  near.measure(clip);
+  for (const double kick : {0.05, -0.2, 0.0, 0.4}) {
+    for (size_t k = 11; k <= 13; ++k) clip.rotation[k] = {about_x(0.8 * std::sin(3.0 * clip.times[k]) + kick * (k - 10))};
+    const ClipSmoothness again = near.remeasure(clip), fresh = measure_smoothness_near(clip, grid, t0, t1);
+    EXPECT_EQ(again.sharpest_corner, fresh.sharpest_corner) << kick;
+    EXPECT_EQ(again.jitter, fresh.jitter) << kick;
+    EXPECT_EQ(again.back_and_forth, fresh.back_and_forth) << kick;
+  }
+  EXPECT_GT(measure_smoothness_near(clip, grid, t0, t1).back_and_forth, 1.0) << "the last kick is a hitch";
+}
+
 TEST(ClipSmoothness, SamplesTheClipAsGltfPlaysIt) {
   const rig::KeyedMotion slerp = keyed({0.0, 1.0}, [](double t) { return kAngle * t; });
   EXPECT_NEAR(Eigen::AngleAxisd(sample_clip(slerp, 0.25)[0]).angle(), 0.25 * kAngle, 1e-12);
