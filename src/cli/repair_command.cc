@@ -13,6 +13,10 @@ namespace untangle::cli {
 namespace {
 
 constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
+// The report gives rates in rad/s to this step: a still clip's back-and-forth is 1e-13, not news.
+constexpr double kShownRate = 0.001;
+
+double shown_rate(double rad_s) { return std::round(rad_s / kShownRate) * kShownRate; }
 
 // The clips to repair: --animation NAME, --all, or the file's only one.
 StatusOr<std::vector<const io::NamedAnimation*>> chosen_clips(const io::Character& character, const Options& options) {
@@ -81,10 +85,10 @@ void describe_clip(const rig::Body& body, const std::string& name, const solver:
     for (size_t i = 0; i < names.size(); ++i) human << (i ? ", " : "") << names[i];
     human << "; " << span.keys_changed << " keys changed, largest joint change " << span.max_joint_change * kDegreesPerRadian
           << " deg, largest move " << span.max_displacement * 1000.0 << " mm, sharpest corner "
-          << span.smoothness_before.sharpest_corner << " -> " << span.smoothness_after.sharpest_corner
+          << shown_rate(span.smoothness_before.sharpest_corner) << " -> " << shown_rate(span.smoothness_after.sharpest_corner)
           << " rad/s, jitter " << span.smoothness_before.jitter << " -> " << span.smoothness_after.jitter
-          << ", back-and-forth " << span.smoothness_before.back_and_forth << " -> " << span.smoothness_after.back_and_forth
-          << " rad/s"
+          << ", back-and-forth " << shown_rate(span.smoothness_before.back_and_forth) << " -> "
+          << shown_rate(span.smoothness_after.back_and_forth) << " rad/s"
           << (span.rerouted ? " (rerouted)" : "") << (span.fixed ? "" : " — NOT FIXED") << "\n";
   }
   json.append("animations", clip);
