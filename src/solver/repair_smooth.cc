@@ -69,7 +69,8 @@ class ChangeSmoother {
   std::vector<std::vector<Quat>> clip_at_;
   SmoothnessGrid grid_;
   ClipSmoothness clip_smoothness_;
-  double start_back_and_forth_ = 0.0;  // the span's, as pushing out and routing left it
+  rig::KeyedMotion start_;              // the motion as pushing out and routing left it
+  double start_back_and_forth_ = 0.0;  // start_'s over the span
 };
 
 ChangeSmoother::ChangeSmoother(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
@@ -93,6 +94,7 @@ ChangeSmoother::ChangeSmoother(const rig::Skeleton& skeleton, const MotionChecke
   for (size_t i = first - 1; i <= last + 1; ++i) clip_at_[i] = sample_clip(clip, times[i]);
   grid_ = smoothness_grid(ta, tb);
   clip_smoothness_ = measure_smoothness(clip, ta, tb);
+  start_ = motion;
   start_back_and_forth_ = measure_smoothness(motion, ta, tb).back_and_forth;
 }
 
@@ -140,11 +142,13 @@ bool ChangeSmoother::move_block(size_t i, size_t width, bool count_jitter) {
   // A span that pushing out left rough (hitches larger than any corner of the clip: 43 rad/s on
   // the crossed legs, whose sharpest is 1.6) is evened key by key through moves that check a limb
   // for a moment before the next move evens it; held to the clip's back-and-forth there, the
-  // crossed legs kept a 2.0 rad/s corner. Those key passes may go as far as the span started
-  // with. A smooth route (0.3-0.9 on the bench slerps against corners of 2.3-3.1) is not made
-  // rougher at all: let go so, the key passes left hitches of 0.4-1.0 rad/s that no block took out.
+  // crossed legs kept a 2.0 rad/s corner. Those key passes may go as far as the motion they started
+  // from was rough where they move (as far as the whole span was: jitter 10 against 6 on the
+  // crossed legs). A smooth route (0.3-0.9 on the bench slerps against corners of 2.3-3.1) is not
+  // made rougher at all: let go so, the key passes left hitches of 0.4-1.0 rad/s that no block took out.
   if (!count_jitter && start_back_and_forth_ > clip_smoothness_.sharpest_corner)
-    bound.back_and_forth = std::max(bound.back_and_forth, start_back_and_forth_);
+    bound.back_and_forth =
+        std::max(bound.back_and_forth, NearSmoothness(grid_, times[lo], times[hi]).measure(start_).back_and_forth);
   std::vector<VecX> trial(width);
   for (const double fraction : kSmoothFractions) {
     bool held = true;
