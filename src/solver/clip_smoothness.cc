@@ -124,12 +124,8 @@ ClipSmoothness NearSmoothness::remeasure(const rig::KeyedMotion& motion) {
 
 ClipSmoothness measure_smoothness(const rig::KeyedMotion& clip, double ta, double tb, double floor) {
   if (clip.times.empty() || !(tb >= ta)) return {};
-  const SmoothnessGrid grid = smoothness_grid(ta, tb);
-  std::vector<std::vector<Quat>> at;
-  for (int i = -1; i <= grid.pieces + 1; ++i) at.push_back(sample_clip(clip, grid.ta + i * grid.h));
-  std::vector<std::vector<Vec3>> velocity;
-  for (size_t i = 0; i + 1 < at.size(); ++i) velocity.push_back(velocities_between(at[i], at[i + 1], grid.h));
-  return measure_velocities(velocity, grid.h, floor);
+  // Near the whole span, the window reaches the grid's ends: samples -1 to pieces + 1.
+  return NearSmoothness(smoothness_grid(ta, tb), ta, tb, floor).measure(clip);
 }
 
 ClipSmoothness measure_smoothness_near(const rig::KeyedMotion& clip, const SmoothnessGrid& grid, double t0, double t1,
