@@ -71,6 +71,10 @@ void Panels::repair_report(const Editor& editor) {
     ImGui::Text("%d keys changed", s.keys_changed);
     ImGui::Text("largest joint change %.1f deg", s.max_joint_change * kDegreesPerRadian);
     ImGui::Text("largest move %.0f mm", s.max_displacement * 1000.0);
+    // How smoothly it plays, before -> after (clip_smoothness.h), as untangle-cli repair reports it.
+    ImGui::Text("sharpest corner %.2f -> %.2f rad/s", s.smoothness_before.sharpest_corner, s.smoothness_after.sharpest_corner);
+    ImGui::Text("jitter %d -> %d", s.smoothness_before.jitter, s.smoothness_after.jitter);
+    ImGui::Text("back-and-forth %.2f -> %.2f rad/s", s.smoothness_before.back_and_forth, s.smoothness_after.back_and_forth);
   }
 }
 
