@@ -190,7 +190,11 @@ int run_frame_loop(Platform& platform, const RunOptions& options) {
   std::string title;
   std::vector<std::string> dropped;
   auto last = std::chrono::steady_clock::now();
-  for (int f = 0; frames <= 0 || f < frames; ++f) {
+  const auto started = last;
+  auto ran_long_enough = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >= options.seconds;
+  };
+  for (int f = 0;; ++f) {
     const bool close_asked = platform.poll(&dropped);
     // A drop asks first when it would replace unsaved work (the panels' question).
     for (const std::string& path : dropped) app.panels().request_open(app.editor(), app.viewport(), path);
@@ -215,11 +219,14 @@ int run_frame_loop(Platform& platform, const RunOptions& options) {
       const std::string json = joints_json(app, int(io.DisplaySize.x), int(io.DisplaySize.y));
       note_failure(io::write_file_atomically(options.joints_json, json), &code);
     }
-    if (f + 1 == frames && !options.screenshot.empty()) {
+    // Decided before the screenshot, so that the shot is of the frame the run ends on.
+    const bool final_frame = frames > 0 && f + 1 >= frames && ran_long_enough();
+    if (final_frame && !options.screenshot.empty()) {
       note_failure(render::png_write(options.screenshot, fb_width, fb_height, platform.read_rgba(fb_width, fb_height)),
                    &code);
     }
     platform.present();
+    if (final_frame) break;
   }
   const int finished = finish(platform, app, options);
   platform.detach();

@@ -12,12 +12,16 @@
 
 namespace {
 
+// --seconds past an hour is a mistake, not a wait.
+constexpr double kMaxSeconds = 3600.0;
+
 const char kUsage[] =
     "usage: untangle [FLAGS] [FILE.glb]             the editor in a window\n"
     "       untangle --headless [FLAGS] [FILE.glb]  the same frame loop offscreen (OSMesa)\n"
     "flags (all work in both modes):\n"
     "  --size WxH             window size in pixels (default 1280x800)\n"
     "  --frames N             run at least N frames (headless default 1; a window runs until closed)\n"
+    "  --seconds S            with --frames: and at least S seconds of wall time (0 to 3600)\n"
     "  --screenshot OUT.png   the last frame as PNG\n"
     "  --events FILE          scripted input, one event a line (a window closes when it ends):\n"
     "                           move X Y | down BUTTON [MODS] | up BUTTON | key NAME [MODS]\n"
@@ -89,13 +93,16 @@ std::string parse_args(int argc, char** argv, untangle::app::RunOptions& options
       options.play = true;
       continue;
     } else if (arg.size() > 1 && arg[0] == '-' && !has_value) {
-      return arg == "--frames" || arg == "--size" || arg == "--events" || arg == "--screenshot" ||
+      return arg == "--frames" || arg == "--seconds" || arg == "--size" || arg == "--events" || arg == "--screenshot" ||
                      arg == "--save-pose" || arg == "--joints-json" || arg == "--steps-per-frame" ||
                      arg == "--interpolate" || arg == "--select" || arg == "--pin" || arg == "--mouse"
                  ? arg + " needs a value"
                  : "unknown flag " + arg;
     } else if (arg == "--frames") {
       if (!parse_int(value, &options.frames) || options.frames < 1) return "--frames wants a whole number >= 1, got '" + value + "'";
+    } else if (arg == "--seconds") {
+      if (!parse_double(value, &options.seconds) || !(options.seconds >= 0.0) || options.seconds > kMaxSeconds)
+        return "--seconds wants a number of seconds from 0 to 3600, got '" + value + "'";
     } else if (arg == "--steps-per-frame") {
       if (!parse_int(value, &options.steps_per_frame) || options.steps_per_frame < 1)
         return "--steps-per-frame wants a whole number >= 1, got '" + value + "'";

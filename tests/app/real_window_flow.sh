@@ -3,12 +3,14 @@
 # Run under xvfb-run. usage: real_window_flow.sh EDITOR POSE.glb OUTDIR arm|chest
 #   arm:   click the right hand (title.click: no '*'), then drag it 120 px left (title.drag: '*')
 #   chest: drag the right hand into the chest and hold it there
-# The editor saves its pose to OUTDIR/out.glb when its frames run out; this waits for that.
+# The editor saves its pose to OUTDIR/out.glb when its run is over; this waits for that.
 set -u
 editor=$1 pose=$2 out=$3 flow=$4
-frames=450  # ~9 s at the 50 fps llvmpipe gives: the input takes about 3 s of it
+# The input takes about 3.5 s: the editor runs at least 8 s, however fast llvmpipe draws (450
+# frames were 9 s at 50 fps, and ran out before the input at the 150+ fps of an idle machine).
+seconds=8
 
-"$editor" --size 960x640 --frames "$frames" --joints-json "$out/joints.json" --save-pose "$out/out.glb" \
+"$editor" --size 960x640 --frames 1 --seconds "$seconds" --joints-json "$out/joints.json" --save-pose "$out/out.glb" \
   --screenshot "$out/window.png" "$pose" > "$out/editor.log" 2>&1 &
 pid=$!
 for _ in $(seq 100); do [ -s "$out/joints.json" ] && break; sleep 0.1; done
@@ -38,5 +40,5 @@ sleep 0.6  # held: a blocked limb keeps pressing toward the cursor
 xdotool mouseup 1
 sleep 0.4
 xdotool getwindowname "$window" > "$out/title.drag"
-kill -0 "$pid" 2> /dev/null || { echo "the editor's $frames frames ran out before the input was done"; exit 1; }
+kill -0 "$pid" 2> /dev/null || { echo "the editor's $seconds seconds ran out before the input was done"; exit 1; }
 wait "$pid"
