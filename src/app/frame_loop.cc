@@ -119,7 +119,8 @@ int planned_frames(const RunOptions& options) {
   int script = 0;
   for (const ScriptEvent& e : options.events) script += e.frames;
   if (options.mouse_x >= 0.0 && options.mouse_y >= 0.0) script += 1;
-  if (options.frames > 0) return std::max(options.frames, script);
+  // --seconds alone is at least one frame: the time is what it asks for.
+  if (options.frames > 0 || options.seconds > 0.0) return std::max({options.frames, script, 1});
   if (options.has_events) return std::max(script, 1);
   return options.headless ? std::max(script, 1) : 0;
 }

@@ -21,7 +21,7 @@ const char kUsage[] =
     "flags (all work in both modes):\n"
     "  --size WxH             window size in pixels (default 1280x800)\n"
     "  --frames N             run at least N frames (headless default 1; a window runs until closed)\n"
-    "  --seconds S            with --frames: and at least S seconds of wall time (0 to 3600)\n"
+    "  --seconds S            run at least S seconds of wall time too (0 to 3600), for outside input\n"
     "  --screenshot OUT.png   the last frame as PNG\n"
     "  --events FILE          scripted input, one event a line (a window closes when it ends):\n"
     "                           move X Y | down BUTTON [MODS] | up BUTTON | key NAME [MODS]\n"

@@ -12,8 +12,8 @@ struct RunOptions {
   std::string file;        // opened at start ("" : nothing, or the default character)
   bool headless = false;
   int frames = 0;          // > 0: at least this many frames (a script always plays to its end)
-  // > 0, with frames: and for at least this long (wall time), whatever the frame rate: for input
-  // from outside the process (xdotool), which takes its own time.
+  // > 0: and for at least this long (wall time), whatever the frame rate, then the run ends as
+  // one with frames does: for input from outside the process (xdotool), which takes its own time.
   double seconds = 0.0;
   std::string screenshot;  // the last frame as PNG
   bool play = false;       // press Play once the file is open

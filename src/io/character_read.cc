@@ -164,12 +164,11 @@ StatusOr<Character> load_character(const std::string& path, const std::vector<Li
   if (!skins.is_ok()) return skins.status();
   auto raw = read_raw_skin(*doc, skins->skins, parts.skin, &ch.notes);
   if (!raw.is_ok()) return raw.status();
-  const std::vector<bool> weighted(raw->weighted.begin(), raw->weighted.end());
 
-  auto nodes = skeleton_nodes(m, skins->skins, parents, weighted, path, &ch.notes);
+  auto nodes = skeleton_nodes(m, skins->skins, parents, raw->weighted, path, &ch.notes);
   if (!nodes.is_ok()) return nodes.status();
   const std::vector<Mat4> world = world_matrices(m, parents);
-  auto bound = read_bind_skeleton(m, *skins, parents, world, weighted, *nodes, path, &ch.notes);
+  auto bound = read_bind_skeleton(m, *skins, parents, world, raw->weighted, *nodes, path, &ch.notes);
   if (!bound.is_ok()) return bound.status();
   std::vector<rig::Joint>& joints = bound->joints;
   const Eigen::Isometry3d& root_frame = bound->root_frame;

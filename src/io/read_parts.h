@@ -25,7 +25,7 @@ constexpr double kWeightEpsilon = 1e-4;
 struct RawSkin {
   bool has_geometry = false;                 // the per-vertex and triangle arrays are filled
   size_t vertex_count = 0;
-  std::vector<char> weighted;                // #nodes: some vertex weighs the node above kWeightEpsilon
+  std::vector<bool> weighted;                // #nodes: some vertex weighs the node above kWeightEpsilon
   std::vector<Vec3> positions;               // #vertices, POSITION as stored
   std::vector<int> skin;                     // #vertices, the glTF skin the vertex belongs to
   std::vector<std::array<int, 4>> nodes;     // #vertices, joint nodes of the four strongest influences (-1: none)

@@ -49,7 +49,7 @@ StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& ski
   const std::string& path = doc.path;
   RawSkin out;
   out.has_geometry = geometry;
-  out.weighted.assign(m.nodes.size(), 0);
+  out.weighted.assign(m.nodes.size(), false);
   int zero_weight_vertices = 0;
   bool merged_extra_influences = false;
   for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n) {
@@ -165,7 +165,7 @@ StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& ski
           ++zero_weight_vertices;
         }
         for (int k = 0; k < 4; ++k)
-          if (nodes[k] >= 0 && weights[k] > kWeightEpsilon) out.weighted[nodes[k]] = 1;
+          if (nodes[k] >= 0 && weights[k] > kWeightEpsilon) out.weighted[nodes[k]] = true;
         if (!geometry) continue;
         out.positions.emplace_back(positions->value(v, 0), positions->value(v, 1), positions->value(v, 2));
         out.skin.push_back(node.skin);

@@ -69,8 +69,9 @@ class ChangeSmoother {
   std::vector<std::vector<Quat>> clip_at_;
   SmoothnessGrid grid_;
   ClipSmoothness clip_smoothness_;
-  rig::KeyedMotion start_;              // the motion as pushing out and routing left it
-  double start_back_and_forth_ = 0.0;  // start_'s over the span
+  // Per key, for the key passes over a span that pushing out left rough (move_block): the
+  // back-and-forth the motion started with near it. Empty for a span that started smooth.
+  std::vector<double> start_back_and_forth_;
 };
 
 ChangeSmoother::ChangeSmoother(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
@@ -94,8 +95,11 @@ ChangeSmoother::ChangeSmoother(const rig::Skeleton& skeleton, const MotionChecke
   for (size_t i = first - 1; i <= last + 1; ++i) clip_at_[i] = sample_clip(clip, times[i]);
   grid_ = smoothness_grid(ta, tb);
   clip_smoothness_ = measure_smoothness(clip, ta, tb);
-  start_ = motion;
-  start_back_and_forth_ = measure_smoothness(motion, ta, tb).back_and_forth;
+  if (measure_smoothness(motion, ta, tb).back_and_forth > clip_smoothness_.sharpest_corner) {
+    start_back_and_forth_.assign(keys, 0.0);
+    for (size_t i = first; i <= last; ++i)
+      start_back_and_forth_[i] = measure_smoothness_near(motion, grid_, times[i - 1], times[i + 1]).back_and_forth;
+  }
 }
 
 double ChangeSmoother::smooth_target(size_t k, size_t lo, size_t hi, std::vector<Quat>& target) const {
@@ -146,9 +150,8 @@ bool ChangeSmoother::move_block(size_t i, size_t width, bool count_jitter) {
   // from was rough where they move (as far as the whole span was: jitter 10 against 6 on the
   // crossed legs). A smooth route (0.3-0.9 on the bench slerps against corners of 2.3-3.1) is not
   // made rougher at all: let go so, the key passes left hitches of 0.4-1.0 rad/s that no block took out.
-  if (!count_jitter && start_back_and_forth_ > clip_smoothness_.sharpest_corner)
-    bound.back_and_forth =
-        std::max(bound.back_and_forth, NearSmoothness(grid_, times[lo], times[hi]).measure(start_).back_and_forth);
+  if (!count_jitter && !start_back_and_forth_.empty())
+    for (size_t b = 0; b < width; ++b) bound.back_and_forth = std::max(bound.back_and_forth, start_back_and_forth_[i + b]);
   std::vector<VecX> trial(width);
   for (const double fraction : kSmoothFractions) {
     bool held = true;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/frame_loop.h"
 #include "ui/keys.h"
 
 namespace untangle::app {
@@ -13,6 +14,22 @@ std::vector<ScriptEvent> parse(const std::string& text) {
   auto events = parse_event_script(text, "s.txt");
   EXPECT_TRUE(events.is_ok()) << events.status().message();
   return events.is_ok() ? *events : std::vector<ScriptEvent>{};
+}
+
+// How long a run is: a window with no frames, script or --seconds runs until closed; --seconds
+// alone ends it too (after its time, at least one frame), and a script always plays whole.
+TEST(EventScript, TheRunEndsAfterItsFramesItsScriptOrItsSeconds) {
+  RunOptions window;
+  EXPECT_EQ(planned_frames(window), 0) << "until closed";
+  RunOptions timed = window;
+  timed.seconds = 8.0;
+  EXPECT_EQ(planned_frames(timed), 1);
+  RunOptions scripted = timed;
+  scripted.events = parse("wait 30\n");
+  scripted.has_events = true;
+  EXPECT_EQ(planned_frames(scripted), 30);
+  scripted.frames = 100;
+  EXPECT_EQ(planned_frames(scripted), 100);
 }
 
 TEST(EventScript, ADragMovesThePointerAlongTheLineWithTheButtonHeld) {

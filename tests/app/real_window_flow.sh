@@ -10,7 +10,7 @@ editor=$1 pose=$2 out=$3 flow=$4
 # frames were 9 s at 50 fps, and ran out before the input at the 150+ fps of an idle machine).
 seconds=8
 
-"$editor" --size 960x640 --frames 1 --seconds "$seconds" --joints-json "$out/joints.json" --save-pose "$out/out.glb" \
+"$editor" --size 960x640 --seconds "$seconds" --joints-json "$out/joints.json" --save-pose "$out/out.glb" \
   --screenshot "$out/window.png" "$pose" > "$out/editor.log" 2>&1 &
 pid=$!
 for _ in $(seq 100); do [ -s "$out/joints.json" ] && break; sleep 0.1; done
