@@ -286,8 +286,11 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
     for (size_t i = 1; i + 1 < n; ++i) {
       if (!pick[i] || waiting[i]) continue;
       if (gradient[i].size() == 0) {
-        // A frame not yet evaluated gets its clearances from the same evaluation.
-        checker_.energy().evaluate_with_gradient(p[i].q, gradient[i], p[i].known ? nullptr : &p[i].c);
+        // The same evaluation gives the frame its exact clearances. A moved frame had only lower
+        // bounds, each move's bound taken off the last; exact ones leave moved_clear fewer pairs
+        // to evaluate (on the bench pairs 4.6 a move against 7.8, and a tenth of the smoothing),
+        // and decide nothing differently: moved_clear evaluates whatever its bounds leave in doubt.
+        checker_.energy().evaluate_with_gradient(p[i].q, gradient[i], &p[i].c);
         p[i].known = true;
       }
       const VecX pull = 0.5 * (p[i - 1].q + p[i + 1].q) - p[i].q;
