@@ -50,13 +50,22 @@ class ChangeSmoother {
   // The clip at key k followed by the change slerped from key lo's to key hi's at k's instant
   // (in rotations, not Euler coordinates: near gimbal lock an average of coordinates can turn a
   // joint the long way round). Returns how far that is from key k now (the most any joint turns).
-  double smooth_target(size_t k, size_t lo, size_t hi, std::vector<Quat>& target) const;
+  double straight_target(size_t k, size_t lo, size_t hi, std::vector<Quat>& target) const;
+  // As straight_target, with the change eased from key lo's to key hi's: the cubic that leaves lo
+  // and reaches hi at the change's speed on the interval outside each (Hermite), so that the block
+  // joins the motion either side without a corner. Needs the keys lo - 1 and hi + 1.
+  double eased_target(size_t k, size_t lo, size_t hi, std::vector<Quat>& target) const;
+  bool can_ease(size_t lo, size_t hi) const {
+    return lo >= 1 && hi + 1 < clip_at_.size() && !clip_at_[lo - 1].empty() && !clip_at_[hi + 1].empty();
+  }
+  // Whether pushing out left the span rougher than any corner of the clip.
+  bool started_rough() const { return !start_back_and_forth_.empty(); }
   // Key k moved `fraction` of the way to `target`, within the limits, its held joints brought back
   // (a step holds them only to first order); false when they still drift further than allowed.
   bool trial_pose(size_t k, const std::vector<Quat>& target, double fraction, VecX& trial) const;
-  // Moves keys i .. i + width - 1 together toward the change slerped between the keys either side,
-  // by the largest of kSmoothFractions that keeps the motion no rougher there (jitter counted or
-  // not), the keys and their intervals clear and the held joints held; false when none does.
+  // Moves keys i .. i + width - 1 together toward the change slerped (or eased) between the keys
+  // either side, by the largest of kSmoothFractions that keeps the motion no rougher there (jitter
+  // counted or not), the keys and their intervals clear and the held joints held; false when none does.
   bool move_block(size_t i, size_t width, bool count_jitter);
 
   const rig::Skeleton& skeleton_;
@@ -73,6 +82,17 @@ class ChangeSmoother {
   // back-and-forth the motion started with near it. Empty for a span that started smooth.
   std::vector<double> start_back_and_forth_;
 };
+
+// A rotation as its axis times its angle (the shorter way round), and back.
+Vec3 rotation_vector(const Quat& q) {
+  const Quat unit = q.w() < 0.0 ? Quat(-q.coeffs()) : q;
+  const Eigen::AngleAxisd turn(unit.normalized());
+  return turn.angle() * turn.axis();
+}
+Quat rotation_of_vector(const Vec3& v) {
+  const double angle = v.norm();
+  return angle > 0.0 ? Quat(Eigen::AngleAxisd(angle, v / angle)) : Quat::Identity();
+}
 
 ChangeSmoother::ChangeSmoother(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
                                double ta, double tb, double margin, const std::vector<std::vector<rig::Pin>>& holds,
@@ -92,7 +112,10 @@ ChangeSmoother::ChangeSmoother(const rig::Skeleton& skeleton, const MotionChecke
     allowed_drift_[i] = std::max(kPinHold, pin_drift(skeleton, pose_[i], holds[i]));
   }
   clip_at_.resize(keys);
-  for (size_t i = first - 1; i <= last + 1; ++i) clip_at_[i] = sample_clip(clip, times[i]);
+  // The clip one key further out as well where there is one: eased_target reads the change's
+  // speed on the intervals outside a block.
+  for (size_t i = first >= 2 ? first - 2 : 0; i <= std::min(last + 2, keys - 1); ++i)
+    clip_at_[i] = sample_clip(clip, times[i]);
   grid_ = smoothness_grid(ta, tb);
   clip_smoothness_ = measure_smoothness(clip, ta, tb);
   if (measure_smoothness(motion, ta, tb).back_and_forth > clip_smoothness_.sharpest_corner) {
@@ -102,13 +125,35 @@ ChangeSmoother::ChangeSmoother(const rig::Skeleton& skeleton, const MotionChecke
   }
 }
 
-double ChangeSmoother::smooth_target(size_t k, size_t lo, size_t hi, std::vector<Quat>& target) const {
+double ChangeSmoother::straight_target(size_t k, size_t lo, size_t hi, std::vector<Quat>& target) const {
   const std::vector<double>& times = motion_.times;
   const double u = (times[k] - times[lo]) / (times[hi] - times[lo]);
   target.resize(clip_at_[k].size());
   double distance = 0.0;
   for (size_t j = 0; j < target.size(); ++j) {
     target[j] = (clip_at_[k][j] * change(lo, j).slerp(u, change(hi, j))).normalized();
+    distance = std::max(distance, rig::rotation_angle_between(target[j], motion_.rotation[k][j]));
+  }
+  return distance;
+}
+
+double ChangeSmoother::eased_target(size_t k, size_t lo, size_t hi, std::vector<Quat>& target) const {
+  const std::vector<double>& times = motion_.times;
+  const double length = times[hi] - times[lo];
+  const double u = (times[k] - times[lo]) / length;
+  // Hermite basis at u for the end value at hi and the speeds at lo and hi (the change at lo is
+  // the origin of the rotation vectors, so its own term is 0).
+  const double to_hi = u * u * (3.0 - 2.0 * u), speed_lo = u * (1.0 - u) * (1.0 - u), speed_hi = u * u * (u - 1.0);
+  target.resize(clip_at_[k].size());
+  double distance = 0.0;
+  for (size_t j = 0; j < target.size(); ++j) {
+    const Quat origin = change(lo, j);
+    auto from_origin = [&](size_t key) { return rotation_vector(origin.conjugate() * change(key, j)); };
+    const Vec3 at_hi = from_origin(hi);
+    const Vec3 rate_lo = -from_origin(lo - 1) / (times[lo] - times[lo - 1]);
+    const Vec3 rate_hi = (from_origin(hi + 1) - at_hi) / (times[hi + 1] - times[hi]);
+    const Vec3 eased = to_hi * at_hi + length * (speed_lo * rate_lo + speed_hi * rate_hi);
+    target[j] = (clip_at_[k][j] * (origin * rotation_of_vector(eased))).normalized();
     distance = std::max(distance, rig::rotation_angle_between(target[j], motion_.rotation[k][j]));
   }
   return distance;
@@ -132,8 +177,16 @@ bool ChangeSmoother::move_block(size_t i, size_t width, bool count_jitter) {
   const size_t lo = i - 1, hi = i + width;  // the keys either side, which stay
   std::vector<std::vector<Quat>> target(width), saved(width);
   double distance = 0.0, required = required_[i];
+  // Blocks over a span that pushing out left rough are eased into the motion either side: there
+  // the change starts and stops at contact, and the straight change between the keys either side
+  // keeps a stop at the block's end (on the crossed legs, a foot turning at 1.3 rad/s came to
+  // rest within a key: back-and-forth 0.55 rad/s against the clip's 0.13; eased, 0.14). A smooth
+  // route's blocks move straight: eased, five of the six bench slerps' spans came out with more
+  // back-and-forth (0.04-0.14 -> 0.07-0.18 rad/s).
+  const bool ease = count_jitter && started_rough() && can_ease(lo, hi);
   for (size_t b = 0; b < width; ++b) {
-    distance = std::max(distance, smooth_target(i + b, lo, hi, target[b]));
+    distance = std::max(distance, ease ? eased_target(i + b, lo, hi, target[b])
+                                       : straight_target(i + b, lo, hi, target[b]));
     required = std::min(required, required_[i + b]);
   }
   if (distance < kSmallestMove) return false;
@@ -150,7 +203,7 @@ bool ChangeSmoother::move_block(size_t i, size_t width, bool count_jitter) {
   // from was rough where they move (as far as the whole span was: jitter 10 against 6 on the
   // crossed legs). A smooth route (0.3-0.9 on the bench slerps against corners of 2.3-3.1) is not
   // made rougher at all: let go so, the key passes left hitches of 0.4-1.0 rad/s that no block took out.
-  if (!count_jitter && !start_back_and_forth_.empty())
+  if (!count_jitter && started_rough())
     for (size_t b = 0; b < width; ++b) bound.back_and_forth = std::max(bound.back_and_forth, start_back_and_forth_[i + b]);
   std::vector<VecX> trial(width);
   for (const double fraction : kSmoothFractions) {

@@ -20,6 +20,8 @@ namespace {
 constexpr double kFps = 30.0;
 // Rounding room on "no sharper corner than the clip's" (the measure is a maximum over samples).
 constexpr double kCornerSlack = 1e-3;
+// How far repair's back-and-forth may stray above the clip's where pushing out left it rough.
+constexpr double kHitchSlack = 1.25;
 
 struct Fixture {
   rig::Skeleton skeleton = testing::make_humanoid();
@@ -232,9 +234,8 @@ TEST(RepairClip, AddsNoCornerAndNoJitterToAHandThroughTheChest) {
 }
 
 // Pushing out key by key (each key's separation on its own, the planted foot held) leaves a change
-// that turns hard; smoothing it where it stays clear takes the corners back near the clip's own and
-// keeps the result clear. (Its wobble it does not take out yet: with the foot held, the keys where
-// the hold and the clearance both bind keep about the jitter separation gave them.)
+// that turns hard and hitches; smoothing it where it stays clear takes the corners back near the
+// clip's own and the hitches out, and keeps the result clear.
 TEST(RepairClip, SmoothingTakesOutTheCornersOfPushingOutKeyByKey) {
   const Fixture f;
   const rig::KeyedMotion clip = through_clip(f, legs_crossed(f));
@@ -254,6 +255,10 @@ TEST(RepairClip, SmoothingTakesOutTheCornersOfPushingOutKeyByKey) {
     // pushing out key by key adds taken out again (59 unsmoothed; 25 key by key alone).
     EXPECT_LE(s.smoothness_after.sharpest_corner, s.smoothness_before.sharpest_corner * (1.0 + kCornerSlack));
     EXPECT_LT(4 * s.smoothness_after.jitter, r.smoothness_after.jitter);
+    // No hitch: the change eases into the motion either side. (Moved straight toward the keys
+    // either side, the blocks left a foot stopping from 1.3 rad/s within a key: 0.55 against the
+    // clip's 0.13 rad/s.)
+    EXPECT_LE(s.smoothness_after.back_and_forth, kHitchSlack * s.smoothness_before.back_and_forth);
     RecordProperty("corner_rad_s", std::to_string(s.smoothness_before.sharpest_corner) + " -> " +
                                        std::to_string(s.smoothness_after.sharpest_corner) + " (unsmoothed " +
                                        std::to_string(r.smoothness_after.sharpest_corner) + ")");
