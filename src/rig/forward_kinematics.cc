@@ -85,12 +85,6 @@ Quat local_rotation(const Joint& joint, const Vec3& e) {
   return (joint.rest * joint.axes * euler_to_quat(e) * joint.axes.conjugate()).normalized();
 }
 
-namespace {
-// Files store rotations as 32-bit floats: a pose written at a joint limit reads back up to this
-// far past it (radians), and must not flip to its Euler twin for that.
-constexpr double kFloatAngle = 1e-5;
-
-// How far outside the limits a coordinate triple lies (0 when inside).
 double limit_violation(const Joint& joint, const Vec3& e) {
   double v = 0.0;
   for (int a = 0; a < 3; ++a) {
@@ -100,7 +94,6 @@ double limit_violation(const Joint& joint, const Vec3& e) {
   }
   return v;
 }
-}  // namespace
 
 Vec3 coordinates_from_local_rotation(const Joint& joint, const Quat& local) {
   Quat relative = joint.rest.conjugate() * local.normalized();
@@ -110,9 +103,9 @@ Vec3 coordinates_from_local_rotation(const Joint& joint, const Quat& local) {
   // rotation outside the limits either way keeps the first, whose axes mean what they say (the
   // twin of a slightly bent elbow has its hinge turned half round). Worked out only when needed:
   // the keyed check converts every joint of every instant it bisects.
-  if (limit_violation(joint, first) <= kFloatAngle) return first;
+  if (inside_limits(joint, first)) return first;
   const Vec3 twin = euler_twin(first);
-  return limit_violation(joint, twin) <= kFloatAngle ? twin : first;
+  return inside_limits(joint, twin) ? twin : first;
 }
 
 std::vector<Vec3> joint_positions(const Skeleton& skeleton, const VecX& q) {

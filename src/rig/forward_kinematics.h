@@ -30,6 +30,15 @@ void frames_from_rotations(const Skeleton& skeleton, const std::vector<Quat>& lo
 // Local rotation of joint j at coordinates e = (x, y, z): rest · axes · Rz · Ry · Rx · axes⁻¹.
 Quat local_rotation(const Joint& joint, const Vec3& e);
 
+// Files store rotations as 32-bit floats: a pose written at a joint limit reads back up to this
+// far past it (radians, summed over the joint's axes), and must not flip to its Euler twin for that.
+constexpr double kFloatAngle = 1e-5;
+// How far coordinates e lie outside the joint's limits (radians, summed over its axes; 0 inside).
+double limit_violation(const Joint& joint, const Vec3& e);
+// Inside up to kFloatAngle: the one reading of "inside" by which a rotation's Euler triple is chosen
+// (here and wherever keys are read into coordinates).
+inline bool inside_limits(const Joint& joint, const Vec3& e) { return limit_violation(joint, e) <= kFloatAngle; }
+
 // Coordinates of joint j for a local rotation: of the two Euler solutions the one with |y| <= 90°,
 // unless only the other lies inside the joint's limits.
 Vec3 coordinates_from_local_rotation(const Joint& joint, const Quat& local);

@@ -19,15 +19,6 @@ constexpr int kDeviationSamples = 64;
 constexpr double kCornerRounding = 1e-9;
 // rad/s: a still clip's back_and_forth is rounding (1e-13 on the bench slerps), not 0.
 constexpr double kBackAndForthRounding = 1e-9;
-// Radians: a rotation stored as floats reads back within this of the coordinates it was written from.
-constexpr double kLimitRounding = 1e-6;
-
-// How far (radians, summed over the axes) Euler coordinates lie outside the joint's limits.
-double limit_excess(const rig::Joint& joint, const Vec3& e) {
-  double excess = 0.0;
-  for (int c = 0; c < 3; ++c) excess += std::max({0.0, joint.limits[c].lo - e[c], e[c] - joint.limits[c].hi});
-  return excess;
-}
 
 // A key at time t between keys k and k + 1.
 void insert_key(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, size_t k, double t, KeyStates& s) {
@@ -71,7 +62,7 @@ bool no_rougher(const ClipSmoothness& before, const ClipSmoothness& after, const
 }
 
 bool within_limits(const rig::Skeleton& skeleton, const VecX& q) {
-  return (rig::clamp_to_limits(skeleton, q) - q).cwiseAbs().maxCoeff() <= kLimitRounding;
+  return (rig::clamp_to_limits(skeleton, q) - q).cwiseAbs().maxCoeff() <= rig::kFloatAngle;
 }
 
 VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, const VecX& reference) {
@@ -84,15 +75,16 @@ VecX pose_near(const rig::Skeleton& skeleton, const std::vector<Quat>& local, co
   for (int j = 0; j < skeleton.joint_count(); ++j) {
     const Vec3 e = q.segment<3>(3 * j), r = reference.segment<3>(3 * j);
     const Vec3 twin = rig::euler_twin(e);
-    // Within the joint's limits first (as coordinates_from_local_rotation decides), nearest second.
+    // Within the joint's limits first (rig::inside_limits, as coordinates_from_local_rotation
+    // decides), nearest second.
     // A key read from a file is rounded to floats, which can leave both triples a hair outside
     // (a locked axis at 1e-8): then the one nearer the limits, never its twin half a turn out.
-    const double e_out = limit_excess(skeleton.joint(j), e), twin_out = limit_excess(skeleton.joint(j), twin);
-    const bool e_inside = e_out <= kLimitRounding, twin_inside = twin_out <= kLimitRounding;
+    const rig::Joint& joint = skeleton.joint(j);
+    const bool e_inside = rig::inside_limits(joint, e), twin_inside = rig::inside_limits(joint, twin);
     if (twin_inside != e_inside) {
       if (twin_inside) q.segment<3>(3 * j) = twin;
     } else if (!e_inside) {
-      if (twin_out < e_out) q.segment<3>(3 * j) = twin;
+      if (rig::limit_violation(joint, twin) < rig::limit_violation(joint, e)) q.segment<3>(3 * j) = twin;
     } else if (distance(twin, r) < distance(e, r)) {
       q.segment<3>(3 * j) = twin;
     }

@@ -290,5 +290,31 @@ TEST(RepairKeys, AFloatRoundedKeyReadsWithinItsLimitsNotAsItsTwin) {
   }
 }
 
+// The same key is one pose whoever reads it: a triple within float rounding of a limit (5e-6 rad
+// past it) is inside for repair's reading (pose_near) as for the file reader's
+// (coordinates_from_local_rotation), and both keep it rather than its twin, which lies inside a
+// joint this loose as well. (Repair once read 1e-6 as inside and took the twin.)
+TEST(RepairKeys, AKeyAHairPastALimitReadsAsTheFileReaderReadsIt) {
+  const Fixture f;
+  std::vector<rig::Joint> joints = f.skeleton.joints();
+  const int j = f.skeleton.find("LeftArm");
+  joints[j].has_limits = true;
+  joints[j].limits = {rig::AngleRange{-kPi, kPi}, rig::AngleRange{-2.5, 2.5}, rig::AngleRange{-kPi, 0.0}};
+  const rig::Skeleton loose(joints, f.skeleton.root_frame());
+  const Vec3 e(0.5, 1.0, 5e-6);
+  const Vec3 twin = rig::euler_twin(e);
+  ASSERT_GT(rig::limit_violation(loose.joint(j), e), 1e-6);
+  ASSERT_EQ(rig::limit_violation(loose.joint(j), twin), 0.0) << "the twin lies inside";
+  std::vector<Quat> local(loose.joint_count());
+  for (int i = 0; i < loose.joint_count(); ++i) local[i] = rig::local_rotation(loose.joint(i), Vec3::Zero());
+  local[j] = rig::local_rotation(loose.joint(j), e);
+  const Vec3 read = rig::coordinates_from_local_rotation(loose.joint(j), local[j]);
+  EXPECT_LT((read - e).norm(), 1e-9);
+  VecX reference = VecX::Zero(loose.coordinate_count());
+  reference.segment<3>(3 * j) = e;
+  const VecX q = repair_detail::pose_near(loose, local, reference);
+  EXPECT_LT((q.segment<3>(3 * j) - read).norm(), 1e-9);
+}
+
 }  // namespace
 }  // namespace untangle::solver
