@@ -16,10 +16,22 @@ Mat3 euler_to_matrix(const Vec3& e) {
   return R;
 }
 
+namespace {
+// The turn by `angle` about a coordinate axis, as Eigen builds it from an AngleAxis (cos and sin of
+// the half angle), without the two calls for a 0 angle: most joints keep some axis at 0 (a locked
+// one always; 38% of a bench path's coordinates), and cos(+-0) = 1 and sin(+-0) = +-0 exactly, so
+// the bits are the same.
+Quat axis_turn(double angle, const Vec3& axis) {
+  if (angle != 0.0) return Quat(Eigen::AngleAxisd(angle, axis));
+  const double half = 0.5 * angle;  // +-0, the sine of itself
+  return Quat(1.0, half * axis.x(), half * axis.y(), half * axis.z());
+}
+}  // namespace
+
 Quat euler_to_quat(const Vec3& e) {
-  const Quat qx(Eigen::AngleAxisd(e.x(), Vec3::UnitX()));
-  const Quat qy(Eigen::AngleAxisd(e.y(), Vec3::UnitY()));
-  const Quat qz(Eigen::AngleAxisd(e.z(), Vec3::UnitZ()));
+  const Quat qx = axis_turn(e.x(), Vec3::UnitX());
+  const Quat qy = axis_turn(e.y(), Vec3::UnitY());
+  const Quat qz = axis_turn(e.z(), Vec3::UnitZ());
   return (qz * qy * qx).normalized();
 }
 

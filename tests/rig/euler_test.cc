@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace untangle::rig {
@@ -17,6 +18,27 @@ TEST(Euler, MatrixAndQuaternionAgreeWithZYXProduct) {
                               .toRotationMatrix();
     EXPECT_LT((euler_to_matrix(e) - expected).norm(), 1e-12);
     EXPECT_LT((euler_to_quat(e).toRotationMatrix() - expected).norm(), 1e-12);
+  }
+}
+
+// Every pose's quaternions come from euler_to_quat, which skips the trigonometry of 0 angles: the
+// bits must be those of the three AngleAxis turns, +0 and -0 angles included (a sign of zero can
+// decide an atan2 later), or paths would change with the shortcut.
+TEST(Euler, QuaternionOfZeroAnglesIsBitForBitTheAxisTurnsProduct) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  std::uniform_int_distribution<int> kind(0, 2);
+  for (int i = 0; i < 3000; ++i) {
+    Vec3 e;
+    for (int c = 0; c < 3; ++c) e[c] = kind(rng) == 0 ? angle(rng) : (kind(rng) == 0 ? -0.0 : 0.0);
+    const Quat expected = (Quat(Eigen::AngleAxisd(e.z(), Vec3::UnitZ())) * Quat(Eigen::AngleAxisd(e.y(), Vec3::UnitY())) *
+                           Quat(Eigen::AngleAxisd(e.x(), Vec3::UnitX())))
+                              .normalized();
+    const Quat q = euler_to_quat(e);
+    for (int c = 0; c < 4; ++c) {
+      EXPECT_EQ(q.coeffs()[c], expected.coeffs()[c]) << "triple " << e.transpose() << ", component " << c;
+      EXPECT_EQ(std::signbit(q.coeffs()[c]), std::signbit(expected.coeffs()[c])) << "triple " << e.transpose();
+    }
   }
 }
 
