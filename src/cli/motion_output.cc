@@ -123,7 +123,8 @@ StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector
     return Status(StatusCode::kInternal, "the solver path failed its own check at frame time " +
                                              std::to_string(made.check.first_contact_time) + "; please report this");
   const Clock::time_point write_start = Clock::now();
-  const Status saved = io::save_motion(loaded.character, made.motion, animation_name, options.output, kOutputDurability);
+  const Status saved =
+      io::save_motion(loaded.character, made.motion, made.keys, animation_name, options.output, kOutputDurability);
   if (!saved.is_ok()) return saved;
   WrittenMotion written;
   written.smooth_seconds = smooth_seconds;

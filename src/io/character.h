@@ -113,6 +113,11 @@ Status save_pose(const Character& character, const VecX& q, const std::string& p
 Status save_motion(const Character& character, const rig::Motion& motion,
                    const std::string& animation_name, const std::string& path,
                    Durability durability = Durability::kFlushed);
+// The same with the motion's keys already made (rig::keyed_from_motion of `motion`, one per frame),
+// for callers that checked them: they are written as they are.
+Status save_motion(const Character& character, const rig::Motion& motion, const rig::KeyedMotion& keys,
+                   const std::string& animation_name, const std::string& path,
+                   Durability durability = Durability::kFlushed);
 
 // Writes the character (in its file's pose) with the joint rotations of each named animation of
 // the file replaced by `replacements[i].keys` (LINEAR or STEP at its key times): a repaired clip

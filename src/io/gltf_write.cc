@@ -199,6 +199,12 @@ Status save_pose(const Character& character, const VecX& q, const std::string& p
 
 Status save_motion(const Character& character, const rig::Motion& motion, const std::string& animation_name,
                    const std::string& path, Durability durability) {
+  return save_motion(character, motion, rig::keyed_from_motion(character.skeleton, motion), animation_name, path,
+                     durability);
+}
+
+Status save_motion(const Character& character, const rig::Motion& motion, const rig::KeyedMotion& keys,
+                   const std::string& animation_name, const std::string& path, Durability durability) {
   auto format = output_format(path);
   if (!format.is_ok()) return format.status();
   if (Status s = check_character(character, path); !s.is_ok()) return s;
@@ -207,6 +213,11 @@ Status save_motion(const Character& character, const rig::Motion& motion, const 
     return invalid_input(path + ": the motion's frame rate must be a positive number");
   for (size_t k = 0; k < motion.frames.size(); ++k)
     if (Status s = check_pose(character, motion.frames[k], path, "frame " + std::to_string(k)); !s.is_ok()) return s;
+  bool keys_match = keys.rotation.size() == motion.frames.size() && keys.times.size() == motion.frames.size();
+  for (const std::vector<Quat>& key : keys.rotation)
+    keys_match = keys_match && static_cast<int>(key.size()) == character.skeleton.joint_count();
+  if (!keys_match)
+    return Status(StatusCode::kInternal, path + ": the motion's keys do not match its frames; nothing was written");
 
   const size_t frames = motion.frames.size();
   std::vector<float> times(frames);
@@ -228,7 +239,7 @@ Status save_motion(const Character& character, const rig::Motion& motion, const 
                             {times.front()}, {times.back()});
   tinygltf::Animation anim;
   anim.name = unused_animation_name(m, animation_name);
-  append_rotation_channels(m, character, rig::keyed_from_motion(character.skeleton, motion), time_accessor, anim);
+  append_rotation_channels(m, character, keys, time_accessor, anim);
   const std::vector<Vec3> root_track = root_translation_track(character, motion);
   if (root_track.size() == frames) {
     std::vector<float> t(3 * frames);

@@ -22,14 +22,16 @@ OutputMotion shape_output_motion(const rig::Skeleton& skeleton, const rig::Body&
   SmoothOptions smoothing;
   smoothing.pins = options.pins;
   out.motion.frames = out.smoothed ? smooth_path(skeleton, body, raw_path, spacing, smoothing) : plain;
+  out.keys = rig::keyed_from_motion(skeleton, out.motion);
   // Smoothing that leaves a corner sharper than the unsmoothed motion's (pins can hold a shortcut's
   // end away from where it would round) is no smoothing: the unsmoothed motion is written instead.
-  out.metrics = measure_path(skeleton, out.motion.frames);
+  out.metrics = measure_rotations(out.keys.rotation);
   if (out.smoothed) {
     // Only whether the unsmoothed motion has a sharper corner matters; it nearly always has, early on.
     const PathMetrics unsmoothed = measure_path(skeleton, plain, out.metrics.sharpest_corner);
     if (out.metrics.sharpest_corner > unsmoothed.sharpest_corner) {
       out.motion.frames = plain;
+      out.keys = rig::keyed_from_motion(skeleton, out.motion);
       out.smoothed = false;
       out.metrics = unsmoothed;
     }
@@ -40,13 +42,15 @@ OutputMotion shape_output_motion(const rig::Skeleton& skeleton, const rig::Body&
 void check_output_motion(const rig::Skeleton& skeleton, const rig::Body& body, const std::vector<VecX>& raw_path,
                          OutputMotion& out) {
   const MotionChecker checker(skeleton, body);
-  out.check = checker.check_keyed(rig::keyed_from_motion(skeleton, out.motion));
+  if (out.keys.rotation.size() != out.motion.frames.size()) out.keys = rig::keyed_from_motion(skeleton, out.motion);
+  out.check = checker.check_keyed(out.keys);
   if (!out.check.intersection_free) {
     // A resampled chord cut a corner of the raw path too close: the raw states are each certified.
     out.motion.frames = raw_path;
+    out.keys = rig::keyed_from_motion(skeleton, out.motion);
     out.smoothed = false;
-    out.metrics = measure_path(skeleton, out.motion.frames);
-    out.check = checker.check_keyed(rig::keyed_from_motion(skeleton, out.motion));
+    out.metrics = measure_rotations(out.keys.rotation);
+    out.check = checker.check_keyed(out.keys);
   }
   out.ok = out.check.intersection_free;
 }

@@ -24,6 +24,7 @@ struct OutputMotionOptions {
 
 struct OutputMotion {
   rig::Motion motion;
+  rig::KeyedMotion keys;  // motion as glTF plays it (rig::keyed_from_motion): checked, measured and written
   bool smoothed = false;
   bool ok = false;    // the motion passed its check (false only on a solver bug)
   MotionCheck check;  // of the motion as written

@@ -27,25 +27,45 @@ VecX step_vector(const std::vector<Quat>& a, const std::vector<Quat>& b) {
 }
 }  // namespace
 
-PathMetrics measure_path(const rig::Skeleton& skeleton, const std::vector<VecX>& path, double stop_above) {
-  PathMetrics m;
-  VecX previous;
-  std::vector<Quat> before = path.empty() ? std::vector<Quat>{} : local_rotations(skeleton, path.front()), after;
-  for (size_t k = 1; k < path.size(); ++k) {
-    after = local_rotations(skeleton, path[k]);
+namespace {
+// The figures of a path taken one step at a time.
+class PathMeasure {
+ public:
+  // Adds the step between two consecutive poses' local rotations.
+  void step(const std::vector<Quat>& before, const std::vector<Quat>& after) {
     const VecX v = step_vector(before, after);
-    before.swap(after);
     const double n = v.norm();
-    if (n < 1e-12) continue;  // a repeated pose makes no corner
-    m.length += n;
-    if (previous.size() > 0) {
-      const double c = std::clamp(previous.dot(v) / (previous.norm() * n), -1.0, 1.0);
-      m.sharpest_corner = std::max(m.sharpest_corner, std::acos(c) * kRadToDeg);
-      if (m.sharpest_corner > stop_above) break;
+    if (n < 1e-12) return;  // a repeated pose makes no corner
+    m_.length += n;
+    if (previous_.size() > 0) {
+      const double c = std::clamp(previous_.dot(v) / (previous_.norm() * n), -1.0, 1.0);
+      m_.sharpest_corner = std::max(m_.sharpest_corner, std::acos(c) * kRadToDeg);
     }
-    previous = v;
+    previous_ = v;
   }
-  return m;
+  const PathMetrics& metrics() const { return m_; }
+
+ private:
+  PathMetrics m_;
+  VecX previous_;
+};
+}  // namespace
+
+PathMetrics measure_path(const rig::Skeleton& skeleton, const std::vector<VecX>& path, double stop_above) {
+  PathMeasure measure;
+  std::vector<Quat> before = path.empty() ? std::vector<Quat>{} : local_rotations(skeleton, path.front()), after;
+  for (size_t k = 1; k < path.size() && measure.metrics().sharpest_corner <= stop_above; ++k) {
+    after = local_rotations(skeleton, path[k]);
+    measure.step(before, after);
+    before.swap(after);
+  }
+  return measure.metrics();
+}
+
+PathMetrics measure_rotations(const std::vector<std::vector<Quat>>& poses) {
+  PathMeasure measure;
+  for (size_t k = 1; k < poses.size(); ++k) measure.step(poses[k - 1], poses[k]);
+  return measure.metrics();
 }
 
 }  // namespace untangle::solver

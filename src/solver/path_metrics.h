@@ -19,5 +19,8 @@ struct PathMetrics {
 // the path up to that corner.
 PathMetrics measure_path(const rig::Skeleton& skeleton, const std::vector<VecX>& path,
                          double stop_above = std::numeric_limits<double>::infinity());
+// The same for poses given as each joint's local rotation (a rig::KeyedMotion's keys), which a
+// caller that writes or checks the motion has made already.
+PathMetrics measure_rotations(const std::vector<std::vector<Quat>>& poses);
 
 }  // namespace untangle::solver

@@ -311,6 +311,13 @@ TEST_F(GltfWrite, BadInputWritesNothing) {
   EXPECT_EQ(save_motion(rig_, short_frame, "short", path).code(), StatusCode::kInvalidInput);
   rig::Motion no_rate = motion(4, 0.0);
   EXPECT_EQ(save_motion(rig_, no_rate, "rate", path).code(), StatusCode::kInvalidInput);
+  // Keys made for another motion (a frame short, or a joint short) are a caller's bug, not written.
+  const rig::Motion four = motion(4);
+  rig::KeyedMotion keys = rig::keyed_from_motion(rig_.skeleton, motion(3));
+  EXPECT_EQ(save_motion(rig_, four, keys, "keys", path).code(), StatusCode::kInternal);
+  keys = rig::keyed_from_motion(rig_.skeleton, four);
+  keys.rotation[1].pop_back();
+  EXPECT_EQ(save_motion(rig_, four, keys, "keys", path).code(), StatusCode::kInternal);
   EXPECT_EQ(save_pose(rig_, pose_, dir_ + "/pose.obj").code(), StatusCode::kInvalidInput);
   EXPECT_EQ(save_pose(Character{}, pose_, path).code(), StatusCode::kInvalidInput);
   EXPECT_EQ(test::read_text(path), "old");
