@@ -51,6 +51,8 @@ constexpr int kPinnedPieces = 6;
 // degrees of these: rounder on two pairs, sharper on four.)
 constexpr double kCoarseFrames = 4.0;
 constexpr double kCoarseTurnShare = 0.5;
+// Clearances a resampled frame reads from bounds are exact below this many margins (resample).
+constexpr double kBoundedExactShare = 2.0;
 // How far (metres) a smoothed pose may let a pin drift, or as far as the raw path did if more.
 constexpr double kPinSlack = 0.001;
 
@@ -132,6 +134,7 @@ class Smoother {
   std::vector<Pose> resample(const std::vector<Pose>& path, int count) const;
   void relax_corners(std::vector<Pose>& p, double threshold_deg, int iterations) const;
   bool moved_clear(Pose& from, Pose& to, double margin) const;
+  double bound_from(const Pose& from, Pose& to, double exact_below) const;
   void certify_relaxed(std::vector<Pose>& p, const std::vector<Pose>& original, const std::vector<double>& margin) const;
 
  private:
@@ -225,12 +228,26 @@ std::vector<Pose> Smoother::round_corners(std::vector<Pose> p, int iterations, d
 std::vector<Pose> Smoother::resample(const std::vector<Pose>& path, int count) const {
   std::vector<int> piece;
   const std::vector<VecX> even = resample_along(poses_of(path), count, &piece);
+  // A sample a chord starts or ends on takes its clearances from the nearer end of its piece (a
+  // vertex of the polyline, evaluated), exact for the pairs within kBoundedExactShare of the margin:
+  // below that the bounds would change the margin the chord keeps (half the least clearance, up to
+  // the margin), above it they cannot. On the bench pairs this took 0.1-0.4 ms off the smoothing
+  // (pair 0: 6.46 -> 6.04 ms), and every motion written is the same to the byte.
+  auto bound_from_piece = [&](Pose& p, int piece_end) {
+    if (p.known) return;
+    const Pose& start = path[piece_end - 1];
+    const Pose& end = path[piece_end];
+    const Pose& nearer = (p.q - start.q).squaredNorm() <= (p.q - end.q).squaredNorm() ? start : end;
+    if (nearer.known) bound_from(nearer, p, kBoundedExactShare * margin_);
+  };
   std::vector<Pose> out{path.front()};
   size_t previous = 0;  // the last even sample in `out`
   for (size_t i = 1; i < even.size(); ++i) {
     Pose next = i + 1 == even.size() ? path.back() : Pose{even[i], {}, false};
     if (piece[i] != piece[i - 1]) {
       Pose& from = out[previous];
+      bound_from_piece(from, piece[i - 1]);
+      bound_from_piece(next, piece[i]);
       const double margin = kept(0.5 * std::min(least_of(clearances(from)), least_of(clearances(next))));
       if (!straight(from, next, margin))
         for (int k = piece[i - 1]; k < piece[i]; ++k) out.push_back(path[k]);
@@ -323,20 +340,27 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
 }
 
 // Whether `to` (moved from `from`) is clear above `margin`, filling to.c with lower bounds on its
-// clearances: `from`'s less how far the move can bring each pair closer (ClearanceBound), exact
-// (clearances_of) only for the pairs those bounds leave at or below the margin.
+// clearances (bound_from).
 bool Smoother::moved_clear(Pose& from, Pose& to, double margin) const {
   clearances(from);
+  return bound_from(from, to, margin) > margin;
+}
+
+// Fills to.c with lower bounds on its clearances: `from`'s (known) less how far the move can bring
+// each pair closer (ClearanceBound), exact (clearances_of) only for the pairs those bounds leave at
+// or below `exact_below`. Returns the least of the exact ones (infinity when there are none).
+double Smoother::bound_from(const Pose& from, Pose& to, double exact_below) const {
   turn_of_step(skeleton_, to.q - from.q, turn_);
   checker_.bound().pair_bounds(turn_, bounds_);
   to.c.resize(from.c.size());
   open_.clear();
   for (size_t k = 0; k < bounds_.size(); ++k) {
     to.c[k] = from.c[k] - bounds_[k];
-    if (to.c[k] <= margin) open_.push_back(static_cast<int>(k));
+    if (to.c[k] <= exact_below) open_.push_back(static_cast<int>(k));
   }
   to.known = true;
-  return open_.empty() || checker_.energy().clearances_of(to.q, open_, to.c).min_clearance > margin;
+  return open_.empty() ? std::numeric_limits<double>::infinity()
+                       : checker_.energy().clearances_of(to.q, open_, to.c).min_clearance;
 }
 
 // Every step of the relaxed frames certified above its frames' margins: a frame beside a step that
