@@ -205,10 +205,11 @@ std::vector<Pose> Smoother::round_corners(std::vector<Pose> p, int iterations, d
           const VecX left_q = v.q + ratio * (p[i - 1].q - v.q);
           const VecX right_q = v.q + ratio * (p[i + 1].q - v.q);
           if (!holds_pins(left_q) || !holds_pins(right_q)) continue;
-          Pose left = pose(left_q);
-          if (least_of(left.c) <= margin) continue;
-          Pose right = pose(right_q);
-          if (least_of(right.c) <= margin || !straight(left, right, margin)) continue;
+          // Clearances bounded from the vertex, as resample's (bound_from_piece), and exact where
+          // they decide: the margin here is at most margin_.
+          Pose left{left_q, {}, false}, right{right_q, {}, false};
+          if (bound_from(v, left, kBoundedExactShare * margin_) <= margin) continue;
+          if (bound_from(v, right, kBoundedExactShare * margin_) <= margin || !straight(left, right, margin)) continue;
           out.push_back(std::move(left));
           out.push_back(std::move(right));
           cut = true;
