@@ -230,9 +230,9 @@ std::vector<Pose> Smoother::resample(const std::vector<Pose>& path, int count) c
   std::vector<int> piece;
   const std::vector<VecX> even = resample_along(poses_of(path), count, &piece);
   // A sample a chord starts or ends on takes its clearances from the nearer end of its piece (a
-  // vertex of the polyline, evaluated), exact for the pairs within kBoundedExactShare of the margin:
-  // below that the bounds would change the margin the chord keeps (half the least clearance, up to
-  // the margin), above it they cannot. On the bench pairs this took 0.1-0.4 ms off the smoothing
+  // vertex of the polyline, evaluated), exact for the pairs within kBoundedExactShare margins:
+  // below that a bound would change the margin the chord keeps (half the least clearance, up to
+  // the margin), above it it cannot. On the bench pairs this took 0.1-0.4 ms off the smoothing
   // (pair 0: 6.46 -> 6.04 ms), and every motion written is the same to the byte.
   auto bound_from_piece = [&](Pose& p, int piece_end) {
     if (p.known) return;
