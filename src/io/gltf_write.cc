@@ -199,8 +199,9 @@ Status save_pose(const Character& character, const VecX& q, const std::string& p
 
 namespace {
 
-// What save_motion refuses before it reads the motion's frames: a bad path, character, frame rate or frame.
-Status check_motion(const Character& character, const rig::Motion& motion, const std::string& path) {
+// What save_motion refuses before it reads the motion's frames: a bad path, character, frame rate or
+// frame. Returns the path's format.
+StatusOr<Format> check_motion(const Character& character, const rig::Motion& motion, const std::string& path) {
   auto format = output_format(path);
   if (!format.is_ok()) return format.status();
   if (Status s = check_character(character, path); !s.is_ok()) return s;
@@ -209,14 +210,13 @@ Status check_motion(const Character& character, const rig::Motion& motion, const
     return invalid_input(path + ": the motion's frame rate must be a positive number");
   for (size_t k = 0; k < motion.frames.size(); ++k)
     if (Status s = check_pose(character, motion.frames[k], path, "frame " + std::to_string(k)); !s.is_ok()) return s;
-  return Status::ok();
+  return format;
 }
 
 // save_motion once check_motion has passed.
 Status write_checked_motion(const Character& character, const rig::Motion& motion, const rig::KeyedMotion& keys,
-                            const std::string& animation_name, const std::string& path, Durability durability) {
-  auto format = output_format(path);
-  if (!format.is_ok()) return format.status();
+                            Format format, const std::string& animation_name, const std::string& path,
+                            Durability durability) {
   bool keys_match = keys.rotation.size() == motion.frames.size() && keys.times.size() == motion.frames.size();
   for (const std::vector<Quat>& key : keys.rotation)
     keys_match = keys_match && static_cast<int>(key.size()) == character.skeleton.joint_count();
@@ -254,7 +254,7 @@ Status write_checked_motion(const Character& character, const rig::Motion& motio
                 character.joint_nodes[0], "translation");
   }
   m.animations.push_back(std::move(anim));
-  return serialize_and_write(m, *format, path, character.path, durability);
+  return serialize_and_write(m, format, path, character.path, durability);
 }
 
 }  // namespace
@@ -263,15 +263,17 @@ Status save_motion(const Character& character, const rig::Motion& motion, const 
                    const std::string& path, Durability durability) {
   // The keys are made only from frames the check has passed (a frame of the wrong size would be
   // read past its end).
-  if (Status s = check_motion(character, motion, path); !s.is_ok()) return s;
-  return write_checked_motion(character, motion, rig::keyed_from_motion(character.skeleton, motion), animation_name,
-                              path, durability);
+  const StatusOr<Format> format = check_motion(character, motion, path);
+  if (!format.is_ok()) return format.status();
+  return write_checked_motion(character, motion, rig::keyed_from_motion(character.skeleton, motion), *format,
+                              animation_name, path, durability);
 }
 
 Status save_motion(const Character& character, const rig::Motion& motion, const rig::KeyedMotion& keys,
                    const std::string& animation_name, const std::string& path, Durability durability) {
-  if (Status s = check_motion(character, motion, path); !s.is_ok()) return s;
-  return write_checked_motion(character, motion, keys, animation_name, path, durability);
+  const StatusOr<Format> format = check_motion(character, motion, path);
+  if (!format.is_ok()) return format.status();
+  return write_checked_motion(character, motion, keys, *format, animation_name, path, durability);
 }
 
 }  // namespace untangle::io

@@ -66,6 +66,17 @@ std::array<Vec3, 2> matrix_to_euler_pair(const Mat3& R) {
   return {e, euler_twin(e)};
 }
 
+Vec3 rotation_vector(const Quat& q) {
+  const Quat short_way = q.w() < 0.0 ? Quat(-q.coeffs()) : q;
+  const Eigen::AngleAxisd turn(short_way.normalized());
+  return turn.angle() * turn.axis();
+}
+
+Quat rotation_of_vector(const Vec3& v) {
+  const double angle = v.norm();
+  return angle > 0.0 ? Quat(Eigen::AngleAxisd(angle, v / angle)) : Quat::Identity();
+}
+
 double rotation_angle_between(const Quat& a, const Quat& b) {
   const double d = std::min(1.0, std::abs(a.coeffs().dot(b.coeffs()) /
                                           (a.coeffs().norm() * b.coeffs().norm())));

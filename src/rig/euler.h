@@ -26,4 +26,8 @@ double wrap_angle(double a);
 // Rotation angle (radians, in [0, pi]) of the rotation taking a to b.
 double rotation_angle_between(const Quat& a, const Quat& b);
 
+// A rotation as its axis times its angle (radians, the short way round), and back.
+Vec3 rotation_vector(const Quat& q);
+Quat rotation_of_vector(const Vec3& v);
+
 }  // namespace untangle::rig

@@ -3,19 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rig/euler.h"
+
 namespace untangle::solver {
-
-namespace {
-
-// The rotation from a to b as a rotation vector in a's frame (radians), the short way round.
-Vec3 turn_between(const Quat& a, const Quat& b) {
-  Quat d = a.conjugate() * b;
-  if (d.w() < 0.0) d.coeffs() = -d.coeffs();  // the short way round
-  const Eigen::AngleAxisd turn(d.normalized());
-  return turn.angle() * turn.axis();
-}
-
-}  // namespace
 
 std::vector<Quat> sample_clip(const rig::KeyedMotion& clip, double t) {
   const std::vector<double>& times = clip.times;
@@ -72,7 +62,7 @@ ClipSmoothness measure_velocities(const std::vector<std::vector<Vec3>>& v, doubl
 
 std::vector<Vec3> velocities_between(const std::vector<Quat>& a, const std::vector<Quat>& b, double h) {
   std::vector<Vec3> v(a.size());
-  for (size_t j = 0; j < a.size(); ++j) v[j] = turn_between(a[j], b[j]) / h;
+  for (size_t j = 0; j < a.size(); ++j) v[j] = rig::rotation_vector(a[j].conjugate() * b[j]) / h;  // in a's frame
   return v;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "rig/euler.h"
 #include "rig/forward_kinematics.h"
 
 namespace untangle::solver {
@@ -18,11 +19,7 @@ std::vector<Quat> local_rotations(const rig::Skeleton& skeleton, const VecX& q) 
 // Per-joint rotation vectors (stacked, #joints x 3) of the step between two poses' local rotations.
 VecX step_vector(const std::vector<Quat>& a, const std::vector<Quat>& b) {
   VecX v(3 * a.size());
-  for (size_t j = 0; j < a.size(); ++j) {
-    const Eigen::AngleAxisd turn(a[j].conjugate() * b[j]);
-    const double angle = turn.angle() > kPi ? turn.angle() - 2 * kPi : turn.angle();
-    v.segment<3>(3 * j) = angle * turn.axis();
-  }
+  for (size_t j = 0; j < a.size(); ++j) v.segment<3>(3 * j) = rig::rotation_vector(a[j].conjugate() * b[j]);
   return v;
 }
 }  // namespace

@@ -83,17 +83,6 @@ class ChangeSmoother {
   std::vector<double> start_back_and_forth_;
 };
 
-// A rotation as its axis times its angle (the shorter way round), and back.
-Vec3 rotation_vector(const Quat& q) {
-  const Quat unit = q.w() < 0.0 ? Quat(-q.coeffs()) : q;
-  const Eigen::AngleAxisd turn(unit.normalized());
-  return turn.angle() * turn.axis();
-}
-Quat rotation_of_vector(const Vec3& v) {
-  const double angle = v.norm();
-  return angle > 0.0 ? Quat(Eigen::AngleAxisd(angle, v / angle)) : Quat::Identity();
-}
-
 ChangeSmoother::ChangeSmoother(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
                                double ta, double tb, double margin, const std::vector<std::vector<rig::Pin>>& holds,
                                size_t first, size_t last, rig::KeyedMotion& motion)
@@ -148,12 +137,12 @@ double ChangeSmoother::eased_target(size_t k, size_t lo, size_t hi, std::vector<
   double distance = 0.0;
   for (size_t j = 0; j < target.size(); ++j) {
     const Quat origin = change(lo, j);
-    auto from_origin = [&](size_t key) { return rotation_vector(origin.conjugate() * change(key, j)); };
+    auto from_origin = [&](size_t key) { return rig::rotation_vector(origin.conjugate() * change(key, j)); };
     const Vec3 at_hi = from_origin(hi);
     const Vec3 rate_lo = -from_origin(lo - 1) / (times[lo] - times[lo - 1]);
     const Vec3 rate_hi = (from_origin(hi + 1) - at_hi) / (times[hi + 1] - times[hi]);
     const Vec3 eased = to_hi * at_hi + length * (speed_lo * rate_lo + speed_hi * rate_hi);
-    target[j] = (clip_at_[k][j] * (origin * rotation_of_vector(eased))).normalized();
+    target[j] = (clip_at_[k][j] * (origin * rig::rotation_of_vector(eased))).normalized();
     distance = std::max(distance, rig::rotation_angle_between(target[j], motion_.rotation[k][j]));
   }
   return distance;
