@@ -19,6 +19,8 @@ add_library(untangle_solver STATIC
   repair_smooth.cc
   separate.cc
   smooth.cc
+  smooth_relax.cc
+  smoother.cc
   unfold.cc)
 target_include_directories(untangle_solver PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(untangle_solver PUBLIC untangle_rig)
