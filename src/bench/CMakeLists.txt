@@ -15,14 +15,22 @@ add_executable(untangle-bench untangle_bench.cc bench_util.cc peers_bench.cc run
 target_link_libraries(untangle-bench PRIVATE untangle_io untangle_solver untangle_rrt_peer untangle_cli_commands)
 target_compile_options(untangle-bench PRIVATE ${UNTANGLE_WARNINGS})
 set_target_properties(untangle-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-add_dependencies(untangle-bench untangle-bench-plain untangle-cli)
-# The start-up figures time untangle-cli (and untangle-cli-mesh) against a plain Eigen program of
-# about its size (startup_figures.h), all three next to untangle-bench.
+add_dependencies(untangle-bench untangle-bench-plain untangle-bench-plain-sized untangle-cli)
+# The start-up figures time untangle-cli (and untangle-cli-mesh) against a plain Eigen program
+# (startup_figures.h), all next to untangle-bench. The plain program comes twice, both built as a
+# plain program is (the shared C++ runtime): as it is (the solver only) and with every object of
+# the CLI's commands library linked in (and what they use) and never called, untangle-cli's size
+# but for the runtime untangle-cli carries (src/cli/CMakeLists.txt): what start-up costs for the
+# size alone (relocations, the loader's tables) without loading or running anything more.
 add_executable(untangle-bench-plain plain_program.cc)
 target_link_libraries(untangle-bench-plain PRIVATE untangle_solver)
-target_link_options(untangle-bench-plain PRIVATE LINKER:--as-needed)
-target_compile_options(untangle-bench-plain PRIVATE ${UNTANGLE_WARNINGS})
-set_target_properties(untangle-bench-plain PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_executable(untangle-bench-plain-sized plain_program.cc)
+target_link_libraries(untangle-bench-plain-sized PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,untangle_cli_commands>")
+foreach(plain untangle-bench-plain untangle-bench-plain-sized)
+  target_link_options(${plain} PRIVATE LINKER:--as-needed)
+  target_compile_options(${plain} PRIVATE ${UNTANGLE_WARNINGS})
+  set_target_properties(${plain} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endforeach()
 
 # The editor's frame loop under load (headless); links the app, so it lives beside the solver bench.
 add_executable(untangle-bench-editor editor_bench.cc)

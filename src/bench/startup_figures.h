@@ -1,7 +1,9 @@
 #pragma once
 // The start-up figures of untangle-bench: how long `untangle-cli --help` takes from fork to exit and
-// how many shared objects the loader maps for it, beside a plain Eigen program of about its size
-// (untangle-bench-plain) and beside untangle-cli-mesh, which loads what every command used to.
+// how many shared objects the loader maps for it, beside a plain Eigen program as it is
+// (untangle-bench-plain) and of untangle-cli's size (untangle-bench-plain-sized: the yardstick of
+// issue 9's "no slower than a plain Eigen program of the same size"), and beside
+// untangle-cli-mesh, which loads what every command used to.
 
 namespace untangle::bench {
 

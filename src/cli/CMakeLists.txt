@@ -28,6 +28,14 @@ target_compile_options(untangle_cli_mesh_commands PRIVATE ${UNTANGLE_WARNINGS})
 add_executable(untangle-cli main.cc)
 target_link_libraries(untangle-cli PRIVATE untangle_cli_commands)
 target_link_options(untangle-cli PRIVATE LINKER:--as-needed)
+# untangle-cli carries the parts of the C++ runtime it uses, so that a command does not map and
+# relocate all of libstdc++.so (2 MB, a few hundred of its own relocations) to start: 2.4 against
+# 3.0 ms for --help and 13.8 against 14.6 ms for a bench interpolate on the project's VM. It loads no
+# other C++ library (untangle-cli-mesh, which loads VTK, is another process), so no object sees two
+# copies of the runtime. Not under the sanitizers, whose runtimes expect the shared one.
+if(NOT UNTANGLE_SANITIZE)
+  target_link_options(untangle-cli PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 add_executable(untangle-cli-mesh mesh_main.cc)
 target_link_libraries(untangle-cli-mesh PRIVATE untangle_cli_mesh_commands)
 target_link_options(untangle-cli-mesh PRIVATE LINKER:--as-needed)

@@ -21,11 +21,14 @@ bool asks_for_help(int argc, char** argv) {
 
 }  // namespace
 
+bool answered_help(int argc, char** argv) {
+  if (!asks_for_help(argc, argv)) return false;
+  std::fputs(usage(), stdout);
+  return true;
+}
+
 int run_command_line(int argc, char** argv, const std::vector<Command>& commands) {
-  if (asks_for_help(argc, argv)) {
-    std::printf("%s", usage());
-    return kExitOk;
-  }
+  if (answered_help(argc, argv)) return kExitOk;
   std::string error;
   const auto options = parse_options(argc, argv, error);
   if (!options) {

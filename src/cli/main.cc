@@ -3,11 +3,13 @@
 #include "cli/commands.h"
 #include "cli/make_commands.h"
 #include "cli/mesh_helper.h"
+#include "cli/report.h"
 #include "core/process_memory.h"
 
 int main(int argc, char** argv) {
-  untangle::keep_freed_memory();
   using namespace untangle::cli;
+  if (answered_help(argc, argv)) return kExitOk;
+  untangle::keep_freed_memory();
   // Handed to untangle-cli-mesh (mesh_helper.h), so that this binary links no mesh library.
   const auto hand_over = [argv](const Options& options) { return exec_mesh_helper(argv, options.json); };
   const std::vector<Command> commands = {

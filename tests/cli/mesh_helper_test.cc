@@ -49,9 +49,9 @@ std::string helper_path() {
 
 TEST(MeshHelper, TheSolveAndInspectBinaryLoadsNoMeshGlOrWindowLibrary) {
   const std::vector<std::string> objects = loaded_objects(UNTANGLE_CLI);
-  // The list is read, not empty: the C++ runtime is on it.
+  // The list is read, not empty: the C library is on it (the C++ runtime is linked in, src/cli/CMakeLists.txt).
   ASSERT_TRUE(std::any_of(objects.begin(), objects.end(),
-                          [](const std::string& o) { return o.find("libstdc++") != std::string::npos; }));
+                          [](const std::string& o) { return o.find("libc.so") != std::string::npos; }));
   const std::vector<std::string> found = heavy(objects);
   EXPECT_TRUE(found.empty()) << "untangle-cli loads " << found.front()
                              << ": a dependency of the mesh commands belongs in untangle-cli-mesh (src/cli/mesh_helper.h)";
