@@ -24,30 +24,38 @@ namespace {
 // Samples either side of an instant that back_and_forth compares it with: half the window.
 int back_and_forth_reach(double h) { return static_cast<int>(std::lround(0.5 * kBackAndForthWindow / h)); }
 
-// The largest back_and_forth of joint j (clip_smoothness.h), `reach` samples either side; v[i][j]
-// is its velocity over sample i.
-double back_and_forth_of(const std::vector<std::vector<Vec3>>& v, size_t j, int reach) {
-  double most2 = 0.0;  // squared
+// The grid's samples at one phase: every kGridPhases-th of the finer instants, from `offset`.
+struct Phase {
+  const std::vector<std::vector<Vec3>>& v;  // per finer instant: every joint's velocity over one sample
+  size_t offset;
+  size_t size() const { return v.size() > offset ? (v.size() - offset + kGridPhases - 1) / kGridPhases : 0; }
+  const Vec3& at(size_t i, size_t j) const { return v[offset + i * kGridPhases][j]; }
+};
+
+// The largest back_and_forth of joint j (clip_smoothness.h) over one phase, `reach` samples either side.
+double back_and_forth_of(const Phase& v, size_t j, int reach) {
+  double most = 0.0;
   const int n = static_cast<int>(v.size());
   for (int i = 1; i + 1 < n; ++i)
     for (int k = 1; k <= reach && i - k >= 0 && i + k < n; ++k) {
-      const Vec3 in = v[i][j] - v[i - k][j], out = v[i + k][j] - v[i][j];
-      if (in.dot(out) < 0.0) most2 = std::max(most2, std::min(in.squaredNorm(), out.squaredNorm()));
+      const Vec3 in = v.at(i, j) - v.at(i - k, j), out = v.at(i + k, j) - v.at(i, j);
+      const double back = -in.dot(out);
+      if (back > 0.0) most = std::max(most, back / std::sqrt(std::max(in.squaredNorm(), out.squaredNorm())));
     }
-  return std::sqrt(most2);
+  return most;
 }
 
-// The measure of per-sample velocities v[i][j] (joint j over sample i), samples h apart.
-ClipSmoothness measure_velocities(const std::vector<std::vector<Vec3>>& v, double h, double floor) {
+// The measure of one phase's velocities (joint j over sample i), samples h apart.
+ClipSmoothness measure_phase(const Phase& v, double h, double floor) {
   ClipSmoothness out;
   if (v.size() < 2) return out;
   const int reach = back_and_forth_reach(h);
-  for (size_t j = 0; j < v.front().size(); ++j) {
+  for (size_t j = 0; j < v.v.front().size(); ++j) {
     Vec3 last_change = Vec3::Zero();  // the last velocity change above the floor
     for (size_t i = 1; i < v.size(); ++i) {
-      const Vec3 change = v[i][j] - v[i - 1][j];
+      const Vec3 change = v.at(i, j) - v.at(i - 1, j);
       // A key between two samples splits its turn over two changes: the corner spans both.
-      if (i >= 2) out.sharpest_corner = std::max(out.sharpest_corner, (v[i][j] - v[i - 2][j]).norm());
+      if (i >= 2) out.sharpest_corner = std::max(out.sharpest_corner, (v.at(i, j) - v.at(i - 2, j)).norm());
       out.sharpest_corner = std::max(out.sharpest_corner, change.norm());
       if (change.norm() > floor) {
         const double smaller = std::min(last_change.norm(), change.norm()), larger = std::max(last_change.norm(), change.norm());
@@ -56,6 +64,19 @@ ClipSmoothness measure_velocities(const std::vector<std::vector<Vec3>>& v, doubl
       }
     }
     out.back_and_forth = std::max(out.back_and_forth, back_and_forth_of(v, j, reach));
+  }
+  return out;
+}
+
+// The worst corner and back-and-forth of the grid's phases, the jitter of its own (clip_smoothness.h):
+// velocities v over one sample h, taken at kGridPhases instants a sample.
+ClipSmoothness measure_velocities(const std::vector<std::vector<Vec3>>& v, double h, double floor) {
+  ClipSmoothness out;
+  for (size_t phase = 0; phase < static_cast<size_t>(kGridPhases); ++phase) {
+    const ClipSmoothness one = measure_phase(Phase{v, phase}, h, floor);
+    out.sharpest_corner = std::max(out.sharpest_corner, one.sharpest_corner);
+    if (phase == 0) out.jitter = one.jitter;
+    out.back_and_forth = std::max(out.back_and_forth, one.back_and_forth);
   }
   return out;
 }
@@ -86,12 +107,17 @@ NearSmoothness::NearSmoothness(const SmoothnessGrid& grid, double t0, double t1,
   last_ = std::min(grid.pieces + 1, static_cast<int>(std::ceil((t1 - grid.ta) / grid.h)) + margin);
 }
 
+double NearSmoothness::instant(size_t i) const {
+  return grid_.ta + (first_ + static_cast<double>(i) / kGridPhases) * grid_.h;
+}
+
 ClipSmoothness NearSmoothness::measure(const rig::KeyedMotion& motion) {
   if (motion.times.empty()) return {};
   at_.clear();
-  for (int i = first_; i <= last_; ++i) at_.push_back(sample_clip(motion, grid_.ta + i * grid_.h));
+  for (size_t i = 0; i <= static_cast<size_t>((last_ - first_) * kGridPhases); ++i) at_.push_back(sample_clip(motion, instant(i)));
   velocity_.clear();
-  for (size_t i = 0; i + 1 < at_.size(); ++i) velocity_.push_back(velocities_between(at_[i], at_[i + 1], grid_.h));
+  for (size_t i = 0; i + kGridPhases < at_.size(); ++i)
+    velocity_.push_back(velocities_between(at_[i], at_[i + kGridPhases], grid_.h));
   return measure_velocities(velocity_, grid_.h, floor_);
 }
 
@@ -101,14 +127,14 @@ ClipSmoothness NearSmoothness::remeasure(const rig::KeyedMotion& motion) {
   // velocities between two of them, are as measure() read them.
   std::vector<bool> moved(at_.size(), false);
   for (size_t i = 0; i < at_.size(); ++i) {
-    const double t = grid_.ta + (first_ + static_cast<int>(i)) * grid_.h;
+    const double t = instant(i);
     if (t > t0_ && t < t1_) {
       at_[i] = sample_clip(motion, t);
       moved[i] = true;
     }
   }
-  for (size_t i = 0; i + 1 < at_.size(); ++i)
-    if (moved[i] || moved[i + 1]) velocity_[i] = velocities_between(at_[i], at_[i + 1], grid_.h);
+  for (size_t i = 0; i + kGridPhases < at_.size(); ++i)
+    if (moved[i] || moved[i + kGridPhases]) velocity_[i] = velocities_between(at_[i], at_[i + kGridPhases], grid_.h);
   return measure_velocities(velocity_, grid_.h, floor_);
 }
 

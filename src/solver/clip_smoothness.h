@@ -5,7 +5,9 @@
 //
 // The clip is sampled as glTF plays it (slerp or hold between keys, held before its first key and
 // after its last) at kSmoothnessRate instants a second, the same instants for any two clips
-// compared, whatever their keys. Per joint, w_i = log(R_i^-1 R_i+1) / h is its angular velocity
+// compared, whatever their keys; and the grid is read at kGridPhases phases (shifted by a fraction
+// of a sample each time), the corner and the back-and-forth the worst of them, so that they do not
+// depend on where the samples fall among the keys. Per joint, w_i = log(R_i^-1 R_i+1) / h is its angular velocity
 // over sample i (its own frame), and a_i = w_i - w_i-1 the change of that velocity at sample i:
 // - a corner is where the velocity jumps: sharpest_corner is the largest change of any joint's
 //   velocity over one or two samples (|a_i| or |a_i + a_i+1|, rad/s), so that a key falling between
@@ -17,8 +19,12 @@
 //   period, a limb swinging round a curve never; a clip that wobbles around its path reverses at
 //   nearly every key).
 // - back_and_forth is how far a joint's velocity strays and comes back within kBackAndForthWindow:
-//   over every v_i - v_i-k and v_i+k - v_i (k samples, both within half the window either side)
-//   that point against each other, the largest smaller of the two. A limb that checks for a moment
+//   over every in = v_i - v_i-k and out = v_i+k - v_i (k samples, both within half the window
+//   either side), the largest part of one taken back by the other, -in.out / max(|in|, |out|): the
+//   smaller of the two where they point straight back, less as they turn apart, none at a right
+//   angle. (Counting the smaller whole wherever they pointed more than 90 degrees apart flipped a
+//   reading between nothing and all at that angle: one repaired clip read 0.02-0.19 rad/s by the
+//   grid's phase, and 0.01 at every phase as the part taken back.) A limb that checks for a moment
 //   and goes on, or a wobble, strays by its whole change of speed; a stop and a start half a second
 //   apart, a slerp, or a route bending round an obstacle over tenths of a second hardly at all.
 //   (Jitter counts the stop as a reversal like the hitch; the corner is as large for both.)
@@ -30,6 +36,14 @@
 namespace untangle::solver {
 
 constexpr double kSmoothnessRate = 120.0;  // samples per second: finer than any display's frames
+// The grid's sample instants fall anywhere among a clip's keys, and a key's kink reads by which
+// pair of samples it falls between: read at one phase, the six bench slerps' repairs (keyed every
+// 8 ms) had back-and-forth of 0.04-0.22 rad/s where sixteen phases found 0.10-0.64, and slerp 3's
+// repair turned sharper than the slerp (2.69 against 2.43 rad/s) at phases the one did not see.
+// The sharpest corner and the back-and-forth are the worst of kGridPhases phases a quarter sample
+// apart (the repair of a clip is held to that, so it cannot hide a kink between the samples);
+// jitter, a count, is read at the grid's own phase.
+constexpr int kGridPhases = 4;
 constexpr double kJitterFloor = 0.02;      // rad/s: velocity changes below this are noise, not jitter
 // A reversal is back and forth only between changes of like size: the smaller at least this
 // fraction of the larger. A limb's gentle curve beside a kink points against the kink (0.02 rad/s
@@ -75,8 +89,9 @@ class NearSmoothness {
   SmoothnessGrid grid_;
   double t0_, t1_, floor_;
   int first_ = 0, last_ = 0;                  // the grid's samples read
-  std::vector<std::vector<Quat>> at_;         // per sample: every joint's rotation
-  std::vector<std::vector<Vec3>> velocity_;   // per sample but the last: every joint's velocity to the next
+  double instant(size_t i) const;             // the time of at_[i]
+  std::vector<std::vector<Quat>> at_;         // per instant, kGridPhases a sample: every joint's rotation
+  std::vector<std::vector<Vec3>> velocity_;   // per instant but the last sample's: every joint's velocity over a sample
 };
 
 // The clip's local rotations at time t, as glTF plays it (slerp or hold between keys).

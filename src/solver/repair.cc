@@ -208,11 +208,11 @@ void reroute_spans(const rig::Skeleton& skeleton, const rig::Body& body, const r
     rig::KeyedMotion rerouted = result.motion;
     Reroute reroute;
     if (common_holds(holds, a, b, pins))
-      reroute = reroute_span(skeleton, body, clip, a, b, options.margin, pins, rerouted);
+      reroute = reroute_span(skeleton, body, clip, a, b, options.margin, pins, options.smooth, rerouted);
     if (!reroute.ok && (a != first - 1 || b != last + 1)) {
       a = first - 1;
       b = last + 1;
-      if (common_holds(holds, a, b, pins)) reroute = reroute_span(skeleton, body, clip, a, b, options.margin, pins, rerouted);
+      if (common_holds(holds, a, b, pins)) reroute = reroute_span(skeleton, body, clip, a, b, options.margin, pins, options.smooth, rerouted);
     }
     if (!reroute.ok) continue;
     const double ta = times[a], tb = times[b];

@@ -15,8 +15,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 // Instants at which two clips are compared over a span.
 constexpr int kDeviationSamples = 64;
-// A corner may read this fraction above its bound (rounding).
-constexpr double kCornerRounding = 1e-9;
 // rad/s: a still clip's back_and_forth is rounding (1e-13 on the bench slerps), not 0.
 constexpr double kBackAndForthRounding = 1e-9;
 

@@ -90,6 +90,9 @@ inline bool clear_around(const MotionChecker& checker, const std::vector<double>
   return clear_between(checker, times, rotations, k, k, interpolation, margin);
 }
 
+// A corner may read this fraction above its bound (rounding).
+constexpr double kCornerRounding = 1e-9;
+
 // Whether a move left the motion no rougher where it moved it, `before` and `after` read on the
 // same instants (clip_smoothness.h): no corner sharper than the clip's (`clip`, its sharpest) or
 // than before, no back-and-forth larger than the clip's or than before (a corner as large as the
@@ -140,7 +143,9 @@ struct Reroute {
 // no rougher (pull_toward_clip), so the result strays as little as the route allows.
 // `pins` hold along the whole route. Key a and key b must be clear; `motion` is left as it was
 // when no route is found.
+// With `smooth`, the route comes back smoothed (smooth_change, `pins` held at every key), as
+// repair would smooth it: its timing is chosen by how that plays.
 Reroute reroute_span(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip, size_t a,
-                     size_t b, double margin, const std::vector<rig::Pin>& pins, rig::KeyedMotion& motion);
+                     size_t b, double margin, const std::vector<rig::Pin>& pins, bool smooth, rig::KeyedMotion& motion);
 
 }  // namespace untangle::solver::repair_detail

@@ -2,6 +2,7 @@
 // span, pulled toward the clip smoothly.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "rig/euler.h"
 #include "rig/forward_kinematics.h"
@@ -52,6 +53,34 @@ void drop_crowded_keys(std::vector<double>& times, std::vector<std::vector<Quat>
   path.resize(kept);
 }
 
+// Keeps about one of the route's keys a clip frame (kDenseSpacing apart) wherever the route between
+// two kept keys, as glTF plays it, stays clear on `checker`'s capsules; elsewhere every key. The
+// route's poses come at the output motion's spacing in joint space, which timed into the clip falls
+// every 8 ms or so: four keys a 30 fps frame, each one more for the pull and the smoothing to move
+// and to check (the six bench slerps' repairs: 106-146 keys a span, now 26-36).
+void thin_to_frames(const MotionChecker& checker, rig::KeyInterpolation interpolation, std::vector<double>& times,
+                    std::vector<std::vector<Quat>>& rotations, std::vector<VecX>& path) {
+  const size_t n = times.size();
+  std::vector<size_t> kept{0};
+  for (size_t i = 0; i + 1 < n;) {
+    size_t j = i + 1;
+    while (j + 1 < n && times[j + 1] - times[i] <= kDenseSpacing * (1.0 + kSpacingSlack)) ++j;
+    if (j > i + 1 && !clear_around(checker, {times[i], times[j]}, {rotations[i], rotations[j]}, 0, interpolation, 0.0))
+      j = i + 1;
+    kept.push_back(j);
+    i = j;
+  }
+  for (size_t k = 1; k < kept.size(); ++k) {
+    if (kept[k] == k) continue;  // a vector moved onto itself would be left empty
+    times[k] = times[kept[k]];
+    rotations[k] = std::move(rotations[kept[k]]);
+    path[k] = std::move(path[kept[k]]);
+  }
+  times.resize(kept.size());
+  rotations.resize(kept.size());
+  path.resize(kept.size());
+}
+
 // The fastest any joint turns from local rotations r0 to r1 in `seconds` (rad/s).
 double fastest_turn(const std::vector<Quat>& r0, const std::vector<Quat>& r1, double seconds) {
   double fastest = 0.0;
@@ -76,8 +105,103 @@ double time_at_arc(double sigma, double share_a, double share_b) {
   return 0.5 * (lo + hi);
 }
 
+// The speeds (shares of the even speed, time_at_arc) a route timed over [ta, tb] may have at its
+// ends: no faster than the clip there, read two ways. Outside the span is the clip the route joins
+// (none at the clip's ends, which hold the first and last pose): a route that reaches the clip's
+// last key at the slerp's speed speeds up into the stop. Inside is the clip the route replaces.
+// Which plays better depends on the route: of the six bench slerps' repairs, the outside timing
+// played smoother for 2 and 5 (pair 5: back-and-forth 0.017 against 0.031 rad/s, jitter 16 against
+// 24, sharpest corner 2.01 against 2.64), the inside one for the other four. One pair of shares
+// when both read alike.
+std::vector<std::pair<double, double>> end_shares(const rig::KeyedMotion& clip, const std::vector<std::vector<Quat>>& rotations,
+                                                  const std::vector<double>& arc, double ta, double tb) {
+  const size_t n = rotations.size();
+  if (!(arc.back() > 0.0) || n <= 2) return {{1.0, 1.0}};
+  const double h = 1.0 / kSmoothnessRate, even = (tb - ta) / arc.back();  // seconds per radian of route
+  const double route_a = fastest_turn(rotations[0], rotations[1], even * arc[1]);
+  const double route_b = fastest_turn(rotations[n - 2], rotations[n - 1], even * (arc[n - 1] - arc[n - 2]));
+  auto share = [](double route, double clip_speed) { return route > clip_speed ? std::max(kMinEndShare, clip_speed / route) : 1.0; };
+  const double inside_a = fastest_turn(sample_clip(clip, ta), sample_clip(clip, std::min(tb, ta + h)), std::min(h, tb - ta));
+  const double inside_b = fastest_turn(sample_clip(clip, std::max(ta, tb - h)), sample_clip(clip, tb), std::min(h, tb - ta));
+  const double outside_a = fastest_turn(sample_clip(clip, ta - h), sample_clip(clip, ta), h);
+  const double outside_b = fastest_turn(sample_clip(clip, tb), sample_clip(clip, tb + h), h);
+  std::vector<std::pair<double, double>> shares{{share(route_a, outside_a), share(route_b, outside_b)}};
+  const std::pair<double, double> inside{share(route_a, inside_a), share(route_b, inside_b)};
+  if (inside != shares.front()) shares.push_back(inside);
+  return shares;
+}
+
+// A route's keys: times, local rotations and coordinates (one per key).
+struct TimedRoute {
+  std::vector<double> times;
+  std::vector<std::vector<Quat>> rotations;
+  std::vector<VecX> path;
+};
+
+// The route's poses (path, their rotations, arc lengths along it) timed over [ta, tb] with its
+// speed share_a, share_b of the even speed at its ends (time_at_arc), thinned to about a clip
+// frame apart (thin_to_frames), and keyed at least kDenseSpacing apart.
+TimedRoute time_route(const rig::Skeleton& skeleton, const MotionChecker& checker, rig::KeyInterpolation interpolation,
+                      const std::vector<VecX>& poses, const std::vector<std::vector<Quat>>& poses_rotations,
+                      const std::vector<double>& arc, double ta, double tb, double share_a, double share_b) {
+  TimedRoute out{{}, poses_rotations, poses};
+  std::vector<double>& times = out.times;
+  std::vector<std::vector<Quat>>& rotations = out.rotations;
+  std::vector<VecX>& path = out.path;
+  for (size_t i = 0; i < path.size(); ++i)
+    times.push_back(arc.back() > 0.0 ? ta + (tb - ta) * time_at_arc(arc[i] / arc.back(), share_a, share_b)
+                                     : ta + (tb - ta) * i / (path.size() - 1));
+  times.front() = ta;
+  times.back() = tb;
+  drop_crowded_keys(times, rotations, path);
+  thin_to_frames(checker, interpolation, times, rotations, path);
+  // Keys at least as dense as the clip's, so that the pull has keys to move where the route is
+  // short (between two equal poses it is one interval): the added keys lie on the route as glTF
+  // plays it.
+  // Each interval is split from its far end back, between its own two keys (not the key just
+  // inserted after them, which would pile the new keys up against the first).
+  for (size_t i = times.size() - 1; i-- > 0;) {
+    const double t0 = times[i], t1 = times[i + 1];
+    const std::vector<Quat> r0 = rotations[i], r1 = rotations[i + 1];
+    const int pieces = static_cast<int>(std::ceil((t1 - t0) / kDenseSpacing - kSpacingSlack));
+    for (int p = pieces - 1; p >= 1; --p) {
+      const double u = double(p) / pieces;
+      std::vector<Quat> between(r0.size());
+      for (size_t j = 0; j < between.size(); ++j) between[j] = r0[j].slerp(u, r1[j]).normalized();
+      const auto at = static_cast<std::ptrdiff_t>(i + 1);
+      times.insert(times.begin() + at, t0 + u * (t1 - t0));
+      path.insert(path.begin() + at, pose_near(skeleton, between, path[i]));
+      rotations.insert(rotations.begin() + at, between);
+    }
+  }
+  return out;
+}
+
+// `motion` with its keys a..b replaced by the route's (whose ends are keys a and b).
+rig::KeyedMotion spliced(const rig::KeyedMotion& motion, size_t a, size_t b, const std::vector<double>& times,
+                         const std::vector<std::vector<Quat>>& rotations) {
+  rig::KeyedMotion result;
+  result.interpolation = motion.interpolation;
+  for (size_t k = 0; k < a; ++k) {
+    result.times.push_back(motion.times[k]);
+    result.rotation.push_back(motion.rotation[k]);
+  }
+  for (size_t i = 0; i < times.size(); ++i) {
+    result.times.push_back(times[i]);
+    result.rotation.push_back(rotations[i]);
+  }
+  for (size_t k = b + 1; k < motion.times.size(); ++k) {
+    result.times.push_back(motion.times[k]);
+    result.rotation.push_back(motion.rotation[k]);
+  }
+  return result;
+}
+
+// `smooth_and_read` smooths a routed motion in place and reads how it plays over the route's time
+// (measure_smoothness): a timing is judged by the motion repair ends with.
 Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
                                 size_t a, size_t b, double growth, const std::vector<rig::Pin>& pins,
+                                const std::function<ClipSmoothness(rig::KeyedMotion&)>& smooth_and_read,
                                 rig::KeyedMotion& motion) {
   Reroute out;
   rig::Body grown = body;
@@ -117,79 +241,56 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
   // than the clip moves there: a corner sharper than the clip's where the two meet (the bench
   // slerps 0 and 2 stopped at 1.21-1.23 times the slerp's speed). There it moves no faster than
   // the clip does (at least kMinEndShare of the even speed) and makes up the time in the middle.
+  // Two timings are tried (end_shares), each pulled and smoothed as repair will smooth it
+  // (smooth_and_read), and the one that plays smoother is kept.
   const double ta = motion.times[a], tb = motion.times[b];
   std::vector<double> arc(path.size(), 0.0);
   for (size_t i = 1; i < path.size(); ++i) arc[i] = arc[i - 1] + (path[i] - path[i - 1]).norm();
   std::vector<std::vector<Quat>> rotations;
   for (const VecX& q : path) rotations.push_back(rotations_of(skeleton, q));
-  double share_a = 1.0, share_b = 1.0;
-  if (arc.back() > 0.0 && path.size() > 2) {
-    const double h = 1.0 / kSmoothnessRate, even = (tb - ta) / arc.back();  // seconds per radian of route
-    const double clip_a = fastest_turn(sample_clip(clip, ta), sample_clip(clip, std::min(tb, ta + h)), std::min(h, tb - ta));
-    const double clip_b = fastest_turn(sample_clip(clip, std::max(ta, tb - h)), sample_clip(clip, tb), std::min(h, tb - ta));
-    const size_t n = path.size();
-    const double route_a = fastest_turn(rotations[0], rotations[1], even * arc[1]);
-    const double route_b = fastest_turn(rotations[n - 2], rotations[n - 1], even * (arc[n - 1] - arc[n - 2]));
-    if (route_a > clip_a) share_a = std::max(kMinEndShare, clip_a / route_a);
-    if (route_b > clip_b) share_b = std::max(kMinEndShare, clip_b / route_b);
-  }
-  std::vector<double> times;
-  for (size_t i = 0; i < path.size(); ++i)
-    times.push_back(arc.back() > 0.0 ? ta + (tb - ta) * time_at_arc(arc[i] / arc.back(), share_a, share_b)
-                                     : ta + (tb - ta) * i / (path.size() - 1));
-  times.front() = ta;
-  times.back() = tb;
   rotations.front() = motion.rotation[a];
   rotations.back() = motion.rotation[b];
-  drop_crowded_keys(times, rotations, path);
-  // Keys at least as dense as the clip's, so that the pull has keys to move where the route is
-  // short (between two equal poses it is one interval): the added keys lie on the route as glTF
-  // plays it.
-  // Each interval is split from its far end back, between its own two keys (not the key just
-  // inserted after them, which would pile the new keys up against the first).
-  for (size_t i = times.size() - 1; i-- > 0;) {
-    const double t0 = times[i], t1 = times[i + 1];
-    const std::vector<Quat> r0 = rotations[i], r1 = rotations[i + 1];
-    const int pieces = static_cast<int>(std::ceil((t1 - t0) / kDenseSpacing - kSpacingSlack));
-    for (int p = pieces - 1; p >= 1; --p) {
-      const double u = double(p) / pieces;
-      std::vector<Quat> between(r0.size());
-      for (size_t j = 0; j < between.size(); ++j) between[j] = r0[j].slerp(u, r1[j]).normalized();
-      const auto at = static_cast<std::ptrdiff_t>(i + 1);
-      times.insert(times.begin() + at, t0 + u * (t1 - t0));
-      path.insert(path.begin() + at, pose_near(skeleton, between, path[i]));
-      rotations.insert(rotations.begin() + at, between);
+  const std::vector<std::pair<double, double>> shares = end_shares(clip, rotations, arc, ta, tb);
+  const double clip_corner = measure_smoothness(clip, ta, tb).sharpest_corner;
+  TimedRoute kept;
+  rig::KeyedMotion result;
+  ClipSmoothness best;
+  for (const auto& [share_a, share_b] : shares) {
+    TimedRoute timed = time_route(skeleton, checker, motion.interpolation, path, rotations, arc, ta, tb, share_a, share_b);
+    bool clear = true;
+    for (size_t i = 1; i + 1 < timed.path.size() && clear; ++i)
+      clear = clear_around(checker, timed.times, timed.rotations, i, motion.interpolation, 0.0);
+    if (!clear) continue;
+    rig::KeyedMotion keyed;
+    keyed.interpolation = motion.interpolation;
+    keyed.times = std::move(timed.times);
+    keyed.rotation = std::move(timed.rotations);
+    pull_toward_clip(skeleton, checker, clip, 0.0, [&](size_t, const VecX& q) { return pins_held(q); }, timed.path, keyed);
+    timed.times = std::move(keyed.times);
+    timed.rotations = std::move(keyed.rotation);
+    rig::KeyedMotion joined = spliced(motion, a, b, timed.times, timed.rotations);
+    const ClipSmoothness plays = smooth_and_read(joined);
+    // The smoother of the two: one no sharper than the clip before one that is, then the one
+    // with less back-and-forth (or, both sharper, the less sharp).
+    const bool as_sharp = plays.sharpest_corner <= clip_corner * (1.0 + kCornerRounding);
+    const bool best_as_sharp = best.sharpest_corner <= clip_corner * (1.0 + kCornerRounding);
+    const bool better = kept.times.empty() || (as_sharp && !best_as_sharp) ||
+                        (as_sharp && best_as_sharp && plays.back_and_forth < best.back_and_forth) ||
+                        (!as_sharp && !best_as_sharp && plays.sharpest_corner < best.sharpest_corner);
+    if (better) {
+      kept = std::move(timed);
+      result = std::move(joined);
+      best = plays;
     }
   }
-  for (size_t i = 1; i + 1 < path.size(); ++i)
-    if (!clear_around(checker, times, rotations, i, motion.interpolation, 0.0)) return out;
-
-  rig::KeyedMotion keyed;
-  keyed.interpolation = motion.interpolation;
-  keyed.times = std::move(times);
-  keyed.rotation = std::move(rotations);
-  pull_toward_clip(skeleton, checker, clip, 0.0, [&](size_t, const VecX& q) { return pins_held(q); }, path, keyed);
-  times = std::move(keyed.times);
-  rotations = std::move(keyed.rotation);
-
-  rig::KeyedMotion result;
-  result.interpolation = motion.interpolation;
-  for (size_t k = 0; k < a; ++k) {
-    result.times.push_back(motion.times[k]);
-    result.rotation.push_back(motion.rotation[k]);
-  }
-  for (size_t i = 0; i < times.size(); ++i) {
-    result.times.push_back(times[i]);
-    result.rotation.push_back(rotations[i]);
-  }
-  for (size_t k = b + 1; k < motion.times.size(); ++k) {
-    result.times.push_back(motion.times[k]);
-    result.rotation.push_back(motion.rotation[k]);
-  }
+  if (kept.times.empty()) return out;
+  const std::vector<double>& times = kept.times;
+  const std::vector<std::vector<Quat>>& keyed_rotations = kept.rotations;
+  path = std::move(kept.path);
   for (size_t i = 1; i + 1 < times.size(); ++i) {
     const std::vector<Quat> reference = sample_clip(clip, times[i]);
     for (size_t j = 0; j < reference.size(); ++j)
-      out.max_joint_change = std::max(out.max_joint_change, rig::rotation_angle_between(reference[j], rotations[i][j]));
+      out.max_joint_change = std::max(out.max_joint_change, rig::rotation_angle_between(reference[j], keyed_rotations[i][j]));
     const std::vector<Vec3> before = rig::joint_positions(skeleton, pose_near(skeleton, reference, path[i]));
     const std::vector<Vec3> after = rig::joint_positions(skeleton, path[i]);
     for (size_t j = 0; j < before.size(); ++j)
@@ -204,11 +305,17 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
 }  // namespace
 
 Reroute reroute_span(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip, size_t a,
-                     size_t b, double margin, const std::vector<rig::Pin>& pins, rig::KeyedMotion& motion) {
+                     size_t b, double margin, const std::vector<rig::Pin>& pins, bool smooth, rig::KeyedMotion& motion) {
   // The route is planned on capsules grown by half the margin (clear there is clear by the margin),
   // or by less where that leaves no way through.
+  const MotionChecker checker(skeleton, body);
+  const double ta = motion.times[a], tb = motion.times[b];
+  auto smooth_and_read = [&](rig::KeyedMotion& routed) {
+    if (smooth) smooth_change(skeleton, checker, clip, ta, tb, margin, std::vector<std::vector<rig::Pin>>(routed.times.size(), pins), routed);
+    return measure_smoothness(routed, ta, tb);
+  };
   for (const double growth : kGrowths) {
-    Reroute out = route_on_grown_capsules(skeleton, body, clip, a, b, growth * margin, pins, motion);
+    Reroute out = route_on_grown_capsules(skeleton, body, clip, a, b, growth * margin, pins, smooth_and_read, motion);
     if (out.ok) return out;
   }
   return Reroute{};

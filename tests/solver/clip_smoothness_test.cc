@@ -93,6 +93,57 @@ TEST(ClipSmoothness, AHitchIsABackAndForthAStopIsNot) {
   EXPECT_NEAR(stop.sharpest_corner, kSpeed, 1e-6) << "the corner sees both alike";
 }
 
+// Keys about as dense as the samples (a route keyed every 8 ms): a key off the line falls between
+// other samples as the grid moves, and one grid alone read its back-and-forth as 0.09-0.18 rad/s
+// and its corner as 0.18-0.36 by the grid's phase. Read at kGridPhases phases, within 12% and 18%.
+TEST(ClipSmoothness, WhereTheGridFallsAmongDenseKeysHardlyMovesTheFigures) {
+  constexpr double kKeyRate = 123.0, kKink = 0.0015;  // keys a second; radians, alternating from key to key
+  std::vector<double> times;
+  for (int i = 0; i <= 123; ++i) times.push_back(i / kKeyRate);
+  const rig::KeyedMotion route = keyed(times, [&](double t) {
+    return kAngle * t + (std::lround(t * kKeyRate) == 61 ? kKink : 0.0);  // one key off the line
+  });
+  const double h = 1.0 / kSmoothnessRate;
+  double least_bf = 1e9, most_bf = 0.0, least_corner = 1e9, most_corner = 0.0;
+  for (int shift = 0; shift < 8; ++shift) {
+    const ClipSmoothness m = measure_smoothness(route, 0.3 + shift * h / 8, 0.7 + shift * h / 8);
+    least_bf = std::min(least_bf, m.back_and_forth);
+    most_bf = std::max(most_bf, m.back_and_forth);
+    least_corner = std::min(least_corner, m.sharpest_corner);
+    most_corner = std::max(most_corner, m.sharpest_corner);
+  }
+  EXPECT_GT(least_bf, 0.0) << "every grid sees the kink";
+  EXPECT_LT(most_bf, 1.25 * least_bf);
+  EXPECT_LT(most_corner, 1.25 * least_corner);
+}
+
+// Back-and-forth is the part of a change of velocity that the next one takes back: a limb whose
+// velocity changes by a at one key and by c at the next, 95 degrees from a, takes back almost none
+// of the first change, though the two point more than 90 degrees apart.
+TEST(ClipSmoothness, TurningAsideIsNoBackAndForth) {
+  constexpr double kSpeed = 2.0;  // rad/s
+  const double turn = 95.0 * 3.14159265358979323846 / 180.0;
+  // Piecewise constant velocities in the joint's frame: v0 until 0.5, v0 + a until 0.55, then v0 + a + c.
+  const Vec3 v0(kSpeed, 0.0, 0.0), a(0.0, kSpeed, 0.0), c = kSpeed * Vec3(0.0, std::cos(turn), std::sin(turn));
+  const Vec3 v1 = v0 + a, v2 = v1 + c;
+  rig::KeyedMotion m;
+  Quat q = Quat::Identity();
+  auto key = [&](double t) {
+    m.times.push_back(t);
+    m.rotation.push_back({q});
+  };
+  key(0.0);
+  q = q * Quat(Eigen::AngleAxisd(0.5 * v0.norm(), v0.normalized()));
+  key(0.5);
+  q = q * Quat(Eigen::AngleAxisd(0.05 * v1.norm(), v1.normalized()));
+  key(0.55);
+  q = q * Quat(Eigen::AngleAxisd(0.45 * v2.norm(), v2.normalized()));
+  key(1.0);
+  const ClipSmoothness turned = measure_smoothness(m, 0.2, 0.8);
+  EXPECT_GT(turned.sharpest_corner, 0.9 * kSpeed) << "both keys are corners";
+  EXPECT_LT(turned.back_and_forth, 0.15 * kSpeed) << "-cos 95 degrees of the change: 0.09 of it";
+}
+
 TEST(ClipSmoothness, APopIsACornerAsLargeAsItsJumpInSpeed) {
   // Still, then off at 3 rad/s from t = 0.5: the speed jumps by 3 rad/s between two samples.
   const rig::KeyedMotion pop = keyed({0.0, 0.5, 1.0}, [](double t) { return t <= 0.5 ? 0.0 : 3.0 * (t - 0.5); });
