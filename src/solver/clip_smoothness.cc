@@ -24,60 +24,71 @@ namespace {
 // Samples either side of an instant that back_and_forth compares it with: half the window.
 int back_and_forth_reach(double h) { return static_cast<int>(std::lround(0.5 * kBackAndForthWindow / h)); }
 
-// The grid's samples at one phase: every kGridPhases-th of the finer instants, from `offset`.
+// One joint's velocities at one phase of the grid: every kGridPhases-th of the finer instants.
 struct Phase {
-  const std::vector<std::vector<Vec3>>& v;  // per finer instant: every joint's velocity over one sample
-  size_t offset;
-  size_t size() const { return v.size() > offset ? (v.size() - offset + kGridPhases - 1) / kGridPhases : 0; }
-  const Vec3& at(size_t i, size_t j) const { return v[offset + i * kGridPhases][j]; }
+  const Vec3* first;
+  size_t size;
+  const Vec3& operator[](size_t i) const { return first[i * kGridPhases]; }
 };
 
-// The largest back_and_forth of joint j (clip_smoothness.h) over one phase, `reach` samples either side.
-double back_and_forth_of(const Phase& v, size_t j, int reach) {
+// The squared sharpest corner of one phase: the largest change of velocity over one or two samples
+// (a key between two samples splits its turn over two changes: the corner spans both).
+double corner_squared(const Phase& v) {
   double most = 0.0;
-  const int n = static_cast<int>(v.size());
+  for (size_t i = 1; i < v.size; ++i) {
+    if (i >= 2) most = std::max(most, (v[i] - v[i - 2]).squaredNorm());
+    most = std::max(most, (v[i] - v[i - 1]).squaredNorm());
+  }
+  return most;
+}
+
+// The reversals of one phase's velocity changes above `floor` (clip_smoothness.h).
+int jitter_of(const Phase& v, double floor) {
+  int reversals = 0;
+  Vec3 last_change = Vec3::Zero();  // the last velocity change above the floor
+  for (size_t i = 1; i < v.size; ++i) {
+    const Vec3 change = v[i] - v[i - 1];
+    if (change.norm() > floor) {
+      const double smaller = std::min(last_change.norm(), change.norm()), larger = std::max(last_change.norm(), change.norm());
+      if (last_change.dot(change) < 0.0 && smaller >= kJitterComparable * larger) ++reversals;
+      last_change = change;
+    }
+  }
+  return reversals;
+}
+
+// The largest back_and_forth of one phase (clip_smoothness.h), `reach` samples either side.
+double back_and_forth_of(const Phase& v, int reach) {
+  double most = 0.0;
+  const int n = static_cast<int>(v.size);
   for (int i = 1; i + 1 < n; ++i)
     for (int k = 1; k <= reach && i - k >= 0 && i + k < n; ++k) {
-      const Vec3 in = v.at(i, j) - v.at(i - k, j), out = v.at(i + k, j) - v.at(i, j);
+      const Vec3 in = v[i] - v[i - k], out = v[i + k] - v[i];
       const double back = -in.dot(out);
       if (back > 0.0) most = std::max(most, back / std::sqrt(std::max(in.squaredNorm(), out.squaredNorm())));
     }
   return most;
 }
 
-// The measure of one phase's velocities (joint j over sample i), samples h apart.
-ClipSmoothness measure_phase(const Phase& v, double h, double floor) {
-  ClipSmoothness out;
-  if (v.size() < 2) return out;
-  const int reach = back_and_forth_reach(h);
-  for (size_t j = 0; j < v.v.front().size(); ++j) {
-    Vec3 last_change = Vec3::Zero();  // the last velocity change above the floor
-    for (size_t i = 1; i < v.size(); ++i) {
-      const Vec3 change = v.at(i, j) - v.at(i - 1, j);
-      // A key between two samples splits its turn over two changes: the corner spans both.
-      if (i >= 2) out.sharpest_corner = std::max(out.sharpest_corner, (v.at(i, j) - v.at(i - 2, j)).norm());
-      out.sharpest_corner = std::max(out.sharpest_corner, change.norm());
-      if (change.norm() > floor) {
-        const double smaller = std::min(last_change.norm(), change.norm()), larger = std::max(last_change.norm(), change.norm());
-        if (last_change.dot(change) < 0.0 && smaller >= kJitterComparable * larger) ++out.jitter;
-        last_change = change;
-      }
-    }
-    out.back_and_forth = std::max(out.back_and_forth, back_and_forth_of(v, j, reach));
-  }
-  return out;
-}
-
 // The worst corner and back-and-forth of the grid's phases, the jitter of its own (clip_smoothness.h):
-// velocities v over one sample h, taken at kGridPhases instants a sample.
+// v[i][j] is joint j's velocity over one sample h from the i-th of kGridPhases instants a sample.
 ClipSmoothness measure_velocities(const std::vector<std::vector<Vec3>>& v, double h, double floor) {
   ClipSmoothness out;
-  for (size_t phase = 0; phase < static_cast<size_t>(kGridPhases); ++phase) {
-    const ClipSmoothness one = measure_phase(Phase{v, phase}, h, floor);
-    out.sharpest_corner = std::max(out.sharpest_corner, one.sharpest_corner);
-    if (phase == 0) out.jitter = one.jitter;
-    out.back_and_forth = std::max(out.back_and_forth, one.back_and_forth);
+  if (v.empty()) return out;
+  const int reach = back_and_forth_reach(h);
+  std::vector<Vec3> joint(v.size());  // one joint's velocities, contiguous
+  double corner2 = 0.0;
+  for (size_t j = 0; j < v.front().size(); ++j) {
+    for (size_t i = 0; i < v.size(); ++i) joint[i] = v[i][j];
+    for (size_t phase = 0; phase < static_cast<size_t>(kGridPhases) && phase < v.size(); ++phase) {
+      const Phase samples{joint.data() + phase, (v.size() - phase + kGridPhases - 1) / kGridPhases};
+      if (samples.size < 2) continue;
+      corner2 = std::max(corner2, corner_squared(samples));
+      if (phase == 0) out.jitter += jitter_of(samples, floor);
+      out.back_and_forth = std::max(out.back_and_forth, back_and_forth_of(samples, reach));
+    }
   }
+  out.sharpest_corner = std::sqrt(corner2);
   return out;
 }
 
