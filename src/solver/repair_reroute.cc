@@ -57,7 +57,7 @@ void drop_crowded_keys(std::vector<double>& times, std::vector<std::vector<Quat>
 // two kept keys, as glTF plays it, stays clear on `checker`'s capsules; elsewhere every key. The
 // route's poses come at the output motion's spacing in joint space, which timed into the clip falls
 // every 8 ms or so: four keys a 30 fps frame, each one more for the pull and the smoothing to move
-// and to check (the six bench slerps' repairs: 106-146 keys a span, now 26-36).
+// and to check (the six bench slerps' repairs changed 100-144 keys a span, now 26-36).
 void thin_to_frames(const MotionChecker& checker, rig::KeyInterpolation interpolation, std::vector<double>& times,
                     std::vector<std::vector<Quat>>& rotations, std::vector<VecX>& path) {
   const size_t n = times.size();
