@@ -1,6 +1,11 @@
 #include "core/process_memory.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -44,6 +49,39 @@ TEST(ProcessMemory, KeepingFreedMemoryTakesBigBlocksFromTheHeapAndKeepsThem) {
   // Freed, it stays with the process (free bytes in the heap), ready for the next file.
   EXPECT_GE(mallinfo2().fordblks, kBlock);
 #endif
+}
+
+// Whether the kernel hands out transparent huge pages to a program that asks (madvise or always).
+bool huge_pages_offered() {
+  std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string line;
+  return std::getline(mode, line) && line.find("[never]") == std::string::npos;
+}
+
+long minor_faults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
+// What a command does: many small blocks, each touched once. On 4 KB pages 3 MB of them are at
+// least 512 faults past whatever earlier tests in this process touched; on the huge pages, a few.
+TEST(ProcessMemory, SmallBlocksAfterwardsLieOnHugePages) {
+  if (!kGlibcAllocator) GTEST_SKIP() << "glibc's allocator only";
+  if (!huge_pages_offered()) GTEST_SKIP() << "this kernel offers no transparent huge pages";
+  untangle::keep_freed_memory();
+  constexpr size_t kSmall = 96, kTotal = 3 << 20;
+  std::vector<char*> blocks;
+  blocks.reserve(kTotal / kSmall);
+  const long before = minor_faults();
+  for (size_t n = 0; n < kTotal / kSmall; ++n) {
+    blocks.push_back(static_cast<char*>(std::malloc(kSmall)));
+    ASSERT_NE(blocks.back(), nullptr);
+    blocks.back()[0] = 1;
+  }
+  const long faults = minor_faults() - before;
+  for (char* b : blocks) std::free(b);
+  EXPECT_LT(faults, 64) << faults << " page faults for " << kTotal / kSmall << " blocks of " << kSmall << " bytes";
 }
 
 }  // namespace
