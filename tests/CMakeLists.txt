@@ -40,6 +40,7 @@ untangle_test_module(rig_tests
 untangle_test_module(solver_tests
   SOURCES solver/broad_phase_test.cc solver/certify_test.cc solver/clip_smoothness_test.cc
           solver/constraints_test.cc solver/energy_test.cc solver/interpolate_test.cc
+          solver/pair_lanes_test.cc
           solver/interpolation_route_test.cc solver/path_metrics_test.cc solver/pose_drag_test.cc solver/repair_test.cc
           solver/output_motion_test.cc solver/separate_test.cc solver/smooth_test.cc solver/unfold_test.cc
   LIBS untangle_solver untangle_test_support untangle_io)

@@ -25,9 +25,12 @@ ClosestPoints closest_points(const Vec3& p1, const Vec3& q1, const Vec3& p2, con
 // clamp is a coin toss per pair, and a mispredicted branch costs more than the division the
 // select wastes. (b * 0 - c) and (b * 1 - c) are exactly -c and b - c, so the bits are those of
 // the branching form.
+// Axes with a squared length at most this are points.
+constexpr double kTinyLength2 = 1e-14;
+
 inline void closest_parameters(const Vec3& p1, const Vec3& d1, double a, const Vec3& p2, const Vec3& d2, double e,
                                double& s, double& t, Vec3& separation) {
-  constexpr double kTiny = 1e-14;
+  constexpr double kTiny = kTinyLength2;
   const Vec3 r = p1 - p2;
   const double f = d2.dot(r);
   s = 0.0;

@@ -4,6 +4,7 @@ add_library(untangle_solver STATIC
   clip_smoothness.cc
   constraints.cc
   energy.cc
+  pair_lanes.cc
   interpolate.cc
   interpolation_route.cc
   key_pose.cc

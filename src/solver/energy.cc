@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "solver/energy_terms.h"
+#include "solver/pair_lanes.h"
 
 namespace untangle::solver {
 
@@ -21,6 +22,10 @@ RepulsiveEnergy::RepulsiveEnergy(const rig::Skeleton& skeleton, const rig::Body&
     const rig::Segment& sa = body.segments[p.a];
     const rig::Segment& sb = body.segments[p.b];
     pairs_.push_back({p.a, p.b, sa.joint, sb.joint, sa.radius, sb.radius});
+    pair_a_.push_back(p.a);
+    pair_b_.push_back(p.b);
+    radius_a_.push_back(sa.radius);
+    radius_b_.push_back(sb.radius);
   }
   for (int k = 3; k < skeleton.coordinate_count(); ++k)
     if (skeleton.is_free(k)) free_coordinates_.push_back(k);
@@ -64,13 +69,31 @@ void RepulsiveEnergy::place_segments(const VecX& q) const {
 void RepulsiveEnergy::exact_pairs(Sums& sums, const std::vector<int>* only) const {
   const int* list = only ? only->data() : nullptr;
   const int count = static_cast<int>(only ? only->size() : pairs_.size());
-  if (sums.with_gradient) exact_loop<true>(sums, list, count);
-  else exact_loop<false>(sums, list, count);
+  const bool by_lanes = lanes::available();
+  if (by_lanes) geometry_by_lanes(list, count);
+  if (sums.with_gradient) {
+    if (by_lanes) exact_loop<true, true>(sums, list, count);
+    else exact_loop<true, false>(sums, list, count);
+  } else {
+    if (by_lanes) exact_loop<false, true>(sums, list, count);
+    else exact_loop<false, false>(sums, list, count);
+  }
+}
+
+void RepulsiveEnergy::geometry_by_lanes(const int* only, int count) const {
+  GeometryLanes& g = geometry_lanes_;
+  for (std::vector<double>* v : {&g.clearance, &g.s, &g.sx, &g.sy, &g.sz, &g.distance}) v->resize(pairs_.size());
+  const SegmentLanes& l = segment_lanes_;
+  lanes::pair_geometry({l.x.data(), l.y.data(), l.z.data(), l.ax.data(), l.ay.data(), l.az.data(), l.length2.data()},
+                       {pair_a_.data(), pair_b_.data(), radius_a_.data(), radius_b_.data()}, only, count,
+                       {g.clearance.data(), g.s.data(), g.sx.data(), g.sy.data(), g.sz.data(), g.distance.data()});
 }
 
 // The hot loop of the exact energy, written out (no Term in between) so that the compiler keeps
 // one pair's values in registers and can overlap consecutive pairs' divisions and square roots.
-template <bool kGradient>
+// With kLanes the pairs' geometry is already in geometry_lanes_ (by listed index), bit for bit
+// what pair_geometry gives.
+template <bool kGradient, bool kLanes>
 void RepulsiveEnergy::exact_loop(Sums& sums, const int* only, int count) const {
   double* const clearances = sums.clearances ? sums.clearances->data() : nullptr;
   // Raw pointers: the force stores below would otherwise make the compiler reload each vector's
@@ -84,9 +107,17 @@ void RepulsiveEnergy::exact_loop(Sums& sums, const int* only, int count) const {
   for (int k = 0; k < count; ++k) {
     const int i = only ? only[k] : k;
     const PairData& p = pairs_[i];
-    double s, distance;
+    double s, distance, d;
     Vec3 separation;
-    const double d = pair_geometry(start, axis, length2, p.a, p.b, p.radius_a, p.radius_b, s, separation, distance);
+    if (kLanes) {
+      const GeometryLanes& g = geometry_lanes_;
+      d = g.clearance[k];
+      s = g.s[k];
+      separation = Vec3(g.sx[k], g.sy[k], g.sz[k]);
+      distance = g.distance[k];
+    } else {
+      d = pair_geometry(start, axis, length2, p.a, p.b, p.radius_a, p.radius_b, s, separation, distance);
+    }
     if (clearances) clearances[i] = d;
     if (d < sample.min_clearance) {
       sample.min_clearance = d;
@@ -180,6 +211,19 @@ void RepulsiveEnergy::segments_from_frames(const std::vector<char>* needed) cons
     start_[i] = rig::segment_start(frames_, body_.segments[i]);
     axis_[i] = rig::segment_end(frames_, body_.segments[i]) - start_[i];
     length2_[i] = axis_[i].squaredNorm();
+  }
+  if (!lanes::available()) return;
+  SegmentLanes& l = segment_lanes_;
+  for (std::vector<double>* v : {&l.x, &l.y, &l.z, &l.ax, &l.ay, &l.az, &l.length2}) v->resize(segments);
+  for (size_t i = 0; i < segments; ++i) {
+    if (needed && !(*needed)[i]) continue;
+    l.x[i] = start_[i].x();
+    l.y[i] = start_[i].y();
+    l.z[i] = start_[i].z();
+    l.ax[i] = axis_[i].x();
+    l.ay[i] = axis_[i].y();
+    l.az[i] = axis_[i].z();
+    l.length2[i] = length2_[i];
   }
 }
 

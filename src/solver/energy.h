@@ -128,8 +128,9 @@ class RepulsiveEnergy {
   void note_clearance(int i, double d, Sums& sums) const;
   // The listed pairs (all when `only` is null), exactly.
   void exact_pairs(Sums& sums, const std::vector<int>* only = nullptr) const;
-  template <bool kGradient>
+  template <bool kGradient, bool kLanes>
   void exact_loop(Sums& sums, const int* only, int count) const;
+  void geometry_by_lanes(const int* only, int count) const;  // into geometry_lanes_
   // Broad phase: a full exact evaluation that becomes the new snapshot, or the reuse of the last.
   void take_snapshot(Sums& sums) const;
   void reuse_snapshot(Sums& sums) const;
@@ -144,6 +145,18 @@ class RepulsiveEnergy {
   mutable std::vector<Vec3> force_, torque_;
   mutable std::vector<Vec3> start_, axis_;  // per segment, of the last evaluation
   mutable std::vector<double> length2_;
+  // The same, as plain arrays for pair_lanes.h (filled when its lanes are available), and what
+  // the lanes give back per listed pair.
+  struct SegmentLanes {
+    std::vector<double> x, y, z, ax, ay, az, length2;
+  };
+  struct GeometryLanes {
+    std::vector<double> clearance, s, sx, sy, sz, distance;
+  };
+  std::vector<int> pair_a_, pair_b_;  // per pair: its segments, and their radii
+  std::vector<double> radius_a_, radius_b_;
+  mutable SegmentLanes segment_lanes_;
+  mutable GeometryLanes geometry_lanes_;
   // Broad-phase snapshot.
   mutable int snapshots_ = 0;
   mutable std::vector<Vec3> snap_start_, snap_end_;  // per segment
