@@ -28,7 +28,6 @@ bool answered_help(int argc, char** argv) {
 }
 
 int run_command_line(int argc, char** argv, const std::vector<Command>& commands) {
-  if (answered_help(argc, argv)) return kExitOk;
   std::string error;
   const auto options = parse_options(argc, argv, error);
   if (!options) {

@@ -18,7 +18,7 @@ struct Command {
 // start-up yardstick (untangle-bench), and those cost it 0.04 of its 3 ms on the project's VM.
 bool answered_help(int argc, char** argv);
 
-// Prints usage for --help / -h / help; otherwise parses the options and runs the named command.
+// Parses the options and runs the named command; main has answered --help (answered_help) before.
 // A bad option or an unknown command is reported with the usage, exit 2.
 int run_command_line(int argc, char** argv, const std::vector<Command>& commands);
 
