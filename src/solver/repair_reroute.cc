@@ -31,26 +31,31 @@ constexpr double kMinEndShare = 0.25;
 // floats resolve it in clips of up to two hours.
 constexpr double kMinRouteKeySpacing = 1e-3;
 
+// Keeps only the route keys at the ascending indices `kept` (times, rotations and poses alike).
+void keep_keys(const std::vector<size_t>& kept, std::vector<double>& times, std::vector<std::vector<Quat>>& rotations,
+               std::vector<VecX>& path) {
+  for (size_t k = 0; k < kept.size(); ++k) {
+    if (kept[k] == k) continue;  // a vector moved onto itself would be left empty
+    times[k] = times[kept[k]];
+    rotations[k] = std::move(rotations[kept[k]]);
+    path[k] = std::move(path[kept[k]]);
+  }
+  times.resize(kept.size());
+  rotations.resize(kept.size());
+  path.resize(kept.size());
+}
+
 // Drops the route's inner keys that fall within kMinRouteKeySpacing of the key kept before them
 // or of the last key; the route's ends stay. What is left is checked as glTF plays it afterwards,
 // like every route key.
 void drop_crowded_keys(std::vector<double>& times, std::vector<std::vector<Quat>>& rotations, std::vector<VecX>& path) {
-  size_t kept = 1;
-  auto keep = [&](size_t i) {
-    if (i != kept) {
-      times[kept] = times[i];
-      rotations[kept] = std::move(rotations[i]);
-      path[kept] = std::move(path[i]);
-    }
-    ++kept;
-  };
   const size_t last = times.size() - 1;
+  std::vector<size_t> kept{0};
   for (size_t i = 1; i < last; ++i)
-    if (times[i] - times[kept - 1] >= kMinRouteKeySpacing && times[last] - times[i] >= kMinRouteKeySpacing) keep(i);
-  keep(last);
-  times.resize(kept);
-  rotations.resize(kept);
-  path.resize(kept);
+    if (times[i] - times[kept.back()] >= kMinRouteKeySpacing && times[last] - times[i] >= kMinRouteKeySpacing)
+      kept.push_back(i);
+  kept.push_back(last);
+  keep_keys(kept, times, rotations, path);
 }
 
 // Keeps about one of the route's keys a clip frame (kDenseSpacing apart) wherever the route between
@@ -70,15 +75,7 @@ void thin_to_frames(const MotionChecker& checker, rig::KeyInterpolation interpol
     kept.push_back(j);
     i = j;
   }
-  for (size_t k = 1; k < kept.size(); ++k) {
-    if (kept[k] == k) continue;  // a vector moved onto itself would be left empty
-    times[k] = times[kept[k]];
-    rotations[k] = std::move(rotations[kept[k]]);
-    path[k] = std::move(path[kept[k]]);
-  }
-  times.resize(kept.size());
-  rotations.resize(kept.size());
-  path.resize(kept.size());
+  keep_keys(kept, times, rotations, path);
 }
 
 // The fastest any joint turns from local rotations r0 to r1 in `seconds` (rad/s).
