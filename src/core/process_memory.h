@@ -10,12 +10,15 @@
 //   of 512: a bench interpolate as a command went from 650 to 132 page faults, 19.5 -> 14.7 ms.
 // Called first thing in main; elsewhere (other C libraries, sanitizers) it does nothing.
 #include <cstdlib>  // first: it defines __GLIBC__ on glibc systems
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-#define UNTANGLE_GLIBC_HEAP 1
+
+#include <cstddef>
+#include <cstdint>
+#if defined(__GLIBC__)
 #include <malloc.h>
 #include <sys/mman.h>
-
-#include <cstdint>
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#define UNTANGLE_GLIBC_HEAP 1  // the sanitizers bring their own allocator
+#endif
 #endif
 
 namespace untangle {
