@@ -189,11 +189,12 @@ std::vector<std::vector<rig::Pin>> holds_at(const rig::Skeleton& skeleton, const
 
 // A span pushing out could not clear, or cleared by straying further than a route around would,
 // takes the route (from the last span, so that the key indices of the earlier ones stay put); its
-// window grows to the route's keys.
+// window grows to the route's keys. A route is smoothed as it is judged (reroute_span): `smoothed`
+// marks the spans whose whole window it covers, which smooth_and_measure then leaves as they are.
 void reroute_spans(const rig::Skeleton& skeleton, const rig::Body& body, const rig::KeyedMotion& clip,
                    const RepairOptions& options, const std::vector<std::vector<rig::Pin>>& holds,
                    const std::vector<std::pair<size_t, size_t>>& ranges, std::vector<std::pair<double, double>>& windows,
-                   RepairResult& result) {
+                   std::vector<char>& smoothed, RepairResult& result) {
   for (size_t i = result.spans.size(); i-- > 0;) {
     RepairSpan& span = result.spans[i];
     const auto [first, last] = ranges[i];
@@ -218,6 +219,7 @@ void reroute_spans(const rig::Skeleton& skeleton, const rig::Body& body, const r
     const double ta = times[a], tb = times[b];
     if (span.fixed && deviation(rerouted, clip, ta, tb) >= deviation(result.motion, clip, ta, tb)) continue;
     result.motion = std::move(rerouted);
+    smoothed[i] = options.smooth && ta <= windows[i].first && tb >= windows[i].second;
     windows[i] = {std::min(windows[i].first, ta), std::max(windows[i].second, tb)};
     span.fixed = true;
     span.rerouted = true;
@@ -227,14 +229,16 @@ void reroute_spans(const rig::Skeleton& skeleton, const rig::Body& body, const r
   }
 }
 
-// Pushing out and routing work key by key; the change they leave is smoothed where it stays clear,
-// then each span's window is measured before and after (clip_smoothness.h).
+// Pushing out works key by key; the change it leaves is smoothed where it stays clear (a route
+// was, as it was judged: `smoothed`), then each span's window is measured before and after
+// (clip_smoothness.h).
 void smooth_and_measure(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
                         const RepairOptions& options, const std::vector<std::pair<double, double>>& windows,
-                        RepairResult& result) {
+                        const std::vector<char>& smoothed, RepairResult& result) {
   const std::vector<std::vector<rig::Pin>> holds = holds_at(skeleton, clip, result.motion, options);
-  for (const auto& [ta, tb] : windows)
-    if (options.smooth) smooth_change(skeleton, checker, clip, ta, tb, options.margin, holds, result.motion);
+  for (size_t i = 0; i < windows.size(); ++i)
+    if (options.smooth && !smoothed[i])
+      smooth_change(skeleton, checker, clip, windows[i].first, windows[i].second, options.margin, holds, result.motion);
   for (size_t i = 0; i < result.spans.size(); ++i) {
     result.spans[i].smoothness_before = measure_smoothness(clip, windows[i].first, windows[i].second);
     result.spans[i].smoothness_after = measure_smoothness(result.motion, windows[i].first, windows[i].second);
@@ -302,8 +306,9 @@ RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, c
   for (const RepairSpan& span : result.spans)
     windows.emplace_back(std::max(clip.times.front(), span.begin - options.blend),
                          std::min(clip.times.back(), span.end + options.blend));
-  reroute_spans(skeleton, body, clip, options, holds, ranges, windows, result);
-  smooth_and_measure(skeleton, checker, clip, options, windows, result);
+  std::vector<char> smoothed(windows.size(), 0);
+  reroute_spans(skeleton, body, clip, options, holds, ranges, windows, smoothed, result);
+  smooth_and_measure(skeleton, checker, clip, options, windows, smoothed, result);
   const MotionCheck final_check = checker.check_keyed(result.motion, 0.0);
   result.clean = final_check.intersection_free;
   result.min_clearance = final_check.min_clearance;
