@@ -48,13 +48,18 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
   std::vector<int> moves_since_gradient(n, 0);
   double best_worst = std::numeric_limits<double>::infinity();
   int best_sweep = 0;
+  // Each frame's turn, worked out again only when it or a neighbour has moved: most frames of a
+  // sweep stay where they are.
+  std::vector<double> turn(n, 0.0);
+  std::vector<bool> turn_stale(n, true);
   for (int it = 0; it < iterations; ++it) {
     std::vector<bool> pick(n, false);
     double worst = 0.0;
     for (size_t i = 1; i + 1 < n; ++i) {
-      const double turn = turn_deg(p[i - 1].q, p[i].q, p[i + 1].q);
-      worst = std::max(worst, turn);
-      if (turn > threshold_deg) pick[i - 1] = pick[i] = pick[i + 1] = true;
+      if (turn_stale[i]) turn[i] = turn_deg(p[i - 1].q, p[i].q, p[i + 1].q);
+      turn_stale[i] = false;
+      worst = std::max(worst, turn[i]);
+      if (turn[i] > threshold_deg) pick[i - 1] = pick[i] = pick[i + 1] = true;
     }
     // Every way out of the sweeps goes through certify_relaxed below: frames moved in earlier
     // sweeps have steps no one has certified yet.
@@ -92,6 +97,7 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
           moves_since_gradient[i] = 0;
         }
         waiting[i - 1] = waiting[i] = waiting[i + 1] = false;
+        turn_stale[i - 1] = turn_stale[i] = turn_stale[i + 1] = true;
         moved = true;
         break;
       }
