@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -64,8 +66,36 @@ long minor_faults() {
   return usage.ru_minflt;
 }
 
+// The mapping holding `address`, as /proc/self/smaps tells it: whether huge pages were asked for
+// it (VmFlags "hg") and how much of it the kernel gave as huge pages.
+struct Mapping {
+  bool asked = false;
+  long huge_kb = 0;
+};
+
+Mapping mapping_of(const void* address) {
+  const auto at = reinterpret_cast<std::uintptr_t>(address);
+  std::ifstream smaps("/proc/self/smaps");
+  Mapping found;
+  bool inside = false;
+  for (std::string line; std::getline(smaps, line);) {
+    std::uintptr_t lo = 0, hi = 0;
+    if (std::sscanf(line.c_str(), "%lx-%lx ", &lo, &hi) == 2 && line.find(':') > line.find(' ')) {
+      if (inside) break;  // past the mapping's own lines
+      inside = lo <= at && at < hi;
+    } else if (inside && line.rfind("AnonHugePages:", 0) == 0) {
+      found.huge_kb = std::atol(line.c_str() + 14);
+    } else if (inside && line.rfind("VmFlags:", 0) == 0) {
+      found.asked = line.find(" hg") != std::string::npos;
+    }
+  }
+  return found;
+}
+
 // What a command does: many small blocks, each touched once. On 4 KB pages 3 MB of them are at
 // least 512 faults past whatever earlier tests in this process touched; on the huge pages, a few.
+// The kernel may decline huge pages (memory too fragmented to find one): then the range must at
+// least have been asked for, and the test cannot say more.
 TEST(ProcessMemory, SmallBlocksAfterwardsLieOnHugePages) {
   if (!kGlibcAllocator) GTEST_SKIP() << "glibc's allocator only";
   if (!huge_pages_offered()) GTEST_SKIP() << "this kernel offers no transparent huge pages";
@@ -80,7 +110,10 @@ TEST(ProcessMemory, SmallBlocksAfterwardsLieOnHugePages) {
     blocks.back()[0] = 1;
   }
   const long faults = minor_faults() - before;
+  const Mapping heap = mapping_of(blocks.front());
   for (char* b : blocks) std::free(b);
+  EXPECT_TRUE(heap.asked) << "the heap holding the blocks was not asked onto huge pages";
+  if (faults >= 64 && heap.asked && heap.huge_kb == 0) GTEST_SKIP() << "the kernel gave no huge page";
   EXPECT_LT(faults, 64) << faults << " page faults for " << kTotal / kSmall << " blocks of " << kSmall << " bytes";
 }
 
