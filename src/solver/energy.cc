@@ -69,18 +69,12 @@ void RepulsiveEnergy::place_segments(const VecX& q) const {
 void RepulsiveEnergy::exact_pairs(Sums& sums, const std::vector<int>* only) const {
   const int* list = only ? only->data() : nullptr;
   const int count = static_cast<int>(only ? only->size() : pairs_.size());
-  const bool by_lanes = lanes::available();
-  if (by_lanes) geometry_by_lanes(list, count);
-  if (sums.with_gradient) {
-    if (by_lanes) exact_loop<true, true>(sums, list, count);
-    else exact_loop<true, false>(sums, list, count);
-  } else {
-    if (by_lanes) exact_loop<false, true>(sums, list, count);
-    else exact_loop<false, false>(sums, list, count);
-  }
+  pair_geometry_of(list, count);
+  if (sums.with_gradient) exact_loop<true>(sums, list, count);
+  else exact_loop<false>(sums, list, count);
 }
 
-void RepulsiveEnergy::geometry_by_lanes(const int* only, int count) const {
+void RepulsiveEnergy::pair_geometry_of(const int* only, int count) const {
   GeometryLanes& g = geometry_lanes_;
   for (std::vector<double>* v : {&g.clearance, &g.s, &g.sx, &g.sy, &g.sz, &g.distance}) v->resize(pairs_.size());
   const SegmentLanes& l = segment_lanes_;
@@ -89,35 +83,24 @@ void RepulsiveEnergy::geometry_by_lanes(const int* only, int count) const {
                        {g.clearance.data(), g.s.data(), g.sx.data(), g.sy.data(), g.sz.data(), g.distance.data()});
 }
 
-// The hot loop of the exact energy, written out (no Term in between) so that the compiler keeps
-// one pair's values in registers and can overlap consecutive pairs' divisions and square roots.
-// With kLanes the pairs' geometry is already in geometry_lanes_ (by listed index), bit for bit
-// what pair_geometry gives.
-template <bool kGradient, bool kLanes>
+// The hot loop of the exact energy, written out (no Term in between), over the pairs' geometry that
+// pair_geometry_of has just put in geometry_lanes_ (by listed index; bit for bit pair_geometry's).
+template <bool kGradient>
 void RepulsiveEnergy::exact_loop(Sums& sums, const int* only, int count) const {
   double* const clearances = sums.clearances ? sums.clearances->data() : nullptr;
   // Raw pointers: the force stores below would otherwise make the compiler reload each vector's
   // data pointer for every pair.
   const Vec3* const start = start_.data();
   const Vec3* const axis = axis_.data();
-  const double* const length2 = length2_.data();
+  const GeometryLanes& g = geometry_lanes_;
   Vec3* const force = force_.data();
   Vec3* const torque = torque_.data();
   EnergySample& sample = sums.sample;
   for (int k = 0; k < count; ++k) {
     const int i = only ? only[k] : k;
     const PairData& p = pairs_[i];
-    double s, distance, d;
-    Vec3 separation;
-    if (kLanes) {
-      const GeometryLanes& g = geometry_lanes_;
-      d = g.clearance[k];
-      s = g.s[k];
-      separation = Vec3(g.sx[k], g.sy[k], g.sz[k]);
-      distance = g.distance[k];
-    } else {
-      d = pair_geometry(start, axis, length2, p.a, p.b, p.radius_a, p.radius_b, s, separation, distance);
-    }
+    const double d = g.clearance[k], s = g.s[k], distance = g.distance[k];
+    const Vec3 separation(g.sx[k], g.sy[k], g.sz[k]);
     if (clearances) clearances[i] = d;
     if (d < sample.min_clearance) {
       sample.min_clearance = d;
@@ -212,7 +195,6 @@ void RepulsiveEnergy::segments_from_frames(const std::vector<char>* needed) cons
     axis_[i] = rig::segment_end(frames_, body_.segments[i]) - start_[i];
     length2_[i] = axis_[i].squaredNorm();
   }
-  if (!lanes::available()) return;
   SegmentLanes& l = segment_lanes_;
   for (std::vector<double>* v : {&l.x, &l.y, &l.z, &l.ax, &l.ay, &l.az, &l.length2}) v->resize(segments);
   for (size_t i = 0; i < segments; ++i) {

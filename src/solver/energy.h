@@ -128,9 +128,10 @@ class RepulsiveEnergy {
   void note_clearance(int i, double d, Sums& sums) const;
   // The listed pairs (all when `only` is null), exactly.
   void exact_pairs(Sums& sums, const std::vector<int>* only = nullptr) const;
-  template <bool kGradient, bool kLanes>
+  template <bool kGradient>
   void exact_loop(Sums& sums, const int* only, int count) const;
-  void geometry_by_lanes(const int* only, int count) const;  // into geometry_lanes_
+  // The listed pairs' closest points, into geometry_lanes_ (pair_lanes.h: four at a time where it can).
+  void pair_geometry_of(const int* only, int count) const;
   // Broad phase: a full exact evaluation that becomes the new snapshot, or the reuse of the last.
   void take_snapshot(Sums& sums) const;
   void reuse_snapshot(Sums& sums) const;
@@ -145,8 +146,7 @@ class RepulsiveEnergy {
   mutable std::vector<Vec3> force_, torque_;
   mutable std::vector<Vec3> start_, axis_;  // per segment, of the last evaluation
   mutable std::vector<double> length2_;
-  // The same, as plain arrays for pair_lanes.h (filled when its lanes are available), and what
-  // the lanes give back per listed pair.
+  // The same, as plain arrays for pair_lanes.h, and what it gives back per listed pair.
   struct SegmentLanes {
     std::vector<double> x, y, z, ax, ay, az, length2;
   };
