@@ -110,7 +110,8 @@ TEST(ProcessMemory, SmallBlocksAfterwardsLieOnHugePages) {
     blocks.back()[0] = 1;
   }
   const long faults = minor_faults() - before;
-  const Mapping heap = mapping_of(blocks.front());
+  // The last block: the first few may reuse small chunks freed before the test, below the range.
+  const Mapping heap = mapping_of(blocks.back());
   for (char* b : blocks) std::free(b);
   EXPECT_TRUE(heap.asked) << "the heap holding the blocks was not asked onto huge pages";
   if (faults >= 64 && heap.asked && heap.huge_kb == 0) GTEST_SKIP() << "the kernel gave no huge page";
