@@ -43,12 +43,11 @@ std::vector<rig::Pin> pins_at(const rig::Skeleton& skeleton, const VecX& origina
   return pins;
 }
 
-// Spans: runs of core keys; each reports its changes over its blend windows too, and whether the
-// repaired clip is intersection-free from the key before it to the key after it.
+// Spans: runs of core keys, each with its pairs and whether the repaired clip is intersection-free
+// from the key before it to the key after it (what it changed is read from the clip as written,
+// report_change).
 std::vector<RepairSpan> report_spans(const MotionChecker& checker, const KeyStates& state,
-                                     const rig::KeyedMotion& repaired, double blend,
-                                     std::vector<std::pair<size_t, size_t>>& ranges) {
-  const rig::Skeleton& skeleton = checker.energy().skeleton();
+                                     const rig::KeyedMotion& repaired, std::vector<std::pair<size_t, size_t>>& ranges) {
   const std::vector<double>& times = state.base.times;
   const size_t keys = state.size();
   std::vector<RepairSpan> spans;
@@ -65,17 +64,6 @@ std::vector<RepairSpan> report_spans(const MotionChecker& checker, const KeyStat
     std::set<int> span_pairs;
     for (size_t i = k; i <= last; ++i) span_pairs.insert(state.pairs[i].begin(), state.pairs[i].end());
     span.pairs.assign(span_pairs.begin(), span_pairs.end());
-    for (size_t i = 0; i < keys; ++i) {
-      if (!state.changed[i] || times[i] < span.begin - blend || times[i] > span.end + blend) continue;
-      ++span.keys_changed;
-      for (int j = 0; j < skeleton.joint_count(); ++j)
-        span.max_joint_change = std::max(
-            span.max_joint_change, rig::rotation_angle_between(state.base.rotation[i][j], repaired.rotation[i][j]));
-      const std::vector<Vec3> before = rig::joint_positions(skeleton, state.original[i]);
-      const std::vector<Vec3> after = rig::joint_positions(skeleton, state.poses[i]);
-      for (int j = 0; j < skeleton.joint_count(); ++j)
-        span.max_displacement = std::max(span.max_displacement, (after[j] - before[j]).norm());
-    }
     rig::KeyedMotion around;
     around.interpolation = repaired.interpolation;
     for (size_t i = k > 0 ? k - 1 : k; i <= std::min(last + 1, keys - 1); ++i) {
@@ -223,23 +211,53 @@ void reroute_spans(const rig::Skeleton& skeleton, const rig::Body& body, const r
     windows[i] = {std::min(windows[i].first, ta), std::max(windows[i].second, tb)};
     span.fixed = true;
     span.rerouted = true;
-    span.keys_changed = reroute.keys;
-    span.max_joint_change = reroute.max_joint_change;
-    span.max_displacement = reroute.max_displacement;
+  }
+}
+
+// The clip's rotations at instant t as repair started from them: a key's own where t is one of
+// `base`'s key times (the clip's keys, and those repair inserted by sampling it), else the clip as
+// glTF plays it. (Sampling at a key's own time would slerp by 0, not always to the key's bits.)
+std::vector<Quat> clip_at(const rig::KeyedMotion& clip, const rig::KeyedMotion& base, double t) {
+  const auto at = std::lower_bound(base.times.begin(), base.times.end(), t);
+  if (at != base.times.end() && *at == t) return base.rotation[at - base.times.begin()];
+  return sample_clip(clip, t);
+}
+
+// What the written clip changed over [ta, tb], key by key against the clip at the same instant:
+// the keys that differ, the largest change of one joint's rotation, the largest move of a joint.
+void report_change(const rig::Skeleton& skeleton, const rig::KeyedMotion& clip, const rig::KeyedMotion& base,
+                   const rig::KeyedMotion& repaired, double ta, double tb, RepairSpan& span) {
+  rig::JointFrames before, after;
+  for (size_t k = 0; k < repaired.times.size(); ++k) {
+    if (repaired.times[k] < ta || repaired.times[k] > tb) continue;
+    const std::vector<Quat> reference = clip_at(clip, base, repaired.times[k]);
+    const std::vector<Quat>& keyed = repaired.rotation[k];
+    bool changed = false;
+    for (size_t j = 0; j < keyed.size() && !changed; ++j) changed = keyed[j].coeffs() != reference[j].coeffs();
+    if (!changed) continue;
+    ++span.keys_changed;
+    for (size_t j = 0; j < keyed.size(); ++j)
+      span.max_joint_change = std::max(span.max_joint_change, rig::rotation_angle_between(reference[j], keyed[j]));
+    rig::frames_from_rotations(skeleton, reference, nullptr, before);
+    rig::frames_from_rotations(skeleton, keyed, nullptr, after);
+    for (size_t j = 0; j < before.position.size(); ++j)
+      span.max_displacement = std::max(span.max_displacement, (after.position[j] - before.position[j]).norm());
   }
 }
 
 // Pushing out works key by key; the change it leaves is smoothed where it stays clear (a route
-// was, as it was judged: `smoothed`), then each span's window is measured before and after
-// (clip_smoothness.h).
+// was, as it was judged: `smoothed`), then each span's window is read as written: what it changed
+// (report_change) and how smoothly it plays before and after (clip_smoothness.h).
 void smooth_and_measure(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
-                        const RepairOptions& options, const std::vector<std::pair<double, double>>& windows,
-                        const std::vector<char>& smoothed, RepairResult& result) {
+                        const rig::KeyedMotion& base, const RepairOptions& options,
+                        const std::vector<std::pair<double, double>>& windows, const std::vector<char>& smoothed,
+                        RepairResult& result) {
   const std::vector<std::vector<rig::Pin>> holds = holds_at(skeleton, clip, result.motion, options);
   for (size_t i = 0; i < windows.size(); ++i)
     if (options.smooth && !smoothed[i])
       smooth_change(skeleton, checker, clip, windows[i].first, windows[i].second, options.margin, holds, result.motion);
   for (size_t i = 0; i < result.spans.size(); ++i) {
+    report_change(skeleton, clip, base, result.motion, windows[i].first, windows[i].second, result.spans[i]);
     result.spans[i].smoothness_before = measure_smoothness(clip, windows[i].first, windows[i].second);
     result.spans[i].smoothness_after = measure_smoothness(result.motion, windows[i].first, windows[i].second);
   }
@@ -300,7 +318,7 @@ RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, c
   }
 
   std::vector<std::pair<size_t, size_t>> ranges;
-  result.spans = report_spans(checker, state, result.motion, options.blend, ranges);
+  result.spans = report_spans(checker, state, result.motion, ranges);
   // The instants each span's change reaches: the span and its blend windows, within the clip.
   std::vector<std::pair<double, double>> windows;
   for (const RepairSpan& span : result.spans)
@@ -308,7 +326,7 @@ RepairResult repair_clip(const rig::Skeleton& skeleton, const rig::Body& body, c
                          std::min(clip.times.back(), span.end + options.blend));
   std::vector<char> smoothed(windows.size(), 0);
   reroute_spans(skeleton, body, clip, options, holds, ranges, windows, smoothed, result);
-  smooth_and_measure(skeleton, checker, clip, options, windows, smoothed, result);
+  smooth_and_measure(skeleton, checker, clip, state.base, options, windows, smoothed, result);
   const MotionCheck final_check = checker.check_keyed(result.motion, 0.0);
   result.clean = final_check.intersection_free;
   result.min_clearance = final_check.min_clearance;

@@ -127,12 +127,9 @@ using KeyHold = std::function<bool(size_t i, const VecX& q)>;
 void pull_toward_clip(const rig::Skeleton& skeleton, const MotionChecker& checker, const rig::KeyedMotion& clip,
                       double margin, const KeyHold& held, std::vector<VecX>& poses, rig::KeyedMotion& keys);
 
-// What replaced one span's keys when pushing out could not clear it.
+// Whether a route replaced one span's keys when pushing out could not clear it.
 struct Reroute {
   bool ok = false;
-  int keys = 0;                  // keys strictly between the two kept ones
-  double max_joint_change = 0.0; // radians, against the clip at the same instants
-  double max_displacement = 0.0; // metres
 };
 
 // For a span that pushing out cannot clear (a limb that the clip takes through the body to the

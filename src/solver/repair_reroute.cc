@@ -249,7 +249,7 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
   rotations.back() = motion.rotation[b];
   const std::vector<std::pair<double, double>> shares = end_shares(clip, rotations, arc, ta, tb);
   const double clip_corner = measure_smoothness(clip, ta, tb).sharpest_corner;
-  TimedRoute kept;
+  bool found = false;
   rig::KeyedMotion result;
   ClipSmoothness best;
   for (const auto& [share_a, share_b] : shares) {
@@ -271,31 +271,18 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
     // with less back-and-forth (or, both sharper, the less sharp).
     const bool as_sharp = plays.sharpest_corner <= clip_corner * (1.0 + kCornerRounding);
     const bool best_as_sharp = best.sharpest_corner <= clip_corner * (1.0 + kCornerRounding);
-    const bool better = kept.times.empty() || (as_sharp && !best_as_sharp) ||
+    const bool better = !found || (as_sharp && !best_as_sharp) ||
                         (as_sharp && best_as_sharp && plays.back_and_forth < best.back_and_forth) ||
                         (!as_sharp && !best_as_sharp && plays.sharpest_corner < best.sharpest_corner);
     if (better) {
-      kept = std::move(timed);
+      found = true;
       result = std::move(joined);
       best = plays;
     }
   }
-  if (kept.times.empty()) return out;
-  const std::vector<double>& times = kept.times;
-  const std::vector<std::vector<Quat>>& keyed_rotations = kept.rotations;
-  path = std::move(kept.path);
-  for (size_t i = 1; i + 1 < times.size(); ++i) {
-    const std::vector<Quat> reference = sample_clip(clip, times[i]);
-    for (size_t j = 0; j < reference.size(); ++j)
-      out.max_joint_change = std::max(out.max_joint_change, rig::rotation_angle_between(reference[j], keyed_rotations[i][j]));
-    const std::vector<Vec3> before = rig::joint_positions(skeleton, pose_near(skeleton, reference, path[i]));
-    const std::vector<Vec3> after = rig::joint_positions(skeleton, path[i]);
-    for (size_t j = 0; j < before.size(); ++j)
-      out.max_displacement = std::max(out.max_displacement, (after[j] - before[j]).norm());
-  }
+  if (!found) return out;
   motion = std::move(result);
   out.ok = true;
-  out.keys = static_cast<int>(times.size()) - 2;
   return out;
 }
 

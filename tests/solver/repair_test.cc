@@ -9,6 +9,7 @@
 #include "rig/euler.h"
 #include "rig/forward_kinematics.h"
 #include "solver/certify.h"
+#include "solver/clip_smoothness.h"
 #include "solver/energy.h"
 #include "solver/pose_drag.h"
 #include "solver/repair_keys.h"
@@ -267,6 +268,42 @@ TEST(RepairClip, SmoothingTakesOutTheCornersOfPushingOutKeyByKey) {
     RecordProperty("back_and_forth_rad_s", std::to_string(s.smoothness_before.back_and_forth) + " -> " +
                                                std::to_string(s.smoothness_after.back_and_forth) + " (unsmoothed " +
                                                std::to_string(r.smoothness_after.back_and_forth) + ")");
+  }
+}
+
+// The report describes the clip as written, smoothing included: over each span's window its keys
+// that differ from the clip, the largest turn of a joint away from the clip there and the largest
+// move of a joint. (Read before the smoothing, the crossed legs' report described keys that were
+// never written.)
+TEST(RepairClip, ReportsTheChangeOfTheClipItWrites) {
+  const Fixture f;
+  const rig::KeyedMotion clip = through_clip(f, legs_crossed(f));
+  RepairOptions options;
+  const RepairResult r = repair_clip(f.skeleton, f.body, clip, options);
+  ASSERT_TRUE(r.clean);
+  ASSERT_FALSE(r.spans.empty());
+  for (const RepairSpan& span : r.spans) {
+    ASSERT_FALSE(span.rerouted) << "the fixture is pushed out, not routed round";
+    int changed = 0;
+    double turn = 0.0, move = 0.0;
+    for (size_t k = 0; k < r.motion.times.size(); ++k) {
+      const double t = r.motion.times[k];
+      if (t < span.begin - options.blend || t > span.end + options.blend) continue;
+      const auto own = std::find(clip.times.begin(), clip.times.end(), t);
+      const std::vector<Quat> was = own != clip.times.end() ? clip.rotation[own - clip.times.begin()] : sample_clip(clip, t);
+      double most = 0.0;
+      for (int j = 0; j < f.skeleton.joint_count(); ++j) most = std::max(most, rig::rotation_angle_between(was[j], r.motion.rotation[k][j]));
+      if (most == 0.0) continue;
+      ++changed;
+      turn = std::max(turn, most);
+      rig::JointFrames before, after;
+      rig::frames_from_rotations(f.skeleton, was, nullptr, before);
+      rig::frames_from_rotations(f.skeleton, r.motion.rotation[k], nullptr, after);
+      for (int j = 0; j < f.skeleton.joint_count(); ++j) move = std::max(move, (after.position[j] - before.position[j]).norm());
+    }
+    EXPECT_EQ(span.keys_changed, changed);
+    EXPECT_NEAR(span.max_joint_change, turn, 1e-9);
+    EXPECT_NEAR(span.max_displacement, move, 1e-9);
   }
 }
 
