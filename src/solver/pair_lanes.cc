@@ -39,7 +39,7 @@ __attribute__((target("avx2"))) inline __m256d dot4(__m256d x0, __m256d x1, __m2
   return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x0, y0), _mm256_mul_pd(x1, y1)), _mm256_mul_pd(x2, y2));
 }
 
-// Four segments' values: scalar loads, faster than AVX2's gather on the processors measured.
+// Four segments' values: scalar loads, faster than AVX2's gather on the project's EPYC.
 __attribute__((target("avx2"))) inline __m256d load4(const double* v, const int* i) {
   return _mm256_setr_pd(v[i[0]], v[i[1]], v[i[2]], v[i[3]]);
 }
@@ -48,8 +48,8 @@ __attribute__((target("avx2"))) inline __m256d clamp01(__m256d v) {
   return _mm256_min_pd(_mm256_set1_pd(1.0), _mm256_max_pd(_mm256_setzero_pd(), v));
 }
 
-// Returns how many of the count pairs it did (whole batches of regular pairs, from the front: a
-// batch with a point-like axis stops it, and the scalar kernel takes the rest from there).
+// Every whole batch of four of the count pairs (a batch with a point-like axis by the scalar
+// kernel); returns how many pairs that was, leaving the count % 4 after them to the caller.
 __attribute__((target("avx2"))) int four_at_once(const SegmentArrays& g, const PairArrays& p, const int* list,
                                                  int count, const GeometryOut& out) {
   const __m256d tiny = _mm256_set1_pd(kTiny);
