@@ -16,6 +16,10 @@ struct ClosestPoints {
 // Segments [p1, q1] and [p2, q2]; handles degenerate (point) and parallel segments.
 ClosestPoints closest_points(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2);
 
+// Axes with a squared length at most this are points (closest_parameters, and pair_lanes.h's
+// four-at-once copy of it).
+constexpr double kTinyLength2 = 1e-14;
+
 // The kernel of closest_points on segments given as start p, axis d and a = |d|^2 (the energy's
 // hot loop precomputes these once per segment). Sets s, t and separation = on1 - on2.
 // Minimises |p1 + s d1 - p2 - t d2|^2 over the unit square: solve the unconstrained 2x2 system,
@@ -25,12 +29,9 @@ ClosestPoints closest_points(const Vec3& p1, const Vec3& q1, const Vec3& p2, con
 // clamp is a coin toss per pair, and a mispredicted branch costs more than the division the
 // select wastes. (b * 0 - c) and (b * 1 - c) are exactly -c and b - c, so the bits are those of
 // the branching form.
-// Axes with a squared length at most this are points.
-constexpr double kTinyLength2 = 1e-14;
-
 inline void closest_parameters(const Vec3& p1, const Vec3& d1, double a, const Vec3& p2, const Vec3& d2, double e,
                                double& s, double& t, Vec3& separation) {
-  constexpr double kTiny = kTinyLength2;
+  constexpr double kTiny = kTinyLength2;  // short name for the tests below
   const Vec3 r = p1 - p2;
   const double f = d2.dot(r);
   s = 0.0;
