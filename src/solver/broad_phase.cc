@@ -12,7 +12,7 @@ void RepulsiveEnergy::take_snapshot(Sums& sums) const {
   reuses_ = 0;
   snapshot_stale_ = false;
   const int n = skeleton_.joint_count();
-  const int pairs = static_cast<int>(pairs_.size());
+  const int pairs = pairs_.size();
   snap_terms_.resize(pairs);
   near_.clear();
   far_.clear();
@@ -23,17 +23,18 @@ void RepulsiveEnergy::take_snapshot(Sums& sums) const {
   far_least_pair_ = -1;
   // Forces of every pair are kept even when the caller wants none: a far pair that later moves
   // past its bound is taken out of the sums with them.
+  pair_geometry_of(nullptr, pairs);
   for (int i = 0; i < pairs; ++i) {
     Term& term = snap_terms_[i];
-    pair_term(i, true, term);
+    term_of(i, true, term);
     note_clearance(i, term.clearance, sums);
     if (term.clearance >= broad_.far_clearance) {
       far_.push_back(i);
       far_energy_ += 1.0 / term.clearance;
-      far_force_[pairs_[i].joint_a] += term.force;
-      far_torque_[pairs_[i].joint_a] += term.moment;
-      far_force_[pairs_[i].joint_b] -= term.force;
-      far_torque_[pairs_[i].joint_b] -= term.moment;
+      far_force_[pairs_.joint_a[i]] += term.force;
+      far_torque_[pairs_.joint_a[i]] += term.moment;
+      far_force_[pairs_.joint_b[i]] -= term.force;
+      far_torque_[pairs_.joint_b[i]] -= term.moment;
       if (term.clearance < far_least_) {
         far_least_ = term.clearance;
         far_least_pair_ = i;
@@ -47,8 +48,8 @@ void RepulsiveEnergy::take_snapshot(Sums& sums) const {
   snap_start_.resize(segments);
   snap_end_.resize(segments);
   for (size_t s = 0; s < segments; ++s) {
-    snap_start_[s] = start_[s];
-    snap_end_[s] = start_[s] + axis_[s];
+    snap_start_[s] = segment_lanes_.start(static_cast<int>(s));
+    snap_end_[s] = snap_start_[s] + segment_lanes_.axis(static_cast<int>(s));
   }
 }
 
@@ -58,13 +59,14 @@ void RepulsiveEnergy::reuse_snapshot(Sums& sums) const {
   moved_.resize(segments);
   double most = 0.0;
   for (size_t s = 0; s < segments; ++s) {
-    const double m0 = (start_[s] - snap_start_[s]).norm();
-    const double m1 = (start_[s] + axis_[s] - snap_end_[s]).norm();
+    const Vec3 start = segment_lanes_.start(static_cast<int>(s));
+    const double m0 = (start - snap_start_[s]).norm();
+    const double m1 = (start + segment_lanes_.axis(static_cast<int>(s)) - snap_end_[s]).norm();
     moved_[s] = std::max(m0, m1);
     most = std::max(most, moved_[s]);
   }
   auto past_bound = [&](int i) {
-    return moved_[pairs_[i].a] + moved_[pairs_[i].b] > broad_.epsilon * snap_terms_[i].clearance;
+    return moved_[pairs_.a[i]] + moved_[pairs_.b[i]] > broad_.epsilon * snap_terms_[i].clearance;
   };
   // Every far pair within its bound when even the two farthest-moved segments would be.
   const bool all_within = 2.0 * most <= broad_.epsilon * far_least_;
@@ -96,14 +98,21 @@ void RepulsiveEnergy::reuse_snapshot(Sums& sums) const {
     note_clearance(far_least_pair_, far_least_ - 2.0 * most, sums);
     return;
   }
+  // The far pairs past their bound, their geometry all at once (the near pairs' is used up).
+  past_.clear();
+  if (!all_within)
+    for (int i : far_)
+      if (past_bound(i)) past_.push_back(i);
+  pair_geometry_of(past_.data(), static_cast<int>(past_.size()));
+  size_t next_past = 0;
   for (int i : far_) {
-    if (all_within || !past_bound(i)) {
-      note_clearance(i, snap_terms_[i].clearance - moved_[pairs_[i].a] - moved_[pairs_[i].b], sums);
+    if (next_past == past_.size() || past_[next_past] != i) {
+      note_clearance(i, snap_terms_[i].clearance - moved_[pairs_.a[i]] - moved_[pairs_.b[i]], sums);
       continue;
     }
     // Past its bound: its snapshot term leaves the sums and its exact term enters.
     add_term(i, snap_terms_[i], -1.0, sums);
-    pair_term(i, sums.with_gradient, term);
+    term_of(static_cast<int>(next_past++), sums.with_gradient, term);
     note_clearance(i, term.clearance, sums);
     add_term(i, term, 1.0, sums);
   }

@@ -17,15 +17,15 @@ BroadPhase unfold_broad_phase(const BroadPhase& asked, const rig::Body& body) {
 
 RepulsiveEnergy::RepulsiveEnergy(const rig::Skeleton& skeleton, const rig::Body& body, BroadPhase broad_phase)
     : skeleton_(skeleton), body_(body), broad_(broad_phase) {
-  pairs_.reserve(body.pairs.size());
   for (const rig::SegmentPair& p : body.pairs) {
     const rig::Segment& sa = body.segments[p.a];
     const rig::Segment& sb = body.segments[p.b];
-    pairs_.push_back({p.a, p.b, sa.joint, sb.joint, sa.radius, sb.radius});
-    pair_a_.push_back(p.a);
-    pair_b_.push_back(p.b);
-    radius_a_.push_back(sa.radius);
-    radius_b_.push_back(sb.radius);
+    pairs_.a.push_back(p.a);
+    pairs_.b.push_back(p.b);
+    pairs_.joint_a.push_back(sa.joint);
+    pairs_.joint_b.push_back(sb.joint);
+    pairs_.radius_a.push_back(sa.radius);
+    pairs_.radius_b.push_back(sb.radius);
   }
   for (int k = 3; k < skeleton.coordinate_count(); ++k)
     if (skeleton.is_free(k)) free_coordinates_.push_back(k);
@@ -68,7 +68,7 @@ void RepulsiveEnergy::place_segments(const VecX& q) const {
 
 void RepulsiveEnergy::exact_pairs(Sums& sums, const std::vector<int>* only) const {
   const int* list = only ? only->data() : nullptr;
-  const int count = static_cast<int>(only ? only->size() : pairs_.size());
+  const int count = only ? static_cast<int>(only->size()) : pairs_.size();
   pair_geometry_of(list, count);
   if (sums.with_gradient) exact_loop<true>(sums, list, count);
   else exact_loop<false>(sums, list, count);
@@ -76,11 +76,12 @@ void RepulsiveEnergy::exact_pairs(Sums& sums, const std::vector<int>* only) cons
 
 void RepulsiveEnergy::pair_geometry_of(const int* only, int count) const {
   GeometryLanes& g = geometry_lanes_;
-  for (std::vector<double>* v : {&g.clearance, &g.s, &g.sx, &g.sy, &g.sz, &g.distance}) v->resize(pairs_.size());
+  for (std::vector<double>* v : {&g.clearance, &g.ox, &g.oy, &g.oz, &g.sx, &g.sy, &g.sz, &g.distance}) v->resize(pairs_.size());
   const SegmentLanes& l = segment_lanes_;
+  const PairLists& p = pairs_;
   lanes::pair_geometry({l.x.data(), l.y.data(), l.z.data(), l.ax.data(), l.ay.data(), l.az.data(), l.length2.data()},
-                       {pair_a_.data(), pair_b_.data(), radius_a_.data(), radius_b_.data()}, only, count,
-                       {g.clearance.data(), g.s.data(), g.sx.data(), g.sy.data(), g.sz.data(), g.distance.data()});
+                       {p.a.data(), p.b.data(), p.radius_a.data(), p.radius_b.data()}, only, count,
+                       {g.clearance.data(), g.ox.data(), g.oy.data(), g.oz.data(), g.sx.data(), g.sy.data(), g.sz.data(), g.distance.data()});
 }
 
 // The hot loop of the exact energy, written out (no Term in between), over the pairs' geometry that
@@ -90,16 +91,15 @@ void RepulsiveEnergy::exact_loop(Sums& sums, const int* only, int count) const {
   double* const clearances = sums.clearances ? sums.clearances->data() : nullptr;
   // Raw pointers: the force stores below would otherwise make the compiler reload each vector's
   // data pointer for every pair.
-  const Vec3* const start = start_.data();
-  const Vec3* const axis = axis_.data();
+  const int* const joint_a = pairs_.joint_a.data();
+  const int* const joint_b = pairs_.joint_b.data();
   const GeometryLanes& g = geometry_lanes_;
   Vec3* const force = force_.data();
   Vec3* const torque = torque_.data();
   EnergySample& sample = sums.sample;
   for (int k = 0; k < count; ++k) {
     const int i = only ? only[k] : k;
-    const PairData& p = pairs_[i];
-    const double d = g.clearance[k], s = g.s[k], distance = g.distance[k];
+    const double d = g.clearance[k], distance = g.distance[k];
     const Vec3 separation(g.sx[k], g.sy[k], g.sz[k]);
     if (clearances) clearances[i] = d;
     if (d < sample.min_clearance) {
@@ -112,13 +112,13 @@ void RepulsiveEnergy::exact_loop(Sums& sums, const int* only, int count) const {
     }
     sample.energy += 1.0 / d;
     if (kGradient && distance > 0.0) {
-      // As pair_term (energy_terms.h).
-      const Vec3 g = (-1.0 / (d * d * distance)) * separation;
-      const Vec3 moment = (start[p.a] + s * axis[p.a]).cross(g);
-      force[p.joint_a] += g;
-      torque[p.joint_a] += moment;
-      force[p.joint_b] -= g;
-      torque[p.joint_b] -= moment;
+      // As term_of (energy_terms.h).
+      const Vec3 push = (-1.0 / (d * d * distance)) * separation;
+      const Vec3 moment = Vec3(g.ox[k], g.oy[k], g.oz[k]).cross(push);
+      force[joint_a[i]] += push;
+      torque[joint_a[i]] += moment;
+      force[joint_b[i]] -= push;
+      torque[joint_b[i]] -= moment;
     }
   }
 }
@@ -153,11 +153,8 @@ EnergySample RepulsiveEnergy::listed_clearances(const std::vector<int>& pairs, s
   Sums sums;
   sums.sample.min_clearance = std::numeric_limits<double>::infinity();
   sums.clearances = &clearances;
-  Term term;
-  for (int p : pairs) {
-    pair_term(p, false, term);
-    note_clearance(p, term.clearance, sums);
-  }
+  pair_geometry_of(pairs.data(), static_cast<int>(pairs.size()));
+  for (size_t k = 0; k < pairs.size(); ++k) note_clearance(pairs[k], geometry_lanes_.clearance[k], sums);
   return sums.sample;
 }
 
@@ -168,7 +165,7 @@ void RepulsiveEnergy::mark_needed(const std::vector<int>& pairs) const {
   needed_joints_.assign(n, 0);
   needed_segments_.assign(body_.segments.size(), 0);
   for (int p : pairs)
-    for (int s : {pairs_[p].a, pairs_[p].b}) {
+    for (int s : {pairs_.a[p], pairs_.b[p]}) {
       needed_segments_[s] = 1;
       const rig::Segment& segment = body_.segments[s];
       needed_joints_[segment.joint] = 1;
@@ -186,26 +183,19 @@ void RepulsiveEnergy::place_segments_of(const VecX& q, const std::vector<int>& p
 
 void RepulsiveEnergy::segments_from_frames(const std::vector<char>* needed) const {
   const size_t segments = body_.segments.size();
-  start_.resize(segments);
-  axis_.resize(segments);
-  length2_.resize(segments);
-  for (size_t i = 0; i < segments; ++i) {
-    if (needed && !(*needed)[i]) continue;
-    start_[i] = rig::segment_start(frames_, body_.segments[i]);
-    axis_[i] = rig::segment_end(frames_, body_.segments[i]) - start_[i];
-    length2_[i] = axis_[i].squaredNorm();
-  }
   SegmentLanes& l = segment_lanes_;
   for (std::vector<double>* v : {&l.x, &l.y, &l.z, &l.ax, &l.ay, &l.az, &l.length2}) v->resize(segments);
   for (size_t i = 0; i < segments; ++i) {
     if (needed && !(*needed)[i]) continue;
-    l.x[i] = start_[i].x();
-    l.y[i] = start_[i].y();
-    l.z[i] = start_[i].z();
-    l.ax[i] = axis_[i].x();
-    l.ay[i] = axis_[i].y();
-    l.az[i] = axis_[i].z();
-    l.length2[i] = length2_[i];
+    const Vec3 start = rig::segment_start(frames_, body_.segments[i]);
+    const Vec3 axis = rig::segment_end(frames_, body_.segments[i]) - start;
+    l.x[i] = start.x();
+    l.y[i] = start.y();
+    l.z[i] = start.z();
+    l.ax[i] = axis.x();
+    l.ay[i] = axis.y();
+    l.az[i] = axis.z();
+    l.length2[i] = axis.squaredNorm();
   }
 }
 

@@ -97,12 +97,6 @@ class RepulsiveEnergy {
   int far_pairs() const { return static_cast<int>(far_.size()); }
 
  private:
-  // What the hot loop reads of a pair, contiguous (Segment carries a name and more).
-  struct PairData {
-    int a, b;              // segments
-    int joint_a, joint_b;  // their carrying joints
-    double radius_a, radius_b;
-  };
   // One pair's term at the placed segments.
   struct Term {
     double clearance = 0.0;
@@ -122,8 +116,9 @@ class RepulsiveEnergy {
   // Each segment's start and axis from frames_ (only the marked ones when `needed` is given).
   void segments_from_frames(const std::vector<char>* needed) const;
   EnergySample listed_clearances(const std::vector<int>& pairs, std::vector<double>& clearances) const;
-  // Clearance of pair i and, when with_gradient, its force and moment; forces only when clear.
-  void pair_term(int i, bool with_gradient, Term& term) const;
+  // A pair's term from its geometry at geometry_lanes_[k] (pair_geometry_of): its clearance and,
+  // when with_gradient, its force and moment; forces only when clear.
+  void term_of(int k, bool with_gradient, Term& term) const;
   void add_term(int i, const Term& term, double sign, Sums& sums) const;  // into energy, force_, torque_
   void note_clearance(int i, double d, Sums& sums) const;
   // The listed pairs (all when `only` is null), exactly.
@@ -139,22 +134,29 @@ class RepulsiveEnergy {
   const rig::Skeleton& skeleton_;
   const rig::Body& body_;
   const BroadPhase broad_;
-  std::vector<PairData> pairs_;
+  // Per pair, as plain arrays (pair_lanes.h reads them): its segments, their radii, and the joints
+  // that carry them.
+  struct PairLists {
+    std::vector<int> a, b, joint_a, joint_b;
+    std::vector<double> radius_a, radius_b;
+    int size() const { return static_cast<int>(a.size()); }
+  };
+  PairLists pairs_;
   std::vector<int> free_coordinates_;  // coordinates the gradient fills
   mutable rig::JointFrames frames_;
   mutable std::vector<char> needed_joints_, needed_segments_;  // scratch of place_segments_of
   mutable std::vector<Vec3> force_, torque_;
-  mutable std::vector<Vec3> start_, axis_;  // per segment, of the last evaluation
-  mutable std::vector<double> length2_;
-  // The same, as plain arrays for pair_lanes.h, and what it gives back per listed pair.
+  // Per segment, of the last evaluation: its axis start, its axis and the axis' squared length,
+  // as plain arrays for pair_lanes.h. The one copy: the gradient and the broad phase read it too.
   struct SegmentLanes {
     std::vector<double> x, y, z, ax, ay, az, length2;
+    Vec3 start(int s) const { return Vec3(x[s], y[s], z[s]); }
+    Vec3 axis(int s) const { return Vec3(ax[s], ay[s], az[s]); }
   };
+  // What pair_lanes.h gives back per listed pair.
   struct GeometryLanes {
-    std::vector<double> clearance, s, sx, sy, sz, distance;
+    std::vector<double> clearance, ox, oy, oz, sx, sy, sz, distance;
   };
-  std::vector<int> pair_a_, pair_b_;  // per pair: its segments, and their radii
-  std::vector<double> radius_a_, radius_b_;
   mutable SegmentLanes segment_lanes_;
   mutable GeometryLanes geometry_lanes_;
   // Broad-phase snapshot.
@@ -162,6 +164,7 @@ class RepulsiveEnergy {
   mutable std::vector<Vec3> snap_start_, snap_end_;  // per segment
   mutable std::vector<Term> snap_terms_;             // per pair
   mutable std::vector<int> near_, far_;
+  mutable std::vector<int> past_;  // far pairs past their bound, of one reuse
   mutable std::vector<Vec3> far_force_, far_torque_;  // per joint, summed over the far pairs
   mutable double far_energy_ = 0.0, far_least_ = 0.0;
   mutable int far_least_pair_ = -1;

@@ -1,5 +1,5 @@
 // Four pairs' closest axis points at once (pair_lanes.h). Each step below is the scalar kernel's
-// (rig::closest_parameters, energy_terms.h's pair_geometry) in the same order: Eigen's 3-vector dot
+// (rig::closest_parameters, then scalar_pair's distance and closest point) in the same order: Eigen's 3-vector dot
 // is (x0 y0 + x1 y1) + x2 y2, std::clamp(v, 0, 1) is max(0, v) then min(1, ·) with the bound as the
 // first operand (so that -0 and NaN come through as std::clamp's do).
 #include "solver/pair_lanes.h"
@@ -21,11 +21,15 @@ constexpr double kTiny = rig::kTinyLength2;
 // One pair, by the scalar kernel itself.
 void scalar_pair(const SegmentArrays& g, const PairArrays& p, int pair, int k, const GeometryOut& out) {
   const int a = p.a[pair], b = p.b[pair];
-  double t;
+  double s, t;
   Vec3 separation;
-  rig::closest_parameters(Vec3(g.x[a], g.y[a], g.z[a]), Vec3(g.ax[a], g.ay[a], g.az[a]), g.length2[a],
-                          Vec3(g.x[b], g.y[b], g.z[b]), Vec3(g.ax[b], g.ay[b], g.az[b]), g.length2[b], out.s[k], t,
-                          separation);
+  const Vec3 start(g.x[a], g.y[a], g.z[a]), axis(g.ax[a], g.ay[a], g.az[a]);
+  rig::closest_parameters(start, axis, g.length2[a], Vec3(g.x[b], g.y[b], g.z[b]), Vec3(g.ax[b], g.ay[b], g.az[b]),
+                          g.length2[b], s, t, separation);
+  const Vec3 on1 = start + s * axis;
+  out.ox[k] = on1.x();
+  out.oy[k] = on1.y();
+  out.oz[k] = on1.z();
   out.distance[k] = separation.norm();
   out.clearance[k] = out.distance[k] - p.radius_a[pair] - p.radius_b[pair];
   out.sx[k] = separation.x();
@@ -69,9 +73,10 @@ __attribute__((target("avx2"))) int four_at_once(const SegmentArrays& g, const P
     }
     const __m256d ax = load4(g.ax, ia), ay = load4(g.ay, ia), az = load4(g.az, ia);
     const __m256d bx = load4(g.ax, ib), by = load4(g.ay, ib), bz = load4(g.az, ib);
-    const __m256d rx = _mm256_sub_pd(load4(g.x, ia), load4(g.x, ib));
-    const __m256d ry = _mm256_sub_pd(load4(g.y, ia), load4(g.y, ib));
-    const __m256d rz = _mm256_sub_pd(load4(g.z, ia), load4(g.z, ib));
+    const __m256d px = load4(g.x, ia), py = load4(g.y, ia), pz = load4(g.z, ia);
+    const __m256d rx = _mm256_sub_pd(px, load4(g.x, ib));
+    const __m256d ry = _mm256_sub_pd(py, load4(g.y, ib));
+    const __m256d rz = _mm256_sub_pd(pz, load4(g.z, ib));
     const __m256d f = dot4(bx, by, bz, rx, ry, rz);
     const __m256d c = dot4(ax, ay, az, rx, ry, rz);
     const __m256d bb = dot4(ax, ay, az, bx, by, bz);
@@ -89,7 +94,9 @@ __attribute__((target("avx2"))) int four_at_once(const SegmentArrays& g, const P
     const __m256d distance = _mm256_sqrt_pd(dot4(sx, sy, sz, sx, sy, sz));
     const __m256d ra = load4(p.radius_a, pair), rb = load4(p.radius_b, pair);
     _mm256_storeu_pd(out.clearance + k, _mm256_sub_pd(_mm256_sub_pd(distance, ra), rb));
-    _mm256_storeu_pd(out.s + k, s);
+    _mm256_storeu_pd(out.ox + k, _mm256_add_pd(px, _mm256_mul_pd(s, ax)));
+    _mm256_storeu_pd(out.oy + k, _mm256_add_pd(py, _mm256_mul_pd(s, ay)));
+    _mm256_storeu_pd(out.oz + k, _mm256_add_pd(pz, _mm256_mul_pd(s, az)));
     _mm256_storeu_pd(out.sx + k, sx);
     _mm256_storeu_pd(out.sy + k, sy);
     _mm256_storeu_pd(out.sz + k, sz);

@@ -42,9 +42,10 @@ Segments awkward_segments() {
   s.add({0, 0, 0}, {-0.2, 0, 0});        // the first reversed
   s.add({0.2, 0, 0}, {0, 0, 1e-8});      // shorter than closest_parameters' point length
   // A pair whose s comes out -0 (a product of -0 axes): std::clamp keeps the sign, a max with its
-  // operands the other way round would not.
-  s.add({0, 0.05, 0.05}, {0.2, -0.0, -0.0});
-  s.add({0, 0, 0}, {-0.0, 0.1, 0.1});
+  // operands the other way round would not, and the closest point shows it, its start being -0
+  // (-0 + s 0.2 is -0 for s = -0 and 0 for s = 0). Both starts -0, so that r = p1 - p2 is 0.
+  s.add({-0.0, 0.05, 0.05}, {0.2, -0.0, -0.0});
+  s.add({-0.0, 0, 0}, {-0.0, 0.1, 0.1});
   return s;
 }
 
@@ -67,10 +68,12 @@ TEST(PairLanes, GiveTheScalarKernelsBitsForEveryKindOfPair) {
   const std::vector<int>* const lists[] = {nullptr, &listed};
   for (const std::vector<int>* list : lists) {
     const int count = list ? static_cast<int>(list->size()) : pairs;
-    std::vector<double> clearance(count), sv(count), sx(count), sy(count), sz(count), distance(count);
+    std::vector<double> clearance(count), ox(count), oy(count), oz(count), sx(count), sy(count), sz(count),
+        distance(count);
     lanes::pair_geometry({s.x.data(), s.y.data(), s.z.data(), s.ax.data(), s.ay.data(), s.az.data(), s.length2.data()},
                          {a.data(), b.data(), ra.data(), rb.data()}, list ? list->data() : nullptr, count,
-                         {clearance.data(), sv.data(), sx.data(), sy.data(), sz.data(), distance.data()});
+                         {clearance.data(), ox.data(), oy.data(), oz.data(), sx.data(), sy.data(), sz.data(),
+                          distance.data()});
     for (int k = 0; k < count; ++k) {
       const int p = list ? (*list)[k] : k;
       double s_expected, t;
@@ -78,8 +81,10 @@ TEST(PairLanes, GiveTheScalarKernelsBitsForEveryKindOfPair) {
       rig::closest_parameters(s.start(a[p]), s.axis(a[p]), s.length2[a[p]], s.start(b[p]), s.axis(b[p]),
                               s.length2[b[p]], s_expected, t, separation);
       const double d = separation.norm();
+      const Vec3 on1 = s.start(a[p]) + s_expected * s.axis(a[p]);
       SCOPED_TRACE(testing::Message() << "pair " << p << " (segments " << a[p] << ", " << b[p] << ")");
-      EXPECT_TRUE(same_bits(sv[k], s_expected)) << sv[k] << " against " << s_expected;
+      EXPECT_TRUE(same_bits(ox[k], on1.x()) && same_bits(oy[k], on1.y()) && same_bits(oz[k], on1.z()))
+          << Vec3(ox[k], oy[k], oz[k]).transpose() << " against " << on1.transpose();
       EXPECT_TRUE(same_bits(sx[k], separation.x()) && same_bits(sy[k], separation.y()) && same_bits(sz[k], separation.z()));
       EXPECT_TRUE(same_bits(distance[k], d)) << distance[k] << " against " << d;
       EXPECT_TRUE(same_bits(clearance[k], d - ra[p] - rb[p]));
