@@ -77,10 +77,15 @@ void turn_of_step(const rig::Skeleton& skeleton, const VecX& dq, std::vector<dou
 
 double certified_fraction(const ClearanceBound& bound, const rig::Skeleton& skeleton,
                           const std::vector<double>& clearances, const VecX& dq, double keep) {
-  const std::vector<double> turn = turn_of_step(skeleton, dq);
+  std::vector<double> bounds;
+  bound.pair_bounds(turn_of_step(skeleton, dq), bounds);
+  return certified_fraction(bounds, clearances, keep);
+}
+
+double certified_fraction(const std::vector<double>& step_bounds, const std::vector<double>& clearances, double keep) {
   double s = 1.0;
-  for (int p = 0; p < bound.pair_count(); ++p) {
-    const double b = bound.pair_bound(p, turn);
+  for (size_t p = 0; p < step_bounds.size(); ++p) {
+    const double b = step_bounds[p];
     // Divide only for the pairs that shorten the step (few): room / b < s  <=>  room < s * b.
     const double room = std::max(0.0, keep * clearances[p]);
     if (b > 0.0 && room < s * b) s = std::min(s, room / b);
@@ -89,31 +94,30 @@ double certified_fraction(const ClearanceBound& bound, const rig::Skeleton& skel
 }
 
 namespace {
-// Pair p stays above `margin` along a straight motion of turn bound `turn` whose ends have clearances
-// c0[p] and c1[p]: its clearance changes by at most B per unit of the motion, so it stays above
-// (c0 + c1 - B) / 2. The one test both ends_certify and the bisection make.
-bool ends_hold(const ClearanceBound& bound, int p, const std::vector<double>& turn, const std::vector<double>& c0,
-               const std::vector<double>& c1, double margin) {
-  return c0[p] + c1[p] - bound.pair_bound(p, turn) > 2.0 * margin;
-}
+// A pair stays above `margin` along a straight motion with clearance bound b whose ends have
+// clearances c0 and c1: its clearance changes by at most b per unit of the motion, so it stays
+// above (c0 + c1 - b) / 2. The one test both ends_certify and the bisection make.
+bool ends_hold(double c0, double c1, double b, double margin) { return c0 + c1 - b > 2.0 * margin; }
 }  // namespace
 
 bool ends_certify(const ClearanceBound& bound, const std::vector<double>& turn, const std::vector<double>& c0,
                   const std::vector<double>& c1, double margin) {
   for (int p = 0; p < bound.pair_count(); ++p)
-    if (!ends_hold(bound, p, turn, c0, c1, margin)) return false;
+    if (!ends_hold(c0[p], c1[p], bound.pair_bound(p, turn), margin)) return false;
   return true;
 }
 
 namespace {
 
 // Bisection of one interval [u0, u1] of a motion, given how to measure the listed pairs at a fraction u
-// (posing it by coordinates or by rotations, as the motion is given) and how far each joint turns
-// between two fractions.
+// (posing it by coordinates or by rotations, as the motion is given) and every pair's clearance bound
+// over the whole interval: between two fractions it is their distance times that (each joint's turn
+// grows linearly along a straight step and along a slerp).
 struct Interval {
   std::function<EnergySample(const RepulsiveEnergy&, double, const std::vector<int>&, std::vector<double>&)>
       clearances_at;
-  std::function<std::vector<double>(double, double)> turn_between;
+  const std::vector<double>* bounds = nullptr;  // per pair, from u = 0 to u = 1 ...
+  double share = 1.0;                           // ... times this
   double t0 = 0.0, t1 = 1.0;  // times reported for u = 0 and u = 1
 };
 
@@ -134,7 +138,6 @@ void mark_contact(MotionCheck& result, const EnergySample& s, double t) {
 // One key interval's bisection: what it may spend and what it has spent.
 struct Search {
   const RepulsiveEnergy& energy;
-  const ClearanceBound& bound;
   const Interval& iv;
   double margin;
   const CheckBudget& budget;
@@ -154,10 +157,11 @@ void mark_stop(Search& search, CheckStop why, int closest_pair) {
 // the search ran out of budget before it could tell.
 bool bisect(Search& search, double u0, double u1, const std::vector<double>& c0, const std::vector<double>& c1,
             const std::vector<int>& pending) {
-  const std::vector<double> turn = search.iv.turn_between(u0, u1);
+  const double width = std::abs(u1 - u0) * search.iv.share;
+  const double* bounds = search.iv.bounds->data();
   std::vector<int> open;
   for (int p : pending)
-    if (!ends_hold(search.bound, p, turn, c0, c1, search.margin)) open.push_back(p);
+    if (!ends_hold(c0[p], c1[p], width * bounds[p], search.margin)) open.push_back(p);
   if (open.empty()) return true;
   if (search.budget.keep_going && !search.budget.keep_going()) {
     mark_stop(search, CheckStop::kStopped, open.front());
@@ -191,15 +195,15 @@ std::vector<int> all_pairs(const rig::Body& body) {
   return all;
 }
 
-// Evaluates every key, then certifies each interval (make_interval(k) spans keys k and k + 1).
-MotionCheck check_keys(const RepulsiveEnergy& energy, const ClearanceBound& bound, const rig::Body& body,
-                       const std::vector<double>& times, double margin, const CheckBudget& budget,
+// Evaluates every key, then certifies each interval (make_interval(k, bounds) spans keys k and
+// k + 1, its pair bounds put in `bounds`).
+MotionCheck check_keys(const RepulsiveEnergy& energy, const std::vector<int>& all, const std::vector<double>& times,
+                       double margin, const CheckBudget& budget,
                        const std::function<EnergySample(int, std::vector<double>&)>& evaluate_key,
-                       const std::function<Interval(int)>& make_interval) {
+                       const std::function<Interval(int, std::vector<double>&)>& make_interval) {
   MotionCheck result;
   result.min_clearance = std::numeric_limits<double>::infinity();
-  const std::vector<int> all = all_pairs(body);
-  std::vector<double> prev, next;
+  std::vector<double> prev, next, bounds;
   for (size_t k = 0; k < times.size(); ++k) {
     const EnergySample s = evaluate_key(static_cast<int>(k), next);
     note(result, s, times[k]);
@@ -208,10 +212,10 @@ MotionCheck check_keys(const RepulsiveEnergy& energy, const ClearanceBound& boun
       return result;
     }
     if (k > 0) {
-      Interval iv = make_interval(static_cast<int>(k) - 1);
+      Interval iv = make_interval(static_cast<int>(k) - 1, bounds);
       iv.t0 = times[k - 1];
       iv.t1 = times[k];
-      Search search{energy, bound, iv, margin, budget, 0, result};
+      Search search{energy, iv, margin, budget, 0, result};
       if (!bisect(search, 0.0, 1.0, prev, next, all)) return result;
     }
     prev.swap(next);
@@ -267,68 +271,78 @@ class KeySlerp {
   std::vector<Joint> joints_;
 };
 
-Interval straight_interval(const rig::Skeleton& skeleton, const VecX& a, const VecX& b) {
+// The straight step from a to b (both outlive the interval), its pair bounds `bounds` times `share`.
+Interval straight_interval(const VecX& a, const VecX& b, const std::vector<double>& bounds, double share) {
   Interval iv;
-  const VecX d = b - a;
-  iv.clearances_at = [a, d](const RepulsiveEnergy& energy, double u, const std::vector<int>& pairs,
-                            std::vector<double>& c) { return energy.clearances_of(a + u * d, pairs, c); };
-  // Each joint's turn grows linearly along a straight step: worked out once, scaled per sub-interval.
-  const std::vector<double> whole = turn_of_step(skeleton, d);
-  iv.turn_between = [whole](double u0, double u1) {
-    std::vector<double> turn(whole);
-    for (double& t : turn) t *= std::abs(u1 - u0);
-    return turn;
-  };
+  iv.clearances_at = [&a, &b](const RepulsiveEnergy& energy, double u, const std::vector<int>& pairs,
+                              std::vector<double>& c) { return energy.clearances_of(a + u * (b - a), pairs, c); };
+  iv.bounds = &bounds;
+  iv.share = share;
   return iv;
 }
 
 }  // namespace
 
 MotionChecker::MotionChecker(const rig::Skeleton& skeleton, const rig::Body& body)
-    : skeleton_(skeleton), body_(body), energy_(skeleton, body), bound_(skeleton, body) {}
+    : skeleton_(skeleton), body_(body), energy_(skeleton, body), bound_(skeleton, body), all_pairs_(all_pairs(body)) {}
 
 MotionCheck MotionChecker::check_keyed(const rig::KeyedMotion& motion, double margin, const CheckBudget& budget) const {
   const int n = skeleton_.joint_count();
   const bool hold = motion.interpolation == rig::KeyInterpolation::kStep;
   // Keys and instants are posed by their quaternions, as players pose them: no Euler angles between.
   auto evaluate_key = [&](int k, std::vector<double>& c) { return energy_.evaluate_rotations(motion.rotation[k], &c); };
-  auto make_interval = [&](int k) {
+  std::vector<double> turn(n);
+  auto make_interval = [&](int k, std::vector<double>& bounds) {
     const auto slerp = std::make_shared<const KeySlerp>(motion.rotation[k], motion.rotation[hold ? k : k + 1]);
     Interval iv;
     iv.clearances_at = [slerp](const RepulsiveEnergy& energy, double u, const std::vector<int>& pairs,
                                std::vector<double>& c) { return energy.clearances_of_rotations(slerp->at(u), pairs, c); };
-    iv.turn_between = [slerp, n](double u0, double u1) {
-      std::vector<double> turn(n);
-      for (int j = 0; j < n; ++j) turn[j] = std::abs(u1 - u0) * slerp->angle(j);
-      return turn;
-    };
+    for (int j = 0; j < n; ++j) turn[j] = slerp->angle(j);
+    bound_.pair_bounds(turn, bounds);
+    iv.bounds = &bounds;
     return iv;
   };
-  return check_keys(energy_, bound_, body_, motion.times, margin, budget, evaluate_key, make_interval);
+  return check_keys(energy_, all_pairs_, motion.times, margin, budget, evaluate_key, make_interval);
 }
 
 MotionCheck MotionChecker::check_path(const std::vector<VecX>& path, double margin, const CheckBudget& budget) const {
   std::vector<double> times(path.size());
   for (size_t k = 0; k < path.size(); ++k) times[k] = static_cast<double>(k);
   auto evaluate_key = [&](int k, std::vector<double>& c) { return energy_.evaluate(path[k], &c); };
-  auto make_interval = [&](int k) { return straight_interval(skeleton_, path[k], path[k + 1]); };
-  return check_keys(energy_, bound_, body_, times, margin, budget, evaluate_key, make_interval);
+  auto make_interval = [&](int k, std::vector<double>& bounds) {
+    step_bounds(path[k + 1] - path[k], bounds);
+    return straight_interval(path[k], path[k + 1], bounds, 1.0);
+  };
+  return check_keys(energy_, all_pairs_, times, margin, budget, evaluate_key, make_interval);
+}
+
+void MotionChecker::step_bounds(const VecX& dq, std::vector<double>& bounds) const {
+  turn_of_step(skeleton_, dq, turn_);
+  bound_.pair_bounds(turn_, bounds);
 }
 
 bool MotionChecker::step_clear(const VecX& a, const std::vector<double>& clearance_a, const VecX& b,
                                const std::vector<double>& clearance_b, double margin) const {
-  MotionCheck result;
-  result.min_clearance = std::numeric_limits<double>::infinity();
-  const Interval iv = straight_interval(skeleton_, a, b);
-  const CheckBudget budget;
-  Search search{energy_, bound_, iv, margin, budget, 0, result};
-  return bisect(search, 0.0, 1.0, clearance_a, clearance_b, all_pairs(body_));
+  step_bounds(b - a, bounds_);
+  return step_clear(a, clearance_a, b, clearance_b, margin, bounds_, 1.0);
 }
 
-double certified_step(const RepulsiveEnergy& energy, const MotionChecker& checker, const rig::Skeleton& skeleton,
-                      const VecX& q, const std::vector<double>& clearances, double energy_at_q, const VecX& dq,
-                      double keep, StepEnd& end, LookAhead& look) {
-  const double safe = certified_fraction(checker.bound(), skeleton, clearances, dq, keep);
+bool MotionChecker::step_clear(const VecX& a, const std::vector<double>& clearance_a, const VecX& b,
+                               const std::vector<double>& clearance_b, double margin,
+                               const std::vector<double>& step_bounds, double share) const {
+  MotionCheck result;
+  result.min_clearance = std::numeric_limits<double>::infinity();
+  const Interval iv = straight_interval(a, b, step_bounds, share);
+  const CheckBudget budget;
+  Search search{energy_, iv, margin, budget, 0, result};
+  return bisect(search, 0.0, 1.0, clearance_a, clearance_b, all_pairs_);
+}
+
+double certified_step(const RepulsiveEnergy& energy, const MotionChecker& checker, const VecX& q,
+                      const std::vector<double>& clearances, double energy_at_q, const VecX& dq, double keep,
+                      StepEnd& end, LookAhead& look) {
+  checker.step_bounds(dq, look.step_bounds);
+  const double safe = certified_fraction(look.step_bounds, clearances, keep);
   const double grown = std::min(look.most, 2.0 * look.factor);
   if (safe < 1.0 && look.factor >= 2.0) {
     const double reach = std::min(1.0, look.factor * safe);
@@ -336,7 +350,7 @@ double certified_step(const RepulsiveEnergy& energy, const MotionChecker& checke
     end.sample = energy.evaluate_with_gradient(end.q, end.gradient, &end.clearances);
     bool kept = end.sample.min_clearance > 0.0 && end.sample.energy <= energy_at_q;
     for (size_t p = 0; p < clearances.size() && kept; ++p) kept = end.clearances[p] >= (1.0 - keep) * clearances[p];
-    if (kept && checker.step_clear(q, clearances, end.q, end.clearances, 0.0)) {
+    if (kept && checker.step_clear(q, clearances, end.q, end.clearances, 0.0, look.step_bounds, reach)) {
       look.factor = grown;
       return reach;
     }

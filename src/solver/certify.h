@@ -45,10 +45,17 @@ std::vector<double> turn_of_step(const rig::Skeleton& skeleton, const VecX& dq);
 // The same into `turn` (#joints), for loops that reuse one buffer.
 void turn_of_step(const rig::Skeleton& skeleton, const VecX& dq, std::vector<double>& turn);
 
+// B is linear in the turn, so a share u of a straight step has u times the step's bound: the
+// solver's look-ahead, a bisected sub-interval and a straight step's samples take their bounds from
+// the whole step's instead of summing every pair's chain again.
+
 // Largest s in [0, 1] such that for every pair B(s * dq) <= keep * clearance: the step s * dq
 // cannot bring any pair closer than (1 - keep) of its current clearance.
 double certified_fraction(const ClearanceBound& bound, const rig::Skeleton& skeleton,
                           const std::vector<double>& clearances, const VecX& dq, double keep = 0.5);
+// The same from the step's pair bounds B(dq) (ClearanceBound::pair_bounds of its turn).
+double certified_fraction(const std::vector<double>& step_bounds, const std::vector<double>& clearances,
+                          double keep = 0.5);
 
 // A straight step whose turn bound is `turn`, with clearances c0 and c1 at its two ends, certified
 // above `margin` by its ends alone: for every pair c0 + c1 - B > 2 * margin (along the step a
@@ -105,6 +112,13 @@ class MotionChecker {
   // One straight step whose endpoint clearances (#pairs) are already known; cheap when certified at once.
   bool step_clear(const VecX& a, const std::vector<double>& clearance_a, const VecX& b,
                   const std::vector<double>& clearance_b, double margin) const;
+  // The same for a step b - a that is `share` of a step whose pair bounds are `step_bounds`
+  // (step_bounds of it), so that they are not summed again.
+  bool step_clear(const VecX& a, const std::vector<double>& clearance_a, const VecX& b,
+                  const std::vector<double>& clearance_b, double margin, const std::vector<double>& step_bounds,
+                  double share) const;
+  // Every pair's ClearanceBound of the straight step dq, into `bounds` (#pairs).
+  void step_bounds(const VecX& dq, std::vector<double>& bounds) const;
 
   const RepulsiveEnergy& energy() const { return energy_; }
   const ClearanceBound& bound() const { return bound_; }
@@ -114,6 +128,8 @@ class MotionChecker {
   const rig::Body& body_;
   RepulsiveEnergy energy_;
   ClearanceBound bound_;
+  std::vector<int> all_pairs_;
+  mutable std::vector<double> turn_, bounds_;  // scratch of step_bounds and step_clear
 };
 
 // The end of a solver step, evaluated: what the next step starts from.
@@ -134,6 +150,7 @@ struct LookAhead {
   explicit LookAhead(double most = kLookAhead) : most(most), factor(most) {}
   double most;
   double factor;
+  std::vector<double> step_bounds;  // scratch of certified_step: its step's pair bounds
 };
 
 // The solver's certified step, the one unfolding and interpolation take: from q (its clearances and
@@ -144,9 +161,9 @@ struct LookAhead {
 // q, and the energy does not rise; otherwise the fraction certified from q alone is taken. Returns
 // the fraction of dq taken; `end` is its pose, evaluated with `energy` (so that energy.frames() are
 // the end's).
-double certified_step(const RepulsiveEnergy& energy, const MotionChecker& checker, const rig::Skeleton& skeleton,
-                      const VecX& q, const std::vector<double>& clearances, double energy_at_q, const VecX& dq,
-                      double keep, StepEnd& end, LookAhead& look);
+double certified_step(const RepulsiveEnergy& energy, const MotionChecker& checker, const VecX& q,
+                      const std::vector<double>& clearances, double energy_at_q, const VecX& dq, double keep,
+                      StepEnd& end, LookAhead& look);
 
 // Convenience wrappers that build a MotionChecker.
 MotionCheck check_keyed_motion(const rig::Skeleton& skeleton, const rig::Body& body,

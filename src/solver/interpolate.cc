@@ -79,7 +79,7 @@ bool Interpolator::step() {
   if (norm > 1e-12) {
     dq_ = projected.step * (std::min(options_.step, distance) / norm);
     dq_ *= limit_fraction(skeleton_, q, dq_);
-    const double taken = certified_step(energies_[h], checker_, skeleton_, q, mover.clearances, mover.sample.energy, dq_,
+    const double taken = certified_step(energies_[h], checker_, q, mover.clearances, mover.sample.energy, dq_,
                                         options_.keep_clearance, end_, mover.look);
     if (taken > 0.0 && dq_.norm() > 0.0) {
       mover.trajectory.push_back(end_.q);

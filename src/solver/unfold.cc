@@ -79,7 +79,7 @@ bool Unfolder::step() {
   for (;;) {
     dq_ = projected.step * (step_length_ / norm);
     dq_ *= limit_fraction(skeleton_, q_, dq_);
-    dq_ *= certified_step(e, checker_, skeleton_, q_, clearances_, sample_.energy, dq_, options_.keep_clearance, end_, look_);
+    dq_ *= certified_step(e, checker_, q_, clearances_, sample_.energy, dq_, options_.keep_clearance, end_, look_);
     EnergySample& trial = end_.sample;
     if (e.snapshots() != snapshot_) {
       // Under the broad phase a new snapshot changed the far pairs' terms: the energy to beat is

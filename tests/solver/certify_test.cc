@@ -69,11 +69,11 @@ TEST_F(CertifyTest, CertifiedStepLooksAheadOnlyWhereTheWholeStepStaysClear) {
 
     LookAhead none(1.0);
     StepEnd plain;
-    EXPECT_EQ(certified_step(energy_, checker, skeleton_, q, c0, e0, dq, 0.5, plain, none), safe);
+    EXPECT_EQ(certified_step(energy_, checker, q, c0, e0, dq, 0.5, plain, none), safe);
 
     LookAhead look;
     StepEnd end;
-    const double taken = certified_step(energy_, checker, skeleton_, q, c0, e0, dq, 0.5, end, look);
+    const double taken = certified_step(energy_, checker, q, c0, e0, dq, 0.5, end, look);
     ASSERT_GE(taken, safe);
     EXPECT_LE(taken, 1.0);
     EXPECT_TRUE(end.q.isApprox(q + taken * dq));
@@ -104,11 +104,11 @@ TEST_F(CertifyTest, ALookAheadThatRaisesTheEnergyIsRefusedAndTheNextOneReachesLe
   ASSERT_LT(safe, 1.0) << "the fixture's pose is close enough that the start certifies part of the step";
   LookAhead look;
   StepEnd end;
-  EXPECT_EQ(certified_step(energy_, checker, skeleton_, q, c0, e0, uphill, 0.5, end, look), safe);
+  EXPECT_EQ(certified_step(energy_, checker, q, c0, e0, uphill, 0.5, end, look), safe);
   EXPECT_EQ(look.factor, 0.5 * kLookAhead);
   const VecX downhill = -uphill;
   const double safe_down = certified_fraction(bound_, skeleton_, c0, downhill, 0.5);
-  const double taken = certified_step(energy_, checker, skeleton_, q, c0, e0, downhill, 0.5, end, look);
+  const double taken = certified_step(energy_, checker, q, c0, e0, downhill, 0.5, end, look);
   ASSERT_GT(taken, safe_down) << "down the energy, away from the closest limbs, the look-ahead is taken";
   EXPECT_EQ(look.factor, kLookAhead);
 }
