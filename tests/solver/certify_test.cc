@@ -131,6 +131,39 @@ TEST_F(CertifyTest, FindsAPenetrationBetweenTwoClearKeys) {
   EXPECT_GE(straight.contact_pair, 0);
 }
 
+// A step that is a share of a longer one is checked with that share of the longer step's bounds
+// (the look-ahead's form): through the body it is refused, as when its own bounds are summed, and
+// a clear share is certified as by its own bounds.
+TEST_F(CertifyTest, AShareOfAStepIsCheckedWithThatShareOfItsBounds) {
+  // As above, the left arm crosses the right forearm, here early in the step (from 20 degrees
+  // below it to 60 above): the bisection's first pose, half way, is clear.
+  VecX a = rig::rest_pose(skeleton_), b = a;
+  const int left = skeleton_.find("LeftArm"), right = skeleton_.find("RightArm");
+  a.segment<3>(3 * left) = Vec3(0, -120, -20) * kDegToRad;
+  b.segment<3>(3 * left) = Vec3(0, -120, 60) * kDegToRad;
+  a[3 * right + 1] = b[3 * right + 1] = 90.0 * kDegToRad;
+  const MotionChecker checker(skeleton_, body_);
+  std::vector<double> ca, cb, cm, bounds;
+  ASSERT_GT(energy_.evaluate(a, &ca).min_clearance, 0.0);
+  ASSERT_GT(energy_.evaluate(b, &cb).min_clearance, 0.0);
+  ASSERT_GT(energy_.evaluate(a + 0.5 * (b - a)).min_clearance, 0.0);
+  ASSERT_FALSE(checker.step_clear(a, ca, b, cb, 0.0));
+  const VecX longer = 4.0 * (b - a);  // b - a is a quarter of it
+  checker.step_bounds(longer, bounds);
+  EXPECT_FALSE(checker.step_clear(a, ca, b, cb, 0.0, bounds, 0.25));
+
+  // The first tenth of the way, short of the forearm: clear, and certified with a tenth of the
+  // whole way's bounds as with its own, which are a tenth of the whole way's.
+  const VecX near = a + 0.1 * (b - a);
+  ASSERT_GT(energy_.evaluate(near, &cm).min_clearance, 0.0);
+  checker.step_bounds(b - a, bounds);
+  EXPECT_TRUE(checker.step_clear(a, ca, near, cm, 0.0, bounds, 0.1));
+  EXPECT_TRUE(checker.step_clear(a, ca, near, cm, 0.0));
+  std::vector<double> own;
+  checker.step_bounds(near - a, own);
+  for (size_t p = 0; p < own.size(); ++p) EXPECT_NEAR(own[p], 0.1 * bounds[p], 1e-12 * bounds[p]) << "pair " << p;
+}
+
 TEST_F(CertifyTest, KeyedSlerpAndStraightStepsAgreeOnSmallClearMotions) {
   std::mt19937 rng(10);
   const VecX a = testing::random_clear_pose(skeleton_, body_, rng, 0.02);
