@@ -22,6 +22,9 @@ constexpr int kRelaxPatience = 12;
 // this many moves.
 constexpr int kRelaxGradientMoves = 4;
 
+// Whether a frame has moved from `original`, its pose before its first move (empty: never moved).
+bool moved_since(const Pose& now, const Pose& original) { return original.q.size() != 0 && now.q != original.q; }
+
 }  // namespace
 
 // Spreads what sharp corners remain after resampling: frames turning by more than `threshold`
@@ -42,7 +45,10 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
     if (std::isnan(margin[i])) margin[i] = kept(0.5 * least_of(clearances(p[i])));
     return margin[i];
   };
-  const std::vector<Pose> original = p;
+  // Each frame as it was before its first move (empty until then), to go back to: most frames
+  // never move, and copying every one's clearances cost a tenth of the relaxation.
+  std::vector<Pose> original(n);
+  Pose candidate;  // the move being tried; its buffers are reused from move to move
   std::vector<VecX> gradient(n);
   std::vector<bool> waiting(n, false);
   std::vector<int> moves_since_gradient(n, 0);
@@ -89,9 +95,11 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
         const VecX moved_q = p[i].q + rate * (pull + push);
         const VecX q = pins_.empty() ? rig::clamp_to_limits(skeleton_, moved_q) : hold_pins(skeleton_, moved_q, pins_);
         if (!holds_pins(q)) continue;
-        Pose candidate{q, {}, false};
+        candidate.q = q;
+        candidate.known = false;
         if (!moved_clear(p[i], candidate, margin_of(i))) continue;
-        p[i] = std::move(candidate);
+        std::swap(p[i], candidate);
+        if (original[i].q.size() == 0) original[i] = std::move(candidate);
         if (++moves_since_gradient[i] >= kRelaxGradientMoves) {
           gradient[i].resize(0);  // recomputed when the frame is next picked
           moves_since_gradient[i] = 0;
@@ -106,7 +114,7 @@ void Smoother::relax_corners(std::vector<Pose>& p, double threshold_deg, int ite
   }
   // certify_relaxed reads the margins on both sides of every moved frame.
   for (size_t i = 1; i + 1 < n; ++i)
-    if (p[i].q != original[i].q)
+    if (moved_since(p[i], original[i]))
       for (size_t k : {i - 1, i, i + 1}) margin_of(k);
   certify_relaxed(p, original, margin);
 }
@@ -117,7 +125,7 @@ void Smoother::certify_relaxed(std::vector<Pose>& p, const std::vector<Pose>& or
                                const std::vector<double>& margin) const {
   const size_t n = p.size();
   std::vector<bool> moved(n), certified(n - 1, false);
-  for (size_t i = 0; i < n; ++i) moved[i] = p[i].q != original[i].q;
+  for (size_t i = 0; i < n; ++i) moved[i] = moved_since(p[i], original[i]);
   for (bool reverted = true; reverted;) {
     reverted = false;
     for (size_t k = 0; k + 1 < n; ++k) {

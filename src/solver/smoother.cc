@@ -27,15 +27,18 @@ bool Smoother::straight(Pose& a, Pose& b, double margin) const {
   clearances(b);
   const VecX d = b.q - a.q;
   const int pieces = std::max(pins_.empty() ? 1 : kPinnedPieces, static_cast<int>(std::ceil(d.norm() / kSampleSpacing)));
+  // The samples are a piece of d apart: each takes that share of d's bounds (certify.h).
+  checker_.step_bounds(d, straight_bounds_);
+  const double piece = 1.0 / pieces;
   Pose* from = &a;
   for (int i = 1; i < pieces; ++i) {
     Pose& sample = samples_[i % 2];
     sample.q = a.q + d * (static_cast<double>(i) / pieces);
     sample.known = false;
-    if (!holds_pins(sample.q) || !moved_clear(*from, sample, margin)) return false;
+    if (!holds_pins(sample.q) || !moved_clear(*from, sample, margin, straight_bounds_, piece)) return false;
     from = &sample;
   }
-  return checker_.step_clear(a.q, a.c, b.q, b.c, kCertifiedShare * margin);
+  return checker_.step_clear(a.q, a.c, b.q, b.c, kCertifiedShare * margin, straight_bounds_, 1.0);
 }
 
 // Whether `to` (moved from `from`) is clear above `margin`, filling to.c with lower bounds on its
@@ -45,16 +48,27 @@ bool Smoother::moved_clear(Pose& from, Pose& to, double margin) const {
   return bound_from(from, to, margin) > margin;
 }
 
-// Fills to.c with lower bounds on its clearances: `from`'s (known) less how far the move can bring
-// each pair closer (ClearanceBound), exact (clearances_of) only for the pairs those bounds leave at
-// or below `exact_below`. Returns the least of the exact ones (infinity when there are none).
+bool Smoother::moved_clear(Pose& from, Pose& to, double margin, const std::vector<double>& step_bounds,
+                           double share) const {
+  clearances(from);
+  return bound_from(from, to, margin, step_bounds, share) > margin;
+}
+
 double Smoother::bound_from(const Pose& from, Pose& to, double exact_below) const {
-  turn_of_step(skeleton_, to.q - from.q, turn_);
-  checker_.bound().pair_bounds(turn_, bounds_);
+  checker_.step_bounds(to.q - from.q, bounds_);
+  return bound_from(from, to, exact_below, bounds_, 1.0);
+}
+
+// Fills to.c with lower bounds on its clearances: `from`'s (known) less how far the move can bring
+// each pair closer (share times step_bounds, the ClearanceBound of a step the move is that share
+// of), exact (clearances_of) only for the pairs those bounds leave at or below `exact_below`.
+// Returns the least of the exact ones (infinity when there are none).
+double Smoother::bound_from(const Pose& from, Pose& to, double exact_below, const std::vector<double>& step_bounds,
+                            double share) const {
   to.c.resize(from.c.size());
   open_.clear();
-  for (size_t k = 0; k < bounds_.size(); ++k) {
-    to.c[k] = from.c[k] - bounds_[k];
+  for (size_t k = 0; k < step_bounds.size(); ++k) {
+    to.c[k] = from.c[k] - share * step_bounds[k];
     if (to.c[k] <= exact_below) open_.push_back(static_cast<int>(k));
   }
   to.known = true;

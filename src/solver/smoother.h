@@ -64,7 +64,11 @@ class Smoother {
   // Certified primitives (smoother.cc).
   bool straight(Pose& a, Pose& b, double margin) const;
   bool moved_clear(Pose& from, Pose& to, double margin) const;
+  // The same for a move that is `share` of a step whose pair bounds are `step_bounds`.
+  bool moved_clear(Pose& from, Pose& to, double margin, const std::vector<double>& step_bounds, double share) const;
   double bound_from(const Pose& from, Pose& to, double exact_below) const;
+  double bound_from(const Pose& from, Pose& to, double exact_below, const std::vector<double>& step_bounds,
+                    double share) const;
 
   // Stages (smooth.cc).
   std::vector<Pose> shortcut(const std::vector<VecX>& path) const;
@@ -75,6 +79,7 @@ class Smoother {
   void relax_corners(std::vector<Pose>& p, double threshold_deg, int iterations) const;
 
  private:
+  // original[i]: frame i before its first move (an empty pose when it has not moved).
   void certify_relaxed(std::vector<Pose>& p, const std::vector<Pose>& original, const std::vector<double>& margin) const;
 
   const rig::Skeleton& skeleton_;
@@ -85,7 +90,8 @@ class Smoother {
   double pin_tolerance_;
   mutable rig::JointFrames pin_frames_;
   mutable std::vector<int> open_;  // scratch of bound_from
-  mutable std::vector<double> turn_, bounds_;
+  mutable std::vector<double> bounds_;           // scratch of moved_clear
+  mutable std::vector<double> straight_bounds_;  // scratch of straight
   mutable Pose samples_[2];  // scratch of straight
 };
 
