@@ -29,37 +29,53 @@ int lowest_common_ancestor(const rig::Skeleton& skeleton, int a, int b) {
 }  // namespace
 
 ClearanceBound::ClearanceBound(const rig::Skeleton& skeleton, const rig::Body& body) {
-  offsets_.push_back(0);
-  for (const rig::SegmentPair& pair : body.pairs) {
-    const rig::Segment& s = body.segments[pair.a];
-    const rig::Segment& t = body.segments[pair.b];
-    const int lca = lowest_common_ancestor(skeleton, s.joint, t.joint);
-    for (const rig::Segment* seg : {&s, &t}) {
-      for (int j = seg->joint; j != lca && j >= 0; j = skeleton.joint(j).parent) {
-        joints_.push_back(j);
-        // A point of the capsule's axis lies at most this far from joint j's origin.
-        levers_.push_back(chain_length(skeleton, j, seg->joint) + seg->end.norm());
-      }
+  for (const rig::Segment& segment : body.segments) {
+    chain_offsets_.push_back(static_cast<int>(joints_.size()));
+    for (int j = segment.joint; j >= 0; j = skeleton.joint(j).parent) {
+      joints_.push_back(j);
+      // A point of the capsule's axis lies at most this far from joint j's origin.
+      levers_.push_back(chain_length(skeleton, j, segment.joint) + segment.end.norm());
     }
-    offsets_.push_back(static_cast<int>(joints_.size()));
+  }
+  chain_offsets_.push_back(static_cast<int>(joints_.size()));
+  for (const rig::SegmentPair& pair : body.pairs) {
+    const int lca = lowest_common_ancestor(skeleton, body.segments[pair.a].joint, body.segments[pair.b].joint);
+    auto links_below = [&](int segment) {
+      int links = 0;
+      for (int j = body.segments[segment].joint; j != lca && j >= 0; j = skeleton.joint(j).parent) ++links;
+      return links;
+    };
+    pairs_.push_back({pair.a, links_below(pair.a), pair.b, links_below(pair.b)});
   }
 }
 
+double ClearanceBound::chain_sum(int segment, int links, const std::vector<double>& turn) const {
+  double sum = 0.0;
+  for (int i = chain_offsets_[segment]; i < chain_offsets_[segment] + links; ++i) sum += turn[joints_[i]] * levers_[i];
+  return sum;
+}
+
 double ClearanceBound::pair_bound(int p, const std::vector<double>& turn) const {
-  double b = 0.0;
-  for (int i = offsets_[p]; i < offsets_[p + 1]; ++i) b += turn[joints_[i]] * levers_[i];
-  return b;
+  const PairChains& c = pairs_[p];
+  return chain_sum(c.a, c.links_a, turn) + chain_sum(c.b, c.links_b, turn);
 }
 
 void ClearanceBound::pair_bounds(const std::vector<double>& turn, std::vector<double>& bounds) const {
+  // Every segment's running sums once (segment s's k-th at prefix_[chain_offsets_[s] + s + k]),
+  // then each pair adds two of them: no chain is summed once per pair.
+  const int segments = static_cast<int>(chain_offsets_.size()) - 1;
+  prefix_.resize(joints_.size() + segments);
+  for (int s = 0; s < segments; ++s) {
+    double* sums = prefix_.data() + chain_offsets_[s] + s;
+    double sum = 0.0;
+    sums[0] = sum;
+    for (int i = chain_offsets_[s], k = 1; i < chain_offsets_[s + 1]; ++i, ++k) sums[k] = sum += turn[joints_[i]] * levers_[i];
+  }
   const int pairs = pair_count();
   bounds.resize(pairs);
-  const int* joints = joints_.data();
-  const double* levers = levers_.data();
   for (int p = 0; p < pairs; ++p) {
-    double b = 0.0;
-    for (int i = offsets_[p]; i < offsets_[p + 1]; ++i) b += turn[joints[i]] * levers[i];
-    bounds[p] = b;
+    const PairChains& c = pairs_[p];
+    bounds[p] = prefix_[chain_offsets_[c.a] + c.a + c.links_a] + prefix_[chain_offsets_[c.b] + c.b + c.links_b];
   }
 }
 

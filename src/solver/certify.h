@@ -31,13 +31,24 @@ class ClearanceBound {
   // Every pair's bound at once (#pairs), for loops over all pairs: one pass over the flat lists.
   void pair_bounds(const std::vector<double>& turn, std::vector<double>& bounds) const;
 
-  int pair_count() const { return static_cast<int>(offsets_.size()) - 1; }
+  int pair_count() const { return static_cast<int>(pairs_.size()); }
 
  private:
-  // Flattened per-pair lists of (joint, lever arm).
-  std::vector<int> offsets_;
+  // Each segment's chain from its joint up to the root, flattened: (joint, lever arm) per link, the
+  // lever being how far the segment's axis reaches from that joint's origin. A pair's bound is the
+  // sum over each of its segments' first links, those below the pair's lowest common ancestor.
+  std::vector<int> chain_offsets_;  // per segment, into joints_ and levers_; prefix_ has one more slot per segment
   std::vector<int> joints_;
   std::vector<double> levers_;
+  struct PairChains {
+    int a, links_a;  // segment a's chain slot and how many of its links count
+    int b, links_b;
+  };
+  std::vector<PairChains> pairs_;
+  // Sums one segment's first `links` terms turn * lever, in chain order: what pair_bounds' running
+  // sums hold, so that pair_bound and pair_bounds agree to the bit.
+  double chain_sum(int segment, int links, const std::vector<double>& turn) const;
+  mutable std::vector<double> prefix_;  // scratch of pair_bounds: per segment, its running sums from 0
 };
 
 // Per-joint turn bound of a straight step in joint coordinates: |dx| + |dy| + |dz|.

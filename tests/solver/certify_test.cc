@@ -27,6 +27,35 @@ class CertifyTest : public ::testing::Test {
   }
 };
 
+// A pair's bound is the sum, over the joints below its two segments' lowest common ancestor, of
+// each joint's turn times how far the segment's axis reaches from it (certify.h). Written out here
+// joint by joint: every pair's bound at once and one pair's alone agree with it and with each other
+// to the bit.
+TEST_F(CertifyTest, PairBoundsSumTheJointsBelowEachPairsCommonAncestor) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 0.2);
+  std::vector<double> turn(skeleton_.joint_count()), bounds;
+  for (double& t : turn) t = u(rng);
+  bound_.pair_bounds(turn, bounds);
+  ASSERT_EQ(bounds.size(), body_.pairs.size());
+  auto reach = [&](int from, const rig::Segment& s) {  // joint `from`'s origin to the axis' far end, along the bones
+    double length = s.end.norm();
+    for (int j = s.joint; j != from; j = skeleton_.joint(j).parent) length += skeleton_.joint(j).offset.norm();
+    return length;
+  };
+  for (size_t p = 0; p < body_.pairs.size(); ++p) {
+    const rig::Segment& a = body_.segments[body_.pairs[p].a];
+    const rig::Segment& b = body_.segments[body_.pairs[p].b];
+    double expected = 0.0;
+    for (const rig::Segment* s : {&a, &b})
+      for (int j = s->joint; !(skeleton_.is_ancestor_or_self(j, a.joint) && skeleton_.is_ancestor_or_self(j, b.joint));
+           j = skeleton_.joint(j).parent)
+        expected += turn[j] * reach(j, *s);
+    EXPECT_NEAR(bounds[p], expected, 1e-12) << "pair " << p << ": " << a.name << ", " << b.name;
+    EXPECT_EQ(bounds[p], bound_.pair_bound(static_cast<int>(p), turn)) << "pair " << p;
+  }
+}
+
 // The property the solver relies on: along a certified fraction of any step, no pair loses more
 // than `keep` of its clearance, checked by dense sampling.
 TEST_F(CertifyTest, CertifiedStepsNeverEatMoreThanTheirShareOfClearance) {
