@@ -51,9 +51,12 @@ Projection project_step(const rig::Skeleton& skeleton, const rig::JointFrames& f
     K.middleRows(3 * i, 3) = position_jacobian(skeleton, frames, pins[i].joint);
     c.segment<3>(3 * i) = -options.alpha * (frames.position[pins[i].joint] - pins[i].target);
   }
-  std::vector<char> held(n);  // not vector<bool>: setting its bits one by one was most of this function's time
-  for (int k = 0; k < n; ++k)
-    held[k] = !skeleton.is_free(k) || (!options.movable.empty() && !options.movable[k]);
+  // Chars, set in plain loops without a branch: a vector<bool> set bit by bit behind `||` was most
+  // of this function's time.
+  std::vector<char> held(n);
+  for (int k = 0; k < n; ++k) held[k] = !skeleton.is_free(k);
+  if (!options.movable.empty())
+    for (int k = 0; k < n; ++k) held[k] |= !options.movable[k];
 
   Projection out;
   // Active set: holds every coordinate the step x pushes past a limit; true if any was added.
