@@ -48,8 +48,9 @@ void append_rotation_channels(tinygltf::Model& m, const Character& ch, const rig
 namespace {
 
 // Drops the animation's rotation channels of skeleton joints and the samplers only they used,
-// renumbering the channels that stay (translations, scales, other nodes).
-void drop_joint_rotations(tinygltf::Animation& anim, const Character& ch) {
+// renumbering the channels that stay (translations, scales, other nodes). Returns the accessors the
+// dropped samplers read (other samplers may read them too).
+std::set<int> drop_joint_rotations(tinygltf::Animation& anim, const Character& ch) {
   const std::set<int> joints(ch.joint_nodes.begin(), ch.joint_nodes.end());
   std::vector<tinygltf::AnimationChannel> kept;
   for (const tinygltf::AnimationChannel& c : anim.channels)
@@ -64,8 +65,92 @@ void drop_joint_rotations(tinygltf::Animation& anim, const Character& ch) {
     }
     c.sampler = renumber[c.sampler];
   }
+  std::set<int> read;
+  for (size_t i = 0; i < anim.samplers.size(); ++i)
+    if (renumber[i] < 0) read.insert({anim.samplers[i].input, anim.samplers[i].output});
   anim.channels = std::move(kept);
   anim.samplers = std::move(samplers);
+  return read;
+}
+
+// Every accessor index the document's core glTF 2.0 objects hold, by reference, so that one pass
+// can read or renumber them all: primitives' attributes, indices and morph targets, skins' bind
+// matrices, animation samplers.
+template <typename Visit>
+void for_each_accessor_reference(tinygltf::Model& m, Visit visit) {
+  for (tinygltf::Mesh& mesh : m.meshes)
+    for (tinygltf::Primitive& prim : mesh.primitives) {
+      for (auto& [name, accessor] : prim.attributes) visit(accessor);
+      visit(prim.indices);
+      for (auto& target : prim.targets)
+        for (auto& [name, accessor] : target) visit(accessor);
+    }
+  for (tinygltf::Skin& skin : m.skins) visit(skin.inverseBindMatrices);
+  for (tinygltf::Animation& anim : m.animations)
+    for (tinygltf::AnimationSampler& sampler : anim.samplers) {
+      visit(sampler.input);
+      visit(sampler.output);
+    }
+}
+
+template <typename Visit>
+void for_each_view_reference(tinygltf::Model& m, Visit visit) {
+  for (tinygltf::Accessor& a : m.accessors) {
+    visit(a.bufferView);
+    if (a.sparse.isSparse) {
+      visit(a.sparse.indices.bufferView);
+      visit(a.sparse.values.bufferView);
+    }
+  }
+  for (tinygltf::Image& image : m.images) visit(image.bufferView);
+}
+
+// Keeps the elements whose new index (renumber[i]) is not -1, in order.
+template <typename T>
+void keep_renumbered(std::vector<T>& items, const std::vector<int>& renumber) {
+  std::vector<T> kept;
+  for (size_t i = 0; i < items.size(); ++i)
+    if (renumber[i] >= 0) kept.push_back(std::move(items[i]));
+  items = std::move(kept);
+}
+
+// New indices for `count` objects with the `dropped` ones left out (-1 for those).
+std::vector<int> renumbering(size_t count, const std::set<int>& dropped) {
+  std::vector<int> renumber(count, -1);
+  int next = 0;
+  for (size_t i = 0; i < count; ++i)
+    if (!dropped.count(static_cast<int>(i))) renumber[i] = next++;
+  return renumber;
+}
+
+// Takes out of the document the accessors among `candidates` that nothing reads any more, then the
+// buffer views only they read, and packs the buffer again without their bytes: a repaired clip
+// carries no data of the keys it replaced (the validator's UNUSED_OBJECT). A document that uses
+// any extension keeps them: extensions may refer to accessors and views in ways this cannot see.
+Status drop_unread(tinygltf::Model& m, const std::set<int>& candidates, const std::string& path) {
+  if (!m.extensionsUsed.empty() || candidates.empty()) return Status::ok();
+  std::set<int> read;
+  for_each_accessor_reference(m, [&](int& a) { read.insert(a); });
+  std::set<int> dropped, views;
+  for (int a : candidates)
+    if (a >= 0 && a < static_cast<int>(m.accessors.size()) && !read.count(a)) {
+      dropped.insert(a);
+      views.insert(m.accessors[a].bufferView);
+    }
+  if (dropped.empty()) return Status::ok();
+  const std::vector<int> accessors = renumbering(m.accessors.size(), dropped);
+  keep_renumbered(m.accessors, accessors);
+  for_each_accessor_reference(m, [&](int& a) {
+    if (a >= 0 && a < static_cast<int>(accessors.size())) a = accessors[a];
+  });
+  for_each_view_reference(m, [&](int& v) { views.erase(v); });
+  views.erase(-1);
+  const std::vector<int> renumber = renumbering(m.bufferViews.size(), views);
+  keep_renumbered(m.bufferViews, renumber);
+  for_each_view_reference(m, [&](int& v) {
+    if (v >= 0 && v < static_cast<int>(renumber.size())) v = renumber[v];
+  });
+  return pack_buffers(m, path);
 }
 
 }  // namespace
@@ -93,8 +178,9 @@ Status save_animations(const Character& character, const std::vector<NamedAnimat
     const int time_accessor =
         append_float_accessor(m, append_view(m, times.data(), times.size() * sizeof(float)), TINYGLTF_TYPE_SCALAR,
                               times.size(), {times.front()}, {times.back()});
-    drop_joint_rotations(*found, character);
+    const std::set<int> replaced = drop_joint_rotations(*found, character);
     append_rotation_channels(m, character, keys, time_accessor, *found);
+    if (Status s = drop_unread(m, replaced, path); !s.is_ok()) return s;
   }
   return serialize_and_write(m, *format, path, character.path, durability);
 }

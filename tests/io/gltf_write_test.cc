@@ -2,6 +2,7 @@
 // that failures write nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -189,7 +190,7 @@ std::vector<uint8_t> accessor_bytes(const GltfParts& p, int accessor) {
   const auto& a = p.json["accessors"][accessor];
   const auto& view = p.json["bufferViews"][a["bufferView"].get<int>()];
   const std::string type = a["type"];
-  const size_t components = type == "SCALAR" ? 1 : type == "VEC4" ? 4 : 0;
+  const size_t components = type == "SCALAR" ? 1 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 0;
   const size_t at = view.value("byteOffset", size_t{0}) + a.value("byteOffset", size_t{0});
   return {p.bin.begin() + at, p.bin.begin() + at + a["count"].get<size_t>() * components * sizeof(float)};
 }
@@ -252,6 +253,66 @@ TEST_F(GltfWrite, SavingKeepsTheFilesOwnAnimations) {
     EXPECT_EQ(c.animations[i].keys.times, b.animations[i].keys.times);
   }
   EXPECT_LT((c.pose - pose_).cwiseAbs().maxCoeff(), 1e-9) << "the nodes hold the saved pose";
+}
+
+// A repaired clip (save_animations) replaces its joints' rotation keys and keeps what else it
+// animates: here the root's translation, on the same key-time accessor as the rotations. The file
+// then holds no accessor and no buffer view that nothing reads (the keys replaced are gone from it,
+// not left behind as the validator's UNUSED_OBJECT), and the translation reads its old bytes.
+TEST_F(GltfWrite, ARepairedClipKeepsItsOtherChannelsAndNothingItReplaced) {
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  const Quat id = Quat::Identity(), r1(Eigen::AngleAxisd(0.4, Vec3::UnitZ()));
+  const int arm_node = parts.node("LeftArm"), hips_node = parts.node("Hips");
+  const int clip = parts.add_rotation_animation("walk", {0.0f, 0.5f, 1.0f},
+                                                {{arm_node, gltf_keys({id, r1, id})}, {arm_node + 1, gltf_keys({r1, id, r1})}});
+  const int times = parts.json["animations"][clip]["samplers"][0]["input"];
+  const int moves = parts.add_float_accessor({0, 1, 0, 0.1f, 1, 0, 0.2f, 1, 0}, "VEC3");
+  auto& anim = parts.json["animations"][clip];
+  anim["samplers"].push_back({{"input", times}, {"output", moves}, {"interpolation", "LINEAR"}});
+  anim["channels"].push_back({{"sampler", anim["samplers"].size() - 1}, {"target", {{"node", hips_node}, {"path", "translation"}}}});
+  parts.write_glb(dir_ + "/clip.glb");
+  const Character clipped = load_ok(dir_ + "/clip.glb");
+  ASSERT_EQ(clipped.animations.size(), 1u);
+
+  NamedAnimation repaired = clipped.animations[0];
+  const int arm = clipped.skeleton.find("LeftArm");
+  const Quat turned(Eigen::AngleAxisd(-0.3, Vec3::UnitY()));
+  repaired.keys.rotation[1][arm] = turned;
+  ASSERT_TRUE(save_animations(clipped, {repaired}, dir_ + "/fixed.glb").is_ok());
+
+  const Character fixed = load_ok(dir_ + "/fixed.glb");
+  ASSERT_EQ(fixed.animations.size(), 1u);
+  EXPECT_LT(fixed.animations[0].keys.rotation[1][arm].angularDistance(turned), 1e-6) << "the new keys are written";
+  const GltfParts out = GltfParts::read_glb(dir_ + "/fixed.glb");
+  std::vector<int> accessor_readers(out.json["accessors"].size(), 0), view_readers(out.json["bufferViews"].size(), 0);
+  for (const auto& mesh : out.json["meshes"])
+    for (const auto& prim : mesh["primitives"]) {
+      for (const auto& [name, a] : prim["attributes"].items()) ++accessor_readers.at(a.get<int>());
+      if (prim.contains("indices")) ++accessor_readers.at(prim["indices"].get<int>());
+      for (const auto& target : prim.value("targets", nlohmann::json::array()))
+        for (const auto& [name, a] : target.items()) ++accessor_readers.at(a.get<int>());
+    }
+  for (const auto& skin : out.json["skins"])
+    if (skin.contains("inverseBindMatrices")) ++accessor_readers.at(skin["inverseBindMatrices"].get<int>());
+  for (const auto& a : out.json["animations"])
+    for (const auto& sampler : a["samplers"]) {
+      ++accessor_readers.at(sampler["input"].get<int>());
+      ++accessor_readers.at(sampler["output"].get<int>());
+    }
+  for (const auto& a : out.json["accessors"]) ++view_readers.at(a["bufferView"].get<int>());
+  for (const auto& image : out.json.value("images", nlohmann::json::array()))
+    if (image.contains("bufferView")) ++view_readers.at(image["bufferView"].get<int>());
+  for (size_t a = 0; a < accessor_readers.size(); ++a) EXPECT_GT(accessor_readers[a], 0) << "accessor " << a;
+  for (size_t v = 0; v < view_readers.size(); ++v) EXPECT_GT(view_readers[v], 0) << "buffer view " << v;
+
+  const auto& channels = out.json["animations"][0]["channels"];
+  const auto translation = std::find_if(channels.begin(), channels.end(),
+                                        [](const nlohmann::json& c) { return c["target"]["path"] == "translation"; });
+  ASSERT_NE(translation, channels.end()) << "the root's translation is kept";
+  EXPECT_EQ((*translation)["target"]["node"], hips_node);
+  const auto& sampler = out.json["animations"][0]["samplers"][(*translation)["sampler"].get<int>()];
+  EXPECT_EQ(accessor_bytes(out, sampler["output"]), accessor_bytes(parts, moves));
+  EXPECT_EQ(accessor_bytes(out, sampler["input"]), accessor_bytes(parts, times));
 }
 
 TEST_F(GltfWrite, ImagesAreCarriedOverUndecoded) {
