@@ -49,33 +49,35 @@ ClearanceBound::ClearanceBound(const rig::Skeleton& skeleton, const rig::Body& b
   }
 }
 
-double ClearanceBound::chain_sum(int segment, int links, const std::vector<double>& turn) const {
-  double sum = 0.0;
-  for (int i = chain_offsets_[segment]; i < chain_offsets_[segment] + links; ++i) sum += turn[joints_[i]] * levers_[i];
-  return sum;
-}
-
 double ClearanceBound::pair_bound(int p, const std::vector<double>& turn) const {
   const PairChains& c = pairs_[p];
-  return chain_sum(c.a, c.links_a, turn) + chain_sum(c.b, c.links_b, turn);
+  double b = 0.0;
+  for (int i = chain_offsets_[c.a]; i < chain_offsets_[c.a] + c.links_a; ++i) b += turn[joints_[i]] * levers_[i];
+  for (int i = chain_offsets_[c.b]; i < chain_offsets_[c.b] + c.links_b; ++i) b += turn[joints_[i]] * levers_[i];
+  return b;
 }
 
 void ClearanceBound::pair_bounds(const std::vector<double>& turn, std::vector<double>& bounds) const {
-  // Every segment's running sums once (segment s's k-th at prefix_[chain_offsets_[s] + s + k]),
-  // then each pair adds two of them: no chain is summed once per pair.
+  // Every link's term and running sum once, then per pair one running sum and its second segment's
+  // terms: no chain is multiplied out once per pair.
+  terms_.resize(joints_.size());
+  running_.resize(joints_.size());
   const int segments = static_cast<int>(chain_offsets_.size()) - 1;
-  prefix_.resize(joints_.size() + segments);
   for (int s = 0; s < segments; ++s) {
-    double* sums = prefix_.data() + chain_offsets_[s] + s;
     double sum = 0.0;
-    sums[0] = sum;
-    for (int i = chain_offsets_[s], k = 1; i < chain_offsets_[s + 1]; ++i, ++k) sums[k] = sum += turn[joints_[i]] * levers_[i];
+    for (int i = chain_offsets_[s]; i < chain_offsets_[s + 1]; ++i) {
+      terms_[i] = turn[joints_[i]] * levers_[i];
+      running_[i] = sum += terms_[i];
+    }
   }
   const int pairs = pair_count();
   bounds.resize(pairs);
+  const double* terms = terms_.data();
   for (int p = 0; p < pairs; ++p) {
     const PairChains& c = pairs_[p];
-    bounds[p] = prefix_[chain_offsets_[c.a] + c.a + c.links_a] + prefix_[chain_offsets_[c.b] + c.b + c.links_b];
+    double b = c.links_a > 0 ? running_[chain_offsets_[c.a] + c.links_a - 1] : 0.0;
+    for (int i = chain_offsets_[c.b]; i < chain_offsets_[c.b] + c.links_b; ++i) b += terms[i];
+    bounds[p] = b;
   }
 }
 

@@ -28,27 +28,30 @@ class ClearanceBound {
 
   // turn  #joints bound on each joint's rotation angle. Returns the bound B of pair p.
   double pair_bound(int p, const std::vector<double>& turn) const;
-  // Every pair's bound at once (#pairs), for loops over all pairs: one pass over the flat lists.
+  // Every pair's bound at once (#pairs), for loops over all pairs: each segment's chain multiplied
+  // out once, not once per pair.
   void pair_bounds(const std::vector<double>& turn, std::vector<double>& bounds) const;
 
   int pair_count() const { return static_cast<int>(pairs_.size()); }
 
  private:
   // Each segment's chain from its joint up to the root, flattened: (joint, lever arm) per link, the
-  // lever being how far the segment's axis reaches from that joint's origin. A pair's bound is the
-  // sum over each of its segments' first links, those below the pair's lowest common ancestor.
-  std::vector<int> chain_offsets_;  // per segment, into joints_ and levers_; prefix_ has one more slot per segment
+  // lever being how far the segment's axis reaches from that joint's origin. A pair's bound sums
+  // turn * lever over its first segment's first links_a links, then its second's first links_b
+  // (those below the pair's lowest common ancestor), in that order.
+  std::vector<int> chain_offsets_;  // per segment, into joints_ and levers_ (and terms_)
   std::vector<int> joints_;
   std::vector<double> levers_;
   struct PairChains {
-    int a, links_a;  // segment a's chain slot and how many of its links count
+    int a, links_a;  // segment a and how many of its links count
     int b, links_b;
   };
   std::vector<PairChains> pairs_;
-  // Sums one segment's first `links` terms turn * lever, in chain order: what pair_bounds' running
-  // sums hold, so that pair_bound and pair_bounds agree to the bit.
-  double chain_sum(int segment, int links, const std::vector<double>& turn) const;
-  mutable std::vector<double> prefix_;  // scratch of pair_bounds: per segment, its running sums from 0
+  // Scratch of pair_bounds, per link: its term turn * lever, and the running sum of its segment's
+  // terms up to and with it. A pair starts from its first segment's running sum and adds its second
+  // segment's terms one by one: the same additions in the same order as summing its links anew,
+  // so pair_bound and pair_bounds agree to the bit and with what the bounds were before sharing.
+  mutable std::vector<double> terms_, running_;
 };
 
 // Per-joint turn bound of a straight step in joint coordinates: |dx| + |dy| + |dz|.
