@@ -51,10 +51,10 @@ struct BroadPhase {
 
 // What an unfold walk evaluates with: `asked`, switched on when the body has auto_from_pairs pairs
 // or more. On the 65-joint character with fingers (1155 pairs) the 11 bench unfolds took a median
-// 3.8 ms with it against 5.8 ms without (untangle-bench, README "Scaling"). Interpolation does not
-// switch it on: there its look-ahead is refused more often against snapshot energies (3,356 steps
-// against 2,244) and the same pairs took 13.8 ms against 12.2. On the 177-pair benchmark rig it
-// would change paths for little gain.
+// 2.5 ms with it against 3.4 ms without (untangle-bench, README "Scaling", 2026-12-25). Interpolation
+// does not switch it on: there its look-ahead is refused more often against snapshot energies
+// (3,356 steps against 2,244) and the same pairs took 8.3 ms against 6.0. On the 177-pair benchmark
+// rig it would change paths for little gain.
 BroadPhase unfold_broad_phase(const BroadPhase& asked, const rig::Body& body);
 
 // A snapshot reused fewer times than this before it needs renewing did not pay for itself...
