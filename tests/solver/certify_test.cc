@@ -18,6 +18,16 @@ class CertifyTest : public ::testing::Test {
   RepulsiveEnergy energy_{skeleton_, body_};
   ClearanceBound bound_{skeleton_, body_};
 
+  // The right arm pointing forward, the left arm reaching forward across the body at `elevation`
+  // degrees (negative: below the right arm): between two elevations of opposite sign the left hand
+  // passes through the right forearm.
+  VecX left_arm_across(double elevation) const {
+    VecX q = rig::rest_pose(skeleton_);
+    q.segment<3>(3 * skeleton_.find("LeftArm")) = Vec3(0, -120, elevation) * kDegToRad;
+    q[3 * skeleton_.find("RightArm") + 1] = 90.0 * kDegToRad;
+    return q;
+  }
+
   // `a` with every free coordinate moved by `by` radians, kept within its limits.
   VecX shifted(const VecX& a, double by) const {
     VecX b = a;
@@ -144,13 +154,9 @@ TEST_F(CertifyTest, ALookAheadThatRaisesTheEnergyIsRefusedAndTheNextOneReachesLe
 
 // Both keys clear, the middle goes through the body: a check at the keys alone would pass.
 TEST_F(CertifyTest, FindsAPenetrationBetweenTwoClearKeys) {
-  // The left arm reaches forward across the body, once below the right arm (pointing forward),
-  // once above it: straight between the two, the left hand passes through the right forearm.
-  VecX a = rig::rest_pose(skeleton_), b = a;
-  const int left = skeleton_.find("LeftArm"), right = skeleton_.find("RightArm");
-  a.segment<3>(3 * left) = Vec3(0, -120, -20) * kDegToRad;
-  b.segment<3>(3 * left) = Vec3(0, -120, 20) * kDegToRad;
-  a[3 * right + 1] = b[3 * right + 1] = 90.0 * kDegToRad;
+  // Once below the right arm, once above it: straight between the two, the left hand passes
+  // through the right forearm.
+  const VecX a = left_arm_across(-20), b = left_arm_across(20);
   ASSERT_GT(energy_.evaluate(a).min_clearance, 0.0);
   ASSERT_GT(energy_.evaluate(b).min_clearance, 0.0);
   const MotionCheck straight = check_path(skeleton_, body_, {a, b});
@@ -164,13 +170,9 @@ TEST_F(CertifyTest, FindsAPenetrationBetweenTwoClearKeys) {
 // (the look-ahead's form): through the body it is refused, as when its own bounds are summed, and
 // a clear share is certified as by its own bounds.
 TEST_F(CertifyTest, AShareOfAStepIsCheckedWithThatShareOfItsBounds) {
-  // As above, the left arm crosses the right forearm, here early in the step (from 20 degrees
-  // below it to 60 above): the bisection's first pose, half way, is clear.
-  VecX a = rig::rest_pose(skeleton_), b = a;
-  const int left = skeleton_.find("LeftArm"), right = skeleton_.find("RightArm");
-  a.segment<3>(3 * left) = Vec3(0, -120, -20) * kDegToRad;
-  b.segment<3>(3 * left) = Vec3(0, -120, 60) * kDegToRad;
-  a[3 * right + 1] = b[3 * right + 1] = 90.0 * kDegToRad;
+  // The left arm crosses the right forearm early in the step (from 20 degrees below it to 60
+  // above): the bisection's first pose, half way, is clear.
+  const VecX a = left_arm_across(-20), b = left_arm_across(60);
   const MotionChecker checker(skeleton_, body_);
   std::vector<double> ca, cb, cm, bounds;
   ASSERT_GT(energy_.evaluate(a, &ca).min_clearance, 0.0);
