@@ -65,14 +65,14 @@ void RepulsiveEnergy::reuse_snapshot(Sums& sums) const {
     moved_[s] = std::max(m0, m1);
     most = std::max(most, moved_[s]);
   }
-  auto past_bound = [&](int i) {
-    return moved_[pairs_.a[i]] + moved_[pairs_.b[i]] > broad_.epsilon * snap_terms_[i].clearance;
-  };
-  // Every far pair within its bound when even the two farthest-moved segments would be.
+  // Every far pair within its bound when even the two farthest-moved segments would be; otherwise
+  // the far pairs past theirs, in far_'s order.
   const bool all_within = 2.0 * most <= broad_.epsilon * far_least_;
+  past_.clear();
   if (!all_within) {
-    const auto past = std::count_if(far_.begin(), far_.end(), past_bound);
-    if (static_cast<double>(past) > broad_.refresh_fraction * static_cast<double>(far_.size())) {
+    for (int i : far_)
+      if (moved_[pairs_.a[i]] + moved_[pairs_.b[i]] > broad_.epsilon * snap_terms_[i].clearance) past_.push_back(i);
+    if (static_cast<double>(past_.size()) > broad_.refresh_fraction * static_cast<double>(far_.size())) {
       if (reuses_ < kMinReuses) {
         // The motion outruns the bounds: snapshots would cost more than they save for a while.
         ++snapshots_;  // exact values from here on: a new basis to compare within
@@ -99,10 +99,6 @@ void RepulsiveEnergy::reuse_snapshot(Sums& sums) const {
     return;
   }
   // The far pairs past their bound, their geometry all at once (the near pairs' is used up).
-  past_.clear();
-  if (!all_within)
-    for (int i : far_)
-      if (past_bound(i)) past_.push_back(i);
   pair_geometry_of(past_.data(), static_cast<int>(past_.size()));
   size_t next_past = 0;
   for (int i : far_) {

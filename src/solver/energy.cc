@@ -76,12 +76,14 @@ void RepulsiveEnergy::exact_pairs(Sums& sums, const std::vector<int>* only) cons
 
 void RepulsiveEnergy::pair_geometry_of(const int* only, int count) const {
   GeometryLanes& g = geometry_lanes_;
-  for (std::vector<double>* v : {&g.clearance, &g.ox, &g.oy, &g.oz, &g.sx, &g.sy, &g.sz, &g.distance}) v->resize(pairs_.size());
+  for (std::vector<double>* v : {&g.clearance, &g.ox, &g.oy, &g.oz, &g.sx, &g.sy, &g.sz, &g.distance})
+    v->resize(pairs_.size());
   const SegmentLanes& l = segment_lanes_;
   const PairLists& p = pairs_;
   lanes::pair_geometry({l.x.data(), l.y.data(), l.z.data(), l.ax.data(), l.ay.data(), l.az.data(), l.length2.data()},
                        {p.a.data(), p.b.data(), p.radius_a.data(), p.radius_b.data()}, only, count,
-                       {g.clearance.data(), g.ox.data(), g.oy.data(), g.oz.data(), g.sx.data(), g.sy.data(), g.sz.data(), g.distance.data()});
+                       {g.clearance.data(), g.ox.data(), g.oy.data(), g.oz.data(), g.sx.data(), g.sy.data(),
+                        g.sz.data(), g.distance.data()});
 }
 
 // The hot loop of the exact energy, written out (no Term in between), over the pairs' geometry that

@@ -1,7 +1,7 @@
 // Four pairs' closest axis points at once (pair_lanes.h). Each step below is the scalar kernel's
-// (rig::closest_parameters, then scalar_pair's distance and closest point) in the same order: Eigen's 3-vector dot
-// is (x0 y0 + x1 y1) + x2 y2, std::clamp(v, 0, 1) is max(0, v) then min(1, ·) with the bound as the
-// first operand (so that -0 and NaN come through as std::clamp's do).
+// (rig::closest_parameters, then scalar_pair's distance and closest point) in the same order:
+// Eigen's 3-vector dot is (x0 y0 + x1 y1) + x2 y2, std::clamp(v, 0, 1) is max(0, v) then min(1, ·)
+// with the bound as the first operand (so that -0 and NaN come through as std::clamp's do).
 #include "solver/pair_lanes.h"
 
 #include "rig/segment_distance.h"
