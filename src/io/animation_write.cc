@@ -163,6 +163,7 @@ Status save_animations(const Character& character, const std::vector<NamedAnimat
   auto copy = posed_copy(character, character.pose);
   if (!copy.is_ok()) return copy.status();
   tinygltf::Model& m = *copy;
+  std::set<int> replaced;  // accessors the dropped samplers read, over all the clips
   for (const NamedAnimation& replacement : replacements) {
     const rig::KeyedMotion& keys = replacement.keys;
     auto found = std::find_if(m.animations.begin(), m.animations.end(),
@@ -178,10 +179,12 @@ Status save_animations(const Character& character, const std::vector<NamedAnimat
     const int time_accessor =
         append_float_accessor(m, append_view(m, times.data(), times.size() * sizeof(float)), TINYGLTF_TYPE_SCALAR,
                               times.size(), {times.front()}, {times.back()});
-    const std::set<int> replaced = drop_joint_rotations(*found, character);
+    const std::set<int> dropped = drop_joint_rotations(*found, character);
+    replaced.insert(dropped.begin(), dropped.end());
     append_rotation_channels(m, character, keys, time_accessor, *found);
-    if (Status s = drop_unread(m, replaced, path); !s.is_ok()) return s;
   }
+  // Once for all the clips: the buffer is packed again only once.
+  if (Status s = drop_unread(m, replaced, path); !s.is_ok()) return s;
   return serialize_and_write(m, *format, path, character.path, durability);
 }
 

@@ -90,7 +90,7 @@ class Smoother {
   double pin_tolerance_;
   mutable rig::JointFrames pin_frames_;
   mutable std::vector<int> open_;  // scratch of bound_from
-  mutable std::vector<double> bounds_;           // scratch of moved_clear
+  mutable std::vector<double> bounds_;           // scratch of bound_from
   mutable std::vector<double> straight_bounds_;  // scratch of straight
   mutable Pose samples_[2];  // scratch of straight
 };
