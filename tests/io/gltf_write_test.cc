@@ -255,35 +255,9 @@ TEST_F(GltfWrite, SavingKeepsTheFilesOwnAnimations) {
   EXPECT_LT((c.pose - pose_).cwiseAbs().maxCoeff(), 1e-9) << "the nodes hold the saved pose";
 }
 
-// A repaired clip (save_animations) replaces its joints' rotation keys and keeps what else it
-// animates: here the root's translation, on the same key-time accessor as the rotations. The file
-// then holds no accessor and no buffer view that nothing reads (the keys replaced are gone from it,
-// not left behind as the validator's UNUSED_OBJECT), and the translation reads its old bytes.
-TEST_F(GltfWrite, ARepairedClipKeepsItsOtherChannelsAndNothingItReplaced) {
-  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
-  const Quat id = Quat::Identity(), r1(Eigen::AngleAxisd(0.4, Vec3::UnitZ()));
-  const int arm_node = parts.node("LeftArm"), hips_node = parts.node("Hips");
-  const int clip = parts.add_rotation_animation("walk", {0.0f, 0.5f, 1.0f},
-                                                {{arm_node, gltf_keys({id, r1, id})}, {arm_node + 1, gltf_keys({r1, id, r1})}});
-  const int times = parts.json["animations"][clip]["samplers"][0]["input"];
-  const int moves = parts.add_float_accessor({0, 1, 0, 0.1f, 1, 0, 0.2f, 1, 0}, "VEC3");
-  auto& anim = parts.json["animations"][clip];
-  anim["samplers"].push_back({{"input", times}, {"output", moves}, {"interpolation", "LINEAR"}});
-  anim["channels"].push_back({{"sampler", anim["samplers"].size() - 1}, {"target", {{"node", hips_node}, {"path", "translation"}}}});
-  parts.write_glb(dir_ + "/clip.glb");
-  const Character clipped = load_ok(dir_ + "/clip.glb");
-  ASSERT_EQ(clipped.animations.size(), 1u);
-
-  NamedAnimation repaired = clipped.animations[0];
-  const int arm = clipped.skeleton.find("LeftArm");
-  const Quat turned(Eigen::AngleAxisd(-0.3, Vec3::UnitY()));
-  repaired.keys.rotation[1][arm] = turned;
-  ASSERT_TRUE(save_animations(clipped, {repaired}, dir_ + "/fixed.glb").is_ok());
-
-  const Character fixed = load_ok(dir_ + "/fixed.glb");
-  ASSERT_EQ(fixed.animations.size(), 1u);
-  EXPECT_LT(fixed.animations[0].keys.rotation[1][arm].angularDistance(turned), 1e-6) << "the new keys are written";
-  const GltfParts out = GltfParts::read_glb(dir_ + "/fixed.glb");
+// Fails the test for every accessor and buffer view of the file that nothing reads: primitives,
+// morph targets, skins and samplers read accessors; accessors and images read views.
+void expect_everything_read(const GltfParts& out) {
   std::vector<int> accessor_readers(out.json["accessors"].size(), 0), view_readers(out.json["bufferViews"].size(), 0);
   for (const auto& mesh : out.json["meshes"])
     for (const auto& prim : mesh["primitives"]) {
@@ -304,6 +278,41 @@ TEST_F(GltfWrite, ARepairedClipKeepsItsOtherChannelsAndNothingItReplaced) {
     if (image.contains("bufferView")) ++view_readers.at(image["bufferView"].get<int>());
   for (size_t a = 0; a < accessor_readers.size(); ++a) EXPECT_GT(accessor_readers[a], 0) << "accessor " << a;
   for (size_t v = 0; v < view_readers.size(); ++v) EXPECT_GT(view_readers[v], 0) << "buffer view " << v;
+}
+
+// Repaired clips (save_animations, here two at once, as `repair --all` writes them) replace their
+// joints' rotation keys and keep what else they animate: here the root's translation, on the same
+// key-time accessor as the first clip's rotations. The file then holds no accessor and no buffer
+// view that nothing reads (the keys replaced are gone from it, not left behind as the validator's
+// UNUSED_OBJECT), and the translation reads its old bytes.
+TEST_F(GltfWrite, RepairedClipsKeepTheirOtherChannelsAndNothingTheyReplaced) {
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  const Quat id = Quat::Identity(), r1(Eigen::AngleAxisd(0.4, Vec3::UnitZ()));
+  const int arm_node = parts.node("LeftArm"), hips_node = parts.node("Hips");
+  const int clip = parts.add_rotation_animation("walk", {0.0f, 0.5f, 1.0f},
+                                                {{arm_node, gltf_keys({id, r1, id})}, {arm_node + 1, gltf_keys({r1, id, r1})}});
+  parts.add_rotation_animation("wave", {0.0f, 0.25f}, {{arm_node, gltf_keys({r1, id})}});
+  const int times = parts.json["animations"][clip]["samplers"][0]["input"];
+  const int moves = parts.add_float_accessor({0, 1, 0, 0.1f, 1, 0, 0.2f, 1, 0}, "VEC3");
+  auto& anim = parts.json["animations"][clip];
+  anim["samplers"].push_back({{"input", times}, {"output", moves}, {"interpolation", "LINEAR"}});
+  anim["channels"].push_back({{"sampler", anim["samplers"].size() - 1}, {"target", {{"node", hips_node}, {"path", "translation"}}}});
+  parts.write_glb(dir_ + "/clip.glb");
+  const Character clipped = load_ok(dir_ + "/clip.glb");
+  ASSERT_EQ(clipped.animations.size(), 2u);
+
+  std::vector<NamedAnimation> repaired = clipped.animations;
+  const int arm = clipped.skeleton.find("LeftArm");
+  const Quat turned(Eigen::AngleAxisd(-0.3, Vec3::UnitY()));
+  for (NamedAnimation& a : repaired) a.keys.rotation[1][arm] = turned;
+  ASSERT_TRUE(save_animations(clipped, repaired, dir_ + "/fixed.glb").is_ok());
+
+  const Character fixed = load_ok(dir_ + "/fixed.glb");
+  ASSERT_EQ(fixed.animations.size(), 2u);
+  for (const NamedAnimation& a : fixed.animations)
+    EXPECT_LT(a.keys.rotation[1][arm].angularDistance(turned), 1e-6) << a.name << ": the new keys are written";
+  const GltfParts out = GltfParts::read_glb(dir_ + "/fixed.glb");
+  expect_everything_read(out);
 
   const auto& channels = out.json["animations"][0]["channels"];
   const auto translation = std::find_if(channels.begin(), channels.end(),
