@@ -47,6 +47,21 @@ ClearanceBound::ClearanceBound(const rig::Skeleton& skeleton, const rig::Body& b
     };
     pairs_.push_back({pair.a, links_below(pair.a), pair.b, links_below(pair.b)});
   }
+  const int zero = static_cast<int>(joints_.size());  // running_'s last slot, kept 0
+  std::vector<LinkSum> sums;
+  for (int p = 0; p < pair_count(); ++p) {
+    const PairChains& c = pairs_[p];
+    sums.push_back({p, c.links_a > 0 ? chain_offsets_[c.a] + c.links_a - 1 : zero, chain_offsets_[c.b], c.links_b});
+  }
+  std::stable_sort(sums.begin(), sums.end(), [](const LinkSum& x, const LinkSum& y) { return x.links < y.links; });
+  for (size_t k = 0; k < sums.size();) {
+    size_t end = k;
+    while (end < sums.size() && sums[end].links == sums[k].links) ++end;
+    const size_t in_quads = k + (end - k) / 4 * 4;
+    quads_.insert(quads_.end(), sums.begin() + k, sums.begin() + in_quads);
+    singles_.insert(singles_.end(), sums.begin() + in_quads, sums.begin() + end);
+    k = end;
+  }
 }
 
 double ClearanceBound::pair_bound(int p, const std::vector<double>& turn) const {
@@ -61,7 +76,7 @@ void ClearanceBound::pair_bounds(const std::vector<double>& turn, std::vector<do
   // Every link's term and running sum once, then per pair one running sum and its second segment's
   // terms: no chain is multiplied out once per pair.
   terms_.resize(joints_.size());
-  running_.resize(joints_.size());
+  running_.resize(joints_.size() + 1);
   const int segments = static_cast<int>(chain_offsets_.size()) - 1;
   for (int s = 0; s < segments; ++s) {
     double sum = 0.0;
@@ -70,14 +85,30 @@ void ClearanceBound::pair_bounds(const std::vector<double>& turn, std::vector<do
       running_[i] = sum += terms_[i];
     }
   }
-  const int pairs = pair_count();
-  bounds.resize(pairs);
+  running_.back() = 0.0;  // the start of a pair whose first segment has no link below the ancestor
+  bounds.resize(pairs_.size());
   const double* terms = terms_.data();
-  for (int p = 0; p < pairs; ++p) {
-    const PairChains& c = pairs_[p];
-    double b = c.links_a > 0 ? running_[chain_offsets_[c.a] + c.links_a - 1] : 0.0;
-    for (int i = chain_offsets_[c.b]; i < chain_offsets_[c.b] + c.links_b; ++i) b += terms[i];
-    bounds[p] = b;
+  const double* running = running_.data();
+  // Four pairs whose second segments have as many links at a time: four independent chains of
+  // additions in flight instead of one (each pair's additions, and so its bits, as before).
+  for (size_t k = 0; k < quads_.size(); k += 4) {
+    const LinkSum* g = &quads_[k];
+    double b0 = running[g[0].start], b1 = running[g[1].start], b2 = running[g[2].start], b3 = running[g[3].start];
+    for (int i = 0; i < g[0].links; ++i) {
+      b0 += terms[g[0].first + i];
+      b1 += terms[g[1].first + i];
+      b2 += terms[g[2].first + i];
+      b3 += terms[g[3].first + i];
+    }
+    bounds[g[0].pair] = b0;
+    bounds[g[1].pair] = b1;
+    bounds[g[2].pair] = b2;
+    bounds[g[3].pair] = b3;
+  }
+  for (const LinkSum& single : singles_) {
+    double b = running[single.start];
+    for (int i = 0; i < single.links; ++i) b += terms[single.first + i];
+    bounds[single.pair] = b;
   }
 }
 

@@ -47,6 +47,13 @@ class ClearanceBound {
     int b, links_b;
   };
   std::vector<PairChains> pairs_;
+  // pair_bounds' plan per pair: its first segment's running sum to start from (or a slot kept 0),
+  // then `links` terms of its second segment from `first`. Pairs with as many links come in fours
+  // (quads_, summed side by side); the rest one by one (singles_).
+  struct LinkSum {
+    int pair, start, first, links;
+  };
+  std::vector<LinkSum> quads_, singles_;
   // Scratch of pair_bounds, per link: its term turn * lever, and the running sum of its segment's
   // terms up to and with it. A pair starts from its first segment's running sum and adds its second
   // segment's terms one by one: the same additions in the same order as summing its links anew,
