@@ -7,37 +7,22 @@
 
 namespace untangle::io {
 
-namespace {
-
-// The member `key` of the node's extras as written; null json when the extras or the member are
-// absent (or the text is unreadable, which the parser would have refused already).
-nlohmann::json written_member(const tinygltf::Node& node, const char* key, bool* present) {
-  *present = false;
-  if (node.extras_json_string.empty()) return nullptr;
-  const nlohmann::json extras = nlohmann::json::parse(node.extras_json_string, nullptr, false);
-  if (!extras.is_object() || !extras.contains(key)) return nullptr;
-  *present = true;
-  return extras[key];
-}
-
-}  // namespace
-
-bool extras_written_with(const tinygltf::Node& node, const char* key) {
-  bool present = false;
-  written_member(node, key, &present);
-  return present;
-}
-
-bool extras_number_table(const tinygltf::Node& node, const char* key, size_t rows, size_t columns) {
-  bool present = false;
-  const nlohmann::json v = written_member(node, key, &present);
-  if (!present || !v.is_array() || v.size() != rows) return false;
+WrittenMember extras_number_table(const tinygltf::Node& node, const char* key, size_t rows, size_t columns) {
+  const std::string& text = node.extras_json_string;
+  // The text is tinygltf's dump of the parsed extras, which spells every key out unescaped: one
+  // that never spells `key` cannot hold it, and is not parsed a second time.
+  if (text.find(key) == std::string::npos) return WrittenMember::kAbsent;
+  // Unreadable text was refused by the parser already; it holds nothing here.
+  const nlohmann::json extras = nlohmann::json::parse(text, nullptr, false);
+  if (!extras.is_object() || !extras.contains(key)) return WrittenMember::kAbsent;
+  const nlohmann::json& v = extras[key];
+  if (!v.is_array() || v.size() != rows) return WrittenMember::kOther;
   for (const nlohmann::json& row : v) {
-    if (!row.is_array() || row.size() != columns) return false;
+    if (!row.is_array() || row.size() != columns) return WrittenMember::kOther;
     for (const nlohmann::json& x : row)
-      if (!x.is_number()) return false;
+      if (!x.is_number()) return WrittenMember::kOther;
   }
-  return true;
+  return WrittenMember::kTable;
 }
 
 }  // namespace untangle::io

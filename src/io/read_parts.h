@@ -33,11 +33,11 @@ struct RawSkin {
   std::vector<std::array<int, 3>> triangles; // #triangles
 };
 
-// Whether the node's extras, as the file writes them, have the member `key` (null, [] and {}
-// included, which tinygltf's Value drops; extras_json.cc).
-bool extras_written_with(const tinygltf::Node& node, const char* key);
-// Whether that member, as written, is `rows` arrays of `columns` numbers each.
-bool extras_number_table(const tinygltf::Node& node, const char* key, size_t rows, size_t columns);
+// What the node's extras, as the file writes them, hold as the member `key` (null, [] and {}
+// included, which tinygltf's Value drops; extras_json.cc): nothing, `rows` arrays of `columns`
+// numbers each, or something else.
+enum class WrittenMember { kAbsent, kTable, kOther };
+WrittenMember extras_number_table(const tinygltf::Node& node, const char* key, size_t rows, size_t columns);
 
 // Refuses a character whose skins list more than `max_joints` distinct joints (LoadLimits), before
 // any work that grows with the joints.

@@ -21,20 +21,21 @@ namespace {
 StatusOr<JointExtras> read_joint_extras(const tinygltf::Model& m, int n, rig::Joint& joint, const std::string& path) {
   JointExtras out;
   const tinygltf::Value& extras = m.nodes[n].extras;
-  const Status bad = file_error(path, node_label(m, n) +
-                                          ": extras.limits_deg must be [[xlo, xhi], [ylo, yhi], [zlo, zhi]] "
-                                          "in degrees with lo <= hi");
+  auto bad = [&] {
+    return file_error(path, node_label(m, n) +
+                                ": extras.limits_deg must be [[xlo, xhi], [ylo, yhi], [zlo, zhi]] in degrees with lo <= hi");
+  };
   // Judged as written: tinygltf's Value drops null, [] and {} (a joint would lose its limits).
-  if (extras_written_with(m.nodes[n], "limits_deg") && !extras_number_table(m.nodes[n], "limits_deg", 3, 2)) return bad;
+  if (extras_number_table(m.nodes[n], "limits_deg", 3, 2) == WrittenMember::kOther) return bad();
   if (!extras.IsObject()) return out;
   if (extras.Has("limits_deg")) {
     const tinygltf::Value& v = extras.Get("limits_deg");
-    if (!v.IsArray() || v.ArrayLen() != 3) return bad;
+    if (!v.IsArray() || v.ArrayLen() != 3) return bad();
     for (int a = 0; a < 3; ++a) {
       const tinygltf::Value& range = v.Get(a);
-      if (!range.IsArray() || range.ArrayLen() != 2 || !range.Get(0).IsNumber() || !range.Get(1).IsNumber()) return bad;
+      if (!range.IsArray() || range.ArrayLen() != 2 || !range.Get(0).IsNumber() || !range.Get(1).IsNumber()) return bad();
       const double lo = range.Get(0).GetNumberAsDouble(), hi = range.Get(1).GetNumberAsDouble();
-      if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi) return bad;
+      if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi) return bad();
       joint.limits[a].lo = lo * kDegToRad;
       joint.limits[a].hi = hi * kDegToRad;
     }
@@ -54,12 +55,14 @@ StatusOr<JointExtras> read_joint_extras(const tinygltf::Model& m, int n, rig::Jo
   }
   if (extras.Has("tip") || extras.Has("tip_radius")) {
     const tinygltf::Value& v = extras.Get("tip");
-    const Status bad = file_error(path, node_label(m, n) +
-                                            ": extras.tip must be [x, y, z] (the far end in the node's own units) "
-                                            "beside extras.tip_radius (metres)");
-    if (!extras.Has("tip") || !extras.Has("tip_radius") || !v.IsArray() || v.ArrayLen() != 3) return bad;
+    auto bad_tip = [&] {
+      return file_error(path, node_label(m, n) +
+                                  ": extras.tip must be [x, y, z] (the far end in the node's own units) beside "
+                                  "extras.tip_radius (metres)");
+    };
+    if (!extras.Has("tip") || !extras.Has("tip_radius") || !v.IsArray() || v.ArrayLen() != 3) return bad_tip();
     for (int a = 0; a < 3; ++a) {
-      if (!v.Get(a).IsNumber() || !std::isfinite(v.Get(a).GetNumberAsDouble())) return bad;
+      if (!v.Get(a).IsNumber() || !std::isfinite(v.Get(a).GetNumberAsDouble())) return bad_tip();
       out.tip_in_node[a] = v.Get(a).GetNumberAsDouble();
     }
     auto r = length("tip_radius");

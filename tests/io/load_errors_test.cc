@@ -163,6 +163,17 @@ TEST_F(LoadErrors, LimitsGivenAsNothingAreRefused) {
       parts.write_glb(path);
       expect_error(path, StatusCode::kInvalidInput, {"'Spine'", "extras.limits_deg must be"});
     }
+    // With the key written with an escape, which JSON reads as the same key: the reader skips
+    // extras whose text never spells the key, and must judge this one.
+    GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+    parts.json["nodes"][parts.node("Spine")]["extras"]["limits_deg"] = nlohmann::json::parse(written);
+    std::string text = parts.json.dump();
+    const size_t at = text.find("\"limits_deg\"");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 12, "\"limits\\u005fdeg\"");
+    const std::string path = dir_ + "/limits_escaped.glb";
+    test::write_glb_json_text(path, text, parts.bin);
+    expect_error(path, StatusCode::kInvalidInput, {"'Spine'", "extras.limits_deg must be"});
   }
 }
 
