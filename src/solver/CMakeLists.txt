@@ -1,6 +1,7 @@
 add_library(untangle_solver STATIC
   broad_phase.cc
   certify.cc
+  clearance_bound.cc
   clip_smoothness.cc
   constraints.cc
   energy.cc
