@@ -77,6 +77,15 @@ Status check_normals(const tinygltf::Model& m, int accessor, const std::string& 
 Status check_primitive(const tinygltf::Model& m, const tinygltf::Primitive& prim, const std::set<int>& index_views,
                        const std::string& label, const std::string& path) {
   const auto position = prim.attributes.find("POSITION");
+  // An accessor (checked to exist) with as many elements as POSITION has vertices.
+  auto one_per_vertex = [&](int accessor, const std::string& what) {
+    if (position == prim.attributes.end() || position->second < 0 || position->second >= static_cast<int>(m.accessors.size()) ||
+        m.accessors[accessor].count == m.accessors[position->second].count)
+      return Status::ok();
+    return file_error(path, "accessor " + std::to_string(accessor) + " (" + what + ") has " +
+                                std::to_string(m.accessors[accessor].count) + " elements for " +
+                                std::to_string(m.accessors[position->second].count) + " vertices");
+  };
   for (const auto& [name, accessor] : prim.attributes) {
     auto layout = check_accessor(m, accessor, attribute_spec(name), path, name + " of " + label);
     if (!layout.is_ok()) return layout.status();
@@ -85,13 +94,18 @@ Status check_primitive(const tinygltf::Model& m, const tinygltf::Primitive& prim
                                   std::to_string(view) + " holds indices, not vertex data");
     if (name == "NORMAL")
       if (Status s = check_normals(m, accessor, name + " of " + label, path); !s.is_ok()) return s;
-    if (position != prim.attributes.end() && position->second >= 0 &&
-        position->second < static_cast<int>(m.accessors.size()) &&
-        m.accessors[accessor].count != m.accessors[position->second].count)
-      return file_error(path, "accessor " + std::to_string(accessor) + " (" + name + " of " + label + ") has " +
-                                  std::to_string(m.accessors[accessor].count) + " elements for " +
-                                  std::to_string(m.accessors[position->second].count) + " vertices");
+    if (Status s = one_per_vertex(accessor, name + " of " + label); !s.is_ok()) return s;
   }
+  // Morph targets: displacements of the attributes (glTF 2.0, 3.7.2.2), POSITION, NORMAL and
+  // TANGENT as VEC3 floats, one per vertex. Untangle does not read them but writes them back.
+  for (size_t t = 0; t < prim.targets.size(); ++t)
+    for (const auto& [name, accessor] : prim.targets[t]) {
+      const std::string what = name + " of morph target " + std::to_string(t) + " of " + label;
+      const bool displacement = name == "POSITION" || name == "NORMAL" || name == "TANGENT";
+      const AccessorSpec spec = displacement ? AccessorSpec{{TINYGLTF_TYPE_VEC3}, {kFloat}, false} : attribute_spec(name);
+      if (auto layout = check_accessor(m, accessor, spec, path, what); !layout.is_ok()) return layout.status();
+      if (Status s = one_per_vertex(accessor, what); !s.is_ok()) return s;
+    }
   if (prim.indices >= 0) {
     const AccessorSpec index_spec{{TINYGLTF_TYPE_SCALAR}, {kUnsignedByte, kUnsignedShort, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
                                   false};

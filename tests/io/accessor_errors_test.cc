@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 
 #include "glb_edit.h"
@@ -63,6 +64,35 @@ TEST_F(LoadErrors, AccessorOnTheWrongBufferViewIsRefusedNamingIt) {
                                  {"channels", {{{"sampler", 0}, {"target", {{"node", 22}, {"path", "translation"}}}}}}}};
       },
       {"values of animation 0 sampler 0", "3 elements for 2 keys"});
+}
+
+// Morph targets are carried over into what Untangle writes, so a broken one is refused when the
+// file is read, naming it: before, the file loaded, solved, and only its write failed.
+TEST_F(LoadErrors, MorphTargetsAreCheckedWhenTheFileIsRead) {
+  const std::string target = "morph target 0 of mesh 0 'Body' primitive 0";
+  auto with_target = [](const std::function<int(GltfParts&)>& accessor) {
+    return [accessor](GltfParts& p) {
+      p.json["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", accessor(p)}}};
+      p.json["meshes"][0]["weights"] = {0.0};
+    };
+  };
+  expect_variant_error(with_target([](GltfParts&) { return 99; }), {"accessor 99 (POSITION of " + target, "does not exist"});
+  expect_variant_error(with_target([](GltfParts&) { return 5; }), {"accessor 5 (POSITION of " + target, "MAT4 of float"});
+  expect_variant_error(with_target([](GltfParts& p) { return p.add_float_accessor({0, 0, 0, 0, 0, 0}, "VEC3", true); }),
+                       {"(POSITION of " + target + ") has 2 elements for 2100 vertices"});
+
+  // A sound one (no displacement) loads, and a pose written from it keeps it.
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  with_target([](GltfParts& p) { return p.add_float_accessor(std::vector<float>(3 * 2100, 0.f), "VEC3", true); })(parts);
+  const std::string path = dir_ + "/target.glb", out = dir_ + "/target_pose.glb";
+  parts.write_glb(path);
+  const StatusOr<Character> loaded = load_character(path);
+  ASSERT_TRUE(loaded.is_ok()) << loaded.status().message();
+  ASSERT_TRUE(save_pose(*loaded, loaded->pose, out).is_ok());
+  const GltfParts written = GltfParts::read_glb(out);
+  const auto& targets = written.json["meshes"][0]["primitives"][0]["targets"];
+  ASSERT_EQ(targets.size(), 1u);
+  EXPECT_EQ(written.json["accessors"][targets[0]["POSITION"].get<int>()]["count"], 2100);
 }
 
 TEST_F(LoadErrors, BufferViewPastItsBuffer) {
