@@ -9,7 +9,8 @@ if(NOT TARGET TinyGLTF::TinyGLTF)
 endif()
 
 # glTF in and out. tinygltf and nlohmann-json stay PRIVATE: no header outside io sees them
-# (document.h, accessor.h, node_transform.h, buffer_pack.h, read_parts.h and write_parts.h are private to io).
+# (document.h, accessor.h, node_transform.h, references.h, buffer_pack.h, read_parts.h and write_parts.h are private
+# to io).
 add_library(untangle_io STATIC
   accessor.cc
   accessor_uses.cc
@@ -28,6 +29,7 @@ add_library(untangle_io STATIC
   limits_file.cc
   match_pose.cc
   node_transform.cc
+  references.cc
   skeleton_read.cc
   skin_read.cc
   written_json.cc)

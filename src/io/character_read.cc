@@ -9,6 +9,7 @@
 #include "io/character.h"
 #include "io/node_transform.h"
 #include "io/read_parts.h"
+#include "io/references.h"
 #include "mesh/capsule_fit.h"
 #include "mesh/skin_weld.h"
 #include "rig/body.h"
@@ -156,6 +157,7 @@ StatusOr<Character> load_character(const std::string& path, const std::vector<Li
   ch.notes = doc->notes;
 
   if (Status s = check_node_values(m, path); !s.is_ok()) return s;
+  if (Status s = check_references(m, path); !s.is_ok()) return s;
   if (Status s = check_accessor_uses(m, path); !s.is_ok()) return s;
   auto parents_or = node_parents(m, path);
   if (!parents_or.is_ok()) return parents_or.status();

@@ -52,7 +52,8 @@ done
 # only in io's private headers.
 for h in $(find "$src" -name '*.h'); do
   case "$h" in
-    "$src"/io/document.h|"$src"/io/accessor.h|"$src"/io/node_transform.h|"$src"/io/buffer_pack.h|"$src"/io/read_parts.h) continue ;;
+    "$src"/io/document.h|"$src"/io/accessor.h|"$src"/io/node_transform.h|"$src"/io/references.h|"$src"/io/buffer_pack.h|\
+    "$src"/io/read_parts.h) continue ;;
   esac
   hits=$(grep -nE '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"](vtk|OpenMesh/|tiny_gltf|nlohmann/)' "$h")
   if [ -n "$hits" ]; then

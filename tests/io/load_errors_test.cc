@@ -177,6 +177,35 @@ TEST_F(LoadErrors, LimitsGivenAsNothingAreRefused) {
   }
 }
 
+// References Untangle does not follow but writes back: each must name an object the file has, or
+// the file is refused naming it (they were carried into every file written, which the validator
+// then failed).
+TEST_F(LoadErrors, BrokenReferencesAreRefusedNamingThem) {
+  auto material = [](GltfParts& p) { p.json["meshes"][0]["primitives"][0]["material"] = 0; };
+  expect_variant_error([](GltfParts& p) { p.json["meshes"][0]["primitives"][0]["material"] = 7; },
+                       {"mesh 0 'Body' primitive 0 uses material 7, which does not exist (the file has 0 materials)"});
+  expect_variant_error(
+      [&](GltfParts& p) {
+        material(p);
+        p.json["materials"] = {{{"normalTexture", {{"index", 3}}}}};
+      },
+      {"material 0 (normal map) uses texture 3", "the file has 0 textures"});
+  expect_variant_error(
+      [&](GltfParts& p) {
+        material(p);
+        p.json["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+        p.json["textures"] = {{{"source", 4}}};
+      },
+      {"texture 0 uses image 4, which does not exist (the file has 0 images)"});
+  expect_variant_error([](GltfParts& p) { p.json["scenes"][0]["nodes"].push_back(77); }, {"scene 0 uses node 77"});
+  expect_variant_error([](GltfParts& p) { p.json["skins"][0]["skeleton"] = 88; },
+                       {"skin 0 (its skeleton root) uses node 88"});
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][p.node("Neck")]["camera"] = 0; },
+                       {"node", "'Neck' uses camera 0, which does not exist (the file has 0 cameras)"});
+  expect_variant_error([](GltfParts& p) { p.json["meshes"][0]["primitives"][0]["mode"] = 9; },
+                       {"mesh 0 'Body' primitive 0 has mode 9, which glTF does not define"});
+}
+
 TEST_F(LoadErrors, NegativeScaleOnTheSkeletonIsRefused) {
   // On a joint: the scale's absolute values are uniform, so it passed for a scale of 1/3 before.
   for (const nlohmann::json scale : {nlohmann::json{-1.0, 1.0, 1.0}, nlohmann::json{-1.0, -1.0, -1.0},

@@ -1,0 +1,96 @@
+#include "io/references.h"
+
+#include <utility>
+#include <vector>
+
+#include "io/document.h"
+
+namespace untangle::io {
+
+namespace {
+
+// glTF's primitive modes: POINTS (0) to TRIANGLE_FAN (6).
+constexpr int kLastPrimitiveMode = 6;
+
+// "PATH: WHO uses KIND N, which does not exist (the file has M KINDs)" unless N is -1 (unset) or
+// one of the `count` objects.
+Status check_index(int index, size_t count, const std::string& who, const char* kind, const std::string& path) {
+  if (index == -1 || (index >= 0 && static_cast<size_t>(index) < count)) return Status::ok();
+  return file_error(path, who + " uses " + kind + " " + std::to_string(index) + ", which does not exist (the file has " +
+                              std::to_string(count) + " " + kind + (count == 1 ? "" : "s") + ")");
+}
+
+std::string mesh_label(const tinygltf::Model& m, size_t i) {
+  return "mesh " + std::to_string(i) + (m.meshes[i].name.empty() ? "" : " '" + m.meshes[i].name + "'");
+}
+
+Status check_scenes(const tinygltf::Model& m, const std::string& path) {
+  if (m.defaultScene >= 0)
+    if (Status s = check_index(m.defaultScene, m.scenes.size(), "the document", "scene", path); !s.is_ok()) return s;
+  for (size_t i = 0; i < m.scenes.size(); ++i)
+    for (const int node : m.scenes[i].nodes)
+      if (Status s = check_index(node, m.nodes.size(), "scene " + std::to_string(i), "node", path); !s.is_ok()) return s;
+  return Status::ok();
+}
+
+Status check_nodes(const tinygltf::Model& m, const std::string& path) {
+  for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n) {
+    const tinygltf::Node& node = m.nodes[n];
+    const std::string who = node_label(m, n);
+    for (const Status& s : {check_index(node.mesh, m.meshes.size(), who, "mesh", path),
+                            check_index(node.skin, m.skins.size(), who, "skin", path),
+                            check_index(node.camera, m.cameras.size(), who, "camera", path)})
+      if (!s.is_ok()) return s;
+  }
+  for (size_t i = 0; i < m.skins.size(); ++i)
+    if (Status s = check_index(m.skins[i].skeleton, m.nodes.size(), "skin " + std::to_string(i) + " (its skeleton root)",
+                               "node", path);
+        !s.is_ok())
+      return s;
+  return Status::ok();
+}
+
+Status check_meshes(const tinygltf::Model& m, const std::string& path) {
+  for (size_t i = 0; i < m.meshes.size(); ++i)
+    for (size_t p = 0; p < m.meshes[i].primitives.size(); ++p) {
+      const tinygltf::Primitive& prim = m.meshes[i].primitives[p];
+      const std::string who = mesh_label(m, i) + " primitive " + std::to_string(p);
+      if (Status s = check_index(prim.material, m.materials.size(), who, "material", path); !s.is_ok()) return s;
+      if (prim.mode < -1 || prim.mode > kLastPrimitiveMode)
+        return file_error(path, who + " has mode " + std::to_string(prim.mode) + ", which glTF does not define (0 to " +
+                                    std::to_string(kLastPrimitiveMode) + ")");
+    }
+  return Status::ok();
+}
+
+Status check_materials(const tinygltf::Model& m, const std::string& path) {
+  for (size_t i = 0; i < m.materials.size(); ++i) {
+    const tinygltf::Material& material = m.materials[i];
+    const std::string who = "material " + std::to_string(i) + (material.name.empty() ? "" : " '" + material.name + "'");
+    const std::vector<std::pair<const char*, int>> textures = {
+        {" (base colour)", material.pbrMetallicRoughness.baseColorTexture.index},
+        {" (metallic-roughness)", material.pbrMetallicRoughness.metallicRoughnessTexture.index},
+        {" (normal map)", material.normalTexture.index},
+        {" (occlusion)", material.occlusionTexture.index},
+        {" (emissive)", material.emissiveTexture.index}};
+    for (const auto& [use, index] : textures)
+      if (Status s = check_index(index, m.textures.size(), who + use, "texture", path); !s.is_ok()) return s;
+  }
+  for (size_t i = 0; i < m.textures.size(); ++i) {
+    const std::string who = "texture " + std::to_string(i);
+    for (const Status& s : {check_index(m.textures[i].source, m.images.size(), who, "image", path),
+                            check_index(m.textures[i].sampler, m.samplers.size(), who, "sampler", path)})
+      if (!s.is_ok()) return s;
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+Status check_references(const tinygltf::Model& model, const std::string& path) {
+  for (auto check : {check_scenes, check_nodes, check_meshes, check_materials})
+    if (Status s = check(model, path); !s.is_ok()) return s;
+  return Status::ok();
+}
+
+}  // namespace untangle::io
