@@ -368,6 +368,10 @@ StatusOr<std::shared_ptr<Document>> read_document(const std::string& path, int m
   }
   if (!files.refusal.empty()) return file_error(path, files.refusal);
   if (!ok) return file_error(path, "not a valid glTF file: " + trim(err.empty() ? warn : err));
+  // A glTF 2 file says so in asset.version ("2.0"); another major version is a format this reader
+  // does not know, and writing it back would keep the claim.
+  if (doc->model.asset.version.rfind("2.", 0) != 0)
+    return file_error(path, "asset.version is \"" + doc->model.asset.version + "\": Untangle reads glTF 2.0");
   if (!warn.empty()) doc->notes.push_back("glTF parser: " + trim(warn));
   return doc;
 }

@@ -24,6 +24,17 @@ std::string mesh_label(const tinygltf::Model& m, size_t i) {
   return "mesh " + std::to_string(i) + (m.meshes[i].name.empty() ? "" : " '" + m.meshes[i].name + "'");
 }
 
+// The morph targets of a mesh (its first primitive's: all have as many).
+size_t target_count(const tinygltf::Mesh& mesh) { return mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size(); }
+
+// A mesh's or a node's default morph weights: none, or one per morph target.
+Status check_weights(size_t weights, const tinygltf::Mesh& mesh, const std::string& who, const std::string& path) {
+  if (weights == 0 || weights == target_count(mesh)) return Status::ok();
+  const size_t targets = target_count(mesh);
+  return file_error(path, who + " has " + std::to_string(weights) + " morph weights for " + std::to_string(targets) +
+                              (targets == 1 ? " morph target" : " morph targets"));
+}
+
 Status check_scenes(const tinygltf::Model& m, const std::string& path) {
   if (m.defaultScene >= 0)
     if (Status s = check_index(m.defaultScene, m.scenes.size(), "the document", "scene", path); !s.is_ok()) return s;
@@ -41,6 +52,10 @@ Status check_nodes(const tinygltf::Model& m, const std::string& path) {
                             check_index(node.skin, m.skins.size(), who, "skin", path),
                             check_index(node.camera, m.cameras.size(), who, "camera", path)})
       if (!s.is_ok()) return s;
+    if (!node.weights.empty()) {
+      if (node.mesh < 0) return file_error(path, who + " has morph weights but no mesh");
+      if (Status s = check_weights(node.weights.size(), m.meshes[node.mesh], who, path); !s.is_ok()) return s;
+    }
   }
   for (size_t i = 0; i < m.skins.size(); ++i)
     if (Status s = check_index(m.skins[i].skeleton, m.nodes.size(), "skin " + std::to_string(i) + " (its skeleton root)",
@@ -51,7 +66,8 @@ Status check_nodes(const tinygltf::Model& m, const std::string& path) {
 }
 
 Status check_meshes(const tinygltf::Model& m, const std::string& path) {
-  for (size_t i = 0; i < m.meshes.size(); ++i)
+  for (size_t i = 0; i < m.meshes.size(); ++i) {
+    if (Status s = check_weights(m.meshes[i].weights.size(), m.meshes[i], mesh_label(m, i), path); !s.is_ok()) return s;
     for (size_t p = 0; p < m.meshes[i].primitives.size(); ++p) {
       const tinygltf::Primitive& prim = m.meshes[i].primitives[p];
       const std::string who = mesh_label(m, i) + " primitive " + std::to_string(p);
@@ -59,7 +75,11 @@ Status check_meshes(const tinygltf::Model& m, const std::string& path) {
       if (prim.mode < -1 || prim.mode > kLastPrimitiveMode)
         return file_error(path, who + " has mode " + std::to_string(prim.mode) + ", which glTF does not define (0 to " +
                                     std::to_string(kLastPrimitiveMode) + ")");
+      if (prim.targets.size() != target_count(m.meshes[i]))
+        return file_error(path, who + " has " + std::to_string(prim.targets.size()) + " morph targets where primitive 0 has " +
+                                    std::to_string(target_count(m.meshes[i])) + ": a mesh's primitives have the same ones");
     }
+  }
   return Status::ok();
 }
 

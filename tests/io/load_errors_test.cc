@@ -206,6 +206,32 @@ TEST_F(LoadErrors, BrokenReferencesAreRefusedNamingThem) {
                        {"mesh 0 'Body' primitive 0 has mode 9, which glTF does not define"});
 }
 
+// Morph weights and targets that do not agree, and a glTF version other than 2: the validator's
+// errors in every file Untangle would write from them.
+TEST_F(LoadErrors, MorphWeightsOffTheirTargetsAndOtherVersionsAreRefused) {
+  auto one_target = [](GltfParts& p) {
+    p.json["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", 0}}};
+  };
+  expect_variant_error(
+      [&](GltfParts& p) {
+        one_target(p);
+        p.json["meshes"][0]["weights"] = {0.0, 1.0};
+      },
+      {"mesh 0 'Body' has 2 morph weights for 1 morph target"});
+  expect_variant_error(
+      [&](GltfParts& p) {
+        one_target(p);
+        nlohmann::json second = p.json["meshes"][0]["primitives"][0];
+        second.erase("targets");
+        p.json["meshes"][0]["primitives"].push_back(second);
+      },
+      {"mesh 0 'Body' primitive 1 has 0 morph targets where primitive 0 has 1"});
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][p.node("Neck")]["weights"] = {0.5}; },
+                       {"'Neck' has morph weights but no mesh"});
+  expect_variant_error([](GltfParts& p) { p.json["asset"]["version"] = "3.0"; },
+                       {"asset.version is \"3.0\": Untangle reads glTF 2.0"});
+}
+
 TEST_F(LoadErrors, NegativeScaleOnTheSkeletonIsRefused) {
   // On a joint: the scale's absolute values are uniform, so it passed for a scale of 1/3 before.
   for (const nlohmann::json scale : {nlohmann::json{-1.0, 1.0, 1.0}, nlohmann::json{-1.0, -1.0, -1.0},
