@@ -232,6 +232,30 @@ TEST_F(LoadErrors, MorphWeightsOffTheirTargetsAndOtherVersionsAreRefused) {
                        {"asset.version is \"3.0\": Untangle reads glTF 2.0"});
 }
 
+// A required extension changes what the data means (glTF 2.0, 3.12): one that stores geometry
+// another way is refused by name, where before the file loaded and its skin read as zeros; one of
+// materials or textures, which Untangle carries over untouched, is not.
+TEST_F(LoadErrors, RequiredExtensionsUntangleDoesNotReadAreRefused) {
+  for (const char* extension : {"KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization", "EXT_unknown"}) {
+    SCOPED_TRACE(extension);
+    expect_variant_error(
+        [&](GltfParts& p) {
+          p.json["extensionsUsed"] = {extension};
+          p.json["extensionsRequired"] = {extension};
+        },
+        {std::string("requires the glTF extension ") + extension + ", which Untangle does not read"});
+  }
+  expect_variant_error([](GltfParts& p) { p.json["extensionsRequired"] = {"KHR_texture_basisu"}; },
+                       {"requires the extension KHR_texture_basisu without listing it in extensionsUsed"});
+  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+  parts.json["extensionsUsed"] = {"KHR_texture_basisu"};
+  parts.json["extensionsRequired"] = {"KHR_texture_basisu"};
+  const std::string path = dir_ + "/basisu.glb";
+  parts.write_glb(path);
+  const StatusOr<Character> loaded = load_character(path);
+  EXPECT_TRUE(loaded.is_ok()) << loaded.status().message();
+}
+
 TEST_F(LoadErrors, NegativeScaleOnTheSkeletonIsRefused) {
   // On a joint: the scale's absolute values are uniform, so it passed for a scale of 1/3 before.
   for (const nlohmann::json scale : {nlohmann::json{-1.0, 1.0, 1.0}, nlohmann::json{-1.0, -1.0, -1.0},
