@@ -168,8 +168,7 @@ Status check_accessor_uses(const tinygltf::Model& m, const std::string& path) {
   for (size_t i = 0; i < m.meshes.size(); ++i) {
     const tinygltf::Mesh& mesh = m.meshes[i];
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
-      const std::string label = "mesh " + std::to_string(i) + (mesh.name.empty() ? "" : " '" + mesh.name + "'") +
-                                " primitive " + std::to_string(p);
+      const std::string label = mesh_label(m, i) + " primitive " + std::to_string(p);
       if (Status s = check_primitive(m, mesh.primitives[p], index_views, label, path); !s.is_ok()) return s;
     }
   }

@@ -44,4 +44,10 @@ inline std::string node_label(const tinygltf::Model& model, int node) {
   return label;
 }
 
+// "mesh 0 'Body'" (or "mesh 0" when unnamed), for messages; `mesh` must exist.
+inline std::string mesh_label(const tinygltf::Model& model, size_t mesh) {
+  const std::string& name = model.meshes[mesh].name;
+  return "mesh " + std::to_string(mesh) + (name.empty() ? "" : " '" + name + "'");
+}
+
 }  // namespace untangle::io

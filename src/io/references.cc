@@ -20,17 +20,13 @@ Status check_index(int index, size_t count, const std::string& who, const char* 
                               std::to_string(count) + " " + kind + (count == 1 ? "" : "s") + ")");
 }
 
-std::string mesh_label(const tinygltf::Model& m, size_t i) {
-  return "mesh " + std::to_string(i) + (m.meshes[i].name.empty() ? "" : " '" + m.meshes[i].name + "'");
-}
-
 // The morph targets of a mesh (its first primitive's: all have as many).
 size_t target_count(const tinygltf::Mesh& mesh) { return mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size(); }
 
 // A mesh's or a node's default morph weights: none, or one per morph target.
 Status check_weights(size_t weights, const tinygltf::Mesh& mesh, const std::string& who, const std::string& path) {
-  if (weights == 0 || weights == target_count(mesh)) return Status::ok();
   const size_t targets = target_count(mesh);
+  if (weights == 0 || weights == targets) return Status::ok();
   return file_error(path, who + " has " + std::to_string(weights) + " morph weights for " + std::to_string(targets) +
                               (targets == 1 ? " morph target" : " morph targets"));
 }

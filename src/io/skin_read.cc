@@ -61,8 +61,7 @@ StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& ski
     const std::vector<int>& skin_joints = m.skins[node.skin].joints;
     for (int p = 0; p < static_cast<int>(mesh.primitives.size()); ++p) {
       const tinygltf::Primitive& prim = mesh.primitives[p];
-      const std::string label = "mesh " + std::to_string(node.mesh) + (mesh.name.empty() ? "" : " '" + mesh.name + "'") +
-                                " primitive " + std::to_string(p);
+      const std::string label = mesh_label(m, node.mesh) + " primitive " + std::to_string(p);
       const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
       if (mode != TINYGLTF_MODE_TRIANGLES) {
         if (notes) notes->push_back("skipped " + label + ": not triangles (mode " + std::to_string(mode) + ")");
