@@ -106,6 +106,61 @@ double read_component(const unsigned char* p, int component_type, bool normalize
 
 }  // namespace
 
+// Buffer view `v`'s bytes, checked to lie inside its buffer; `label` names who reads it.
+struct ViewBytes {
+  const unsigned char* data = nullptr;
+  uint64_t length = 0;
+};
+StatusOr<ViewBytes> view_bytes(const tinygltf::Model& model, int v, const std::string& label, const std::string& path) {
+  if (v < 0 || v >= static_cast<int>(model.bufferViews.size()))
+    return file_error(path, label + " refers to buffer view " + std::to_string(v) + ", which does not exist");
+  const tinygltf::BufferView& view = model.bufferViews[v];
+  const std::string view_label = "buffer view " + std::to_string(v);
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size()))
+    return file_error(path, label + ": " + view_label + " refers to a buffer that does not exist");
+  const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
+  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
+    return file_error(path, label + ": " + view_label + " reaches past the end of buffer " + std::to_string(view.buffer) +
+                                " (" + std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
+                                " > " + std::to_string(data.size()) + " bytes)");
+  return ViewBytes{data.data() + view.byteOffset, view.byteLength};
+}
+
+// A sparse accessor's substitutions (glTF 2.0, 3.6.2.3): `count` increasing indices below the
+// accessor's count, and as many values of its type, each inside its view.
+Status check_sparse(const tinygltf::Model& model, const tinygltf::Accessor& a, int element_bytes, const std::string& label,
+                    const std::string& path) {
+  const auto& sparse = a.sparse;
+  if (sparse.count < 1 || static_cast<size_t>(sparse.count) > a.count)
+    return file_error(path, label + " is sparse with " + std::to_string(sparse.count) + " substitutions for " +
+                                std::to_string(a.count) + " elements");
+  const int index_bytes = component_bytes(sparse.indices.componentType);
+  if (sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE || sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT ||
+      sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_INT || sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+      index_bytes == 0)
+    return file_error(path, label + ": its sparse indices are not unsigned integers");
+  const uint64_t count = static_cast<uint64_t>(sparse.count);
+  auto indices = view_bytes(model, sparse.indices.bufferView, label + " (sparse indices)", path);
+  if (!indices.is_ok()) return indices.status();
+  auto values = view_bytes(model, sparse.values.bufferView, label + " (sparse values)", path);
+  if (!values.is_ok()) return values.status();
+  if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0)
+    return file_error(path, label + ": its sparse indices or values start at a negative byte offset");
+  const uint64_t index_offset = static_cast<uint64_t>(sparse.indices.byteOffset);
+  const uint64_t value_offset = static_cast<uint64_t>(sparse.values.byteOffset);
+  if (index_offset > indices->length || (indices->length - index_offset) / index_bytes < count ||
+      value_offset > values->length || (values->length - value_offset) / element_bytes < count)
+    return file_error(path, label + ": its sparse indices or values reach past the end of their buffer view");
+  double last = -1.0;
+  for (uint64_t i = 0; i < count; ++i) {
+    const double at = read_component(indices->data + index_offset + i * index_bytes, sparse.indices.componentType, false);
+    if (at <= last || at >= static_cast<double>(a.count))
+      return file_error(path, label + ": its sparse indices are not increasing below " + std::to_string(a.count));
+    last = at;
+  }
+  return Status::ok();
+}
+
 StatusOr<AccessorLayout> check_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
                                         const std::string& path, const std::string& what) {
   const std::string label = "accessor " + std::to_string(index) + " (" + what + ")";
@@ -113,7 +168,7 @@ StatusOr<AccessorLayout> check_accessor(const tinygltf::Model& model, int index,
     return file_error(path, label + " does not exist (the file has " + std::to_string(model.accessors.size()) +
                                 " accessors)");
   const tinygltf::Accessor& a = model.accessors[index];
-  if (a.sparse.isSparse) return file_error(path, label + " is sparse, which Untangle does not read");
+  if (a.sparse.isSparse && !spec.allow_sparse) return file_error(path, label + " is sparse, which Untangle does not read");
   AccessorLayout out;
   out.components = type_components(a.type);
   out.component_bytes = component_bytes(a.componentType);
@@ -129,23 +184,18 @@ StatusOr<AccessorLayout> check_accessor(const tinygltf::Model& model, int index,
   // Matrix columns of 1- and 2-byte components are padded to 4 bytes; no glTF data Untangle reads uses them.
   if (out.components >= 4 && a.type != TINYGLTF_TYPE_VEC4 && bytes < 4)
     return file_error(path, label + " is a matrix of " + component_name(a.componentType) + ", which is not supported");
+  const uint64_t element = static_cast<uint64_t>(out.components) * bytes;
+  if (a.sparse.isSparse)
+    if (Status s = check_sparse(model, a, static_cast<int>(element), label, path); !s.is_ok()) return s;
   if (a.bufferView < 0) {
     // The spec: an accessor without a buffer view is all zeros (only sparse data would change that).
     if (a.count > (uint64_t(1) << 28)) return file_error(path, label + " has an implausible count");
     return out;
   }
-  if (a.bufferView >= static_cast<int>(model.bufferViews.size()))
-    return file_error(path, label + " refers to buffer view " + std::to_string(a.bufferView) + ", which does not exist");
+  auto view_data = view_bytes(model, a.bufferView, label, path);
+  if (!view_data.is_ok()) return view_data.status();
   const tinygltf::BufferView& view = model.bufferViews[a.bufferView];
   const std::string view_label = "buffer view " + std::to_string(a.bufferView);
-  if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size()))
-    return file_error(path, label + ": " + view_label + " refers to a buffer that does not exist");
-  const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
-  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
-    return file_error(path, label + ": " + view_label + " reaches past the end of buffer " + std::to_string(view.buffer) +
-                                " (" + std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
-                                " > " + std::to_string(data.size()) + " bytes)");
-  const uint64_t element = static_cast<uint64_t>(out.components) * bytes;
   out.stride = view.byteStride == 0 ? element : view.byteStride;
   if (out.stride < element || out.stride % bytes != 0)
     return file_error(path, label + ": byteStride " + std::to_string(view.byteStride) + " of " + view_label +
@@ -159,7 +209,7 @@ StatusOr<AccessorLayout> check_accessor(const tinygltf::Model& model, int index,
                                   " elements from byte " + std::to_string(a.byteOffset) + " in " +
                                   std::to_string(view.byteLength) + " bytes)");
   }
-  out.data = data.data() + view.byteOffset + a.byteOffset;
+  out.data = view_data->data + a.byteOffset;
   return out;
 }
 

@@ -43,6 +43,10 @@ struct AccessorSpec {
   CodeList types;            // TINYGLTF_TYPE_*
   CodeList component_types;  // TINYGLTF_COMPONENT_TYPE_*
   bool require_normalized_integers = false;  // integer data must be `normalized` (weights, rotations)
+  // Sparse storage is checked and accepted only where Untangle carries the data over without
+  // reading it (morph targets, which Blender writes sparse); a view of a sparse accessor does not
+  // show its substitutions.
+  bool allow_sparse = false;
 };
 
 // Where an accessor's elements lie, every byte of them checked to be inside its view and buffer.

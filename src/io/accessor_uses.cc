@@ -102,7 +102,8 @@ Status check_primitive(const tinygltf::Model& m, const tinygltf::Primitive& prim
     for (const auto& [name, accessor] : prim.targets[t]) {
       const std::string what = name + " of morph target " + std::to_string(t) + " of " + label;
       const bool displacement = name == "POSITION" || name == "NORMAL" || name == "TANGENT";
-      const AccessorSpec spec = displacement ? AccessorSpec{{TINYGLTF_TYPE_VEC3}, {kFloat}, false} : attribute_spec(name);
+      AccessorSpec spec = displacement ? AccessorSpec{{TINYGLTF_TYPE_VEC3}, {kFloat}, false} : attribute_spec(name);
+      spec.allow_sparse = true;
       if (auto layout = check_accessor(m, accessor, spec, path, what); !layout.is_ok()) return layout.status();
       if (Status s = one_per_vertex(accessor, what); !s.is_ok()) return s;
     }

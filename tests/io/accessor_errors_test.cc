@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include "glb_edit.h"
 #include "io/character.h"
@@ -82,17 +84,54 @@ TEST_F(LoadErrors, MorphTargetsAreCheckedWhenTheFileIsRead) {
                        {"(POSITION of " + target + ") has 2 elements for 2100 vertices"});
 
   // A sound one (no displacement) loads, and a pose written from it keeps it.
-  GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
-  with_target([](GltfParts& p) { return p.add_float_accessor(std::vector<float>(3 * 2100, 0.f), "VEC3", true); })(parts);
-  const std::string path = dir_ + "/target.glb", out = dir_ + "/target_pose.glb";
-  parts.write_glb(path);
-  const StatusOr<Character> loaded = load_character(path);
-  ASSERT_TRUE(loaded.is_ok()) << loaded.status().message();
-  ASSERT_TRUE(save_pose(*loaded, loaded->pose, out).is_ok());
-  const GltfParts written = GltfParts::read_glb(out);
-  const auto& targets = written.json["meshes"][0]["primitives"][0]["targets"];
+  const std::optional<GltfParts> written = written_back(
+      with_target([](GltfParts& p) { return p.add_float_accessor(std::vector<float>(3 * 2100, 0.f), "VEC3", true); }));
+  ASSERT_TRUE(written);
+  const auto& targets = written->json["meshes"][0]["primitives"][0]["targets"];
   ASSERT_EQ(targets.size(), 1u);
-  EXPECT_EQ(written.json["accessors"][targets[0]["POSITION"].get<int>()]["count"], 2100);
+  EXPECT_EQ(written->json["accessors"][targets[0]["POSITION"].get<int>()]["count"], 2100);
+}
+
+// A morph target as Blender writes shape keys: sparse, substituting a few vertices' displacements
+// (here 2 of 2100). It loads and is written back as it was; sparse indices out of order or past the
+// vertices are refused naming the target. (Sparse data Untangle reads, such as a skin, still is.)
+TEST_F(LoadErrors, SparseMorphTargetsLoadAndBrokenOnesAreRefused) {
+  auto sparse_target = [](std::vector<uint32_t> indices) {
+    return [indices](GltfParts& p) {
+      const int values = p.add_float_accessor({0.f, 0.f, 0.01f, 0.f, 0.f, 0.02f}, "VEC3");
+      while (p.bin.size() % 4) p.bin.push_back(0);
+      const size_t offset = p.bin.size();
+      const auto* bytes = reinterpret_cast<const uint8_t*>(indices.data());
+      p.bin.insert(p.bin.end(), bytes, bytes + 4 * indices.size());
+      p.json["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", 4 * indices.size()}});
+      p.json["accessors"].push_back(
+          {{"componentType", 5126},
+           {"count", 2100},
+           {"type", "VEC3"},
+           {"min", {0.0, 0.0, 0.0}},
+           {"max", {0.0, 0.0, 0.02}},
+           {"sparse",
+            {{"count", indices.size()},
+             {"indices", {{"bufferView", p.json["bufferViews"].size() - 1}, {"componentType", 5125}}},
+             {"values", {{"bufferView", p.json["accessors"][values]["bufferView"]}}}}}});
+      p.json["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", p.json["accessors"].size() - 1}}};
+      p.json["meshes"][0]["weights"] = {0.0};
+    };
+  };
+  const std::string target = "(POSITION of morph target 0 of mesh 0 'Body' primitive 0)";
+  expect_variant_error(sparse_target({9, 5}), {target, "sparse indices are not increasing below 2100"});
+  expect_variant_error(sparse_target({5, 2100}), {target, "sparse indices are not increasing below 2100"});
+
+  const std::optional<GltfParts> written = written_back(sparse_target({5, 9}));
+  ASSERT_TRUE(written);
+  const int kept = written->json["meshes"][0]["primitives"][0]["targets"][0]["POSITION"];
+  const auto& sparse = written->json["accessors"][kept]["sparse"];
+  ASSERT_EQ(sparse["count"], 2);
+  const auto& view = written->json["bufferViews"][sparse["indices"]["bufferView"].get<int>()];
+  uint32_t at[2];
+  std::memcpy(at, written->bin.data() + view.value("byteOffset", size_t(0)) + sparse["indices"].value("byteOffset", size_t(0)), 8);
+  EXPECT_EQ(at[0], 5u);
+  EXPECT_EQ(at[1], 9u);
 }
 
 TEST_F(LoadErrors, BufferViewPastItsBuffer) {

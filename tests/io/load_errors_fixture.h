@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,25 @@ class LoadErrors : public ::testing::Test {
     const std::string path = dir_ + "/variant.glb";
     parts.write_glb(path);
     expect_error(path, StatusCode::kInvalidInput, std::move(words));
+  }
+
+  // A variant of the rig that loads: edit it, load it, write a pose of it back and return what was
+  // written (nothing, after a failure, when the variant does not load or write).
+  std::optional<GltfParts> written_back(const std::function<void(GltfParts&)>& edit) {
+    GltfParts parts = GltfParts::read_glb(bench("rig.glb"));
+    edit(parts);
+    const std::string path = dir_ + "/variant.glb", out = dir_ + "/written.glb";
+    parts.write_glb(path);
+    const StatusOr<io::Character> loaded = io::load_character(path);
+    if (!loaded.is_ok()) {
+      ADD_FAILURE() << loaded.status().message();
+      return std::nullopt;
+    }
+    if (const Status s = io::save_pose(*loaded, loaded->pose, out); !s.is_ok()) {
+      ADD_FAILURE() << s.message();
+      return std::nullopt;
+    }
+    return GltfParts::read_glb(out);
   }
 
   // Byte offset in the binary buffer of element `element` of accessor `a` (tightly packed views).
