@@ -104,8 +104,6 @@ double read_component(const unsigned char* p, int component_type, bool normalize
   }
 }
 
-}  // namespace
-
 // Buffer view `v`'s bytes, checked to lie inside its buffer; `label` names who reads it.
 struct ViewBytes {
   const unsigned char* data = nullptr;
@@ -120,25 +118,25 @@ StatusOr<ViewBytes> view_bytes(const tinygltf::Model& model, int v, const std::s
     return file_error(path, label + ": " + view_label + " refers to a buffer that does not exist");
   const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
   if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
-    return file_error(path, label + ": " + view_label + " reaches past the end of buffer " + std::to_string(view.buffer) +
-                                " (" + std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
-                                " > " + std::to_string(data.size()) + " bytes)");
+    return file_error(path, label + ": " + view_label + " reaches past the end of buffer " +
+                                std::to_string(view.buffer) + " (" + std::to_string(view.byteOffset) + " + " +
+                                std::to_string(view.byteLength) + " > " + std::to_string(data.size()) + " bytes)");
   return ViewBytes{data.data() + view.byteOffset, view.byteLength};
 }
 
 // A sparse accessor's substitutions (glTF 2.0, 3.6.2.3): `count` increasing indices below the
 // accessor's count, and as many values of its type, each inside its view.
-Status check_sparse(const tinygltf::Model& model, const tinygltf::Accessor& a, int element_bytes, const std::string& label,
-                    const std::string& path) {
+Status check_sparse(const tinygltf::Model& model, const tinygltf::Accessor& a, int element_bytes,
+                    const std::string& label, const std::string& path) {
   const auto& sparse = a.sparse;
   if (sparse.count < 1 || static_cast<size_t>(sparse.count) > a.count)
     return file_error(path, label + " is sparse with " + std::to_string(sparse.count) + " substitutions for " +
                                 std::to_string(a.count) + " elements");
-  const int index_bytes = component_bytes(sparse.indices.componentType);
-  if (sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE || sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT ||
-      sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_INT || sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
-      index_bytes == 0)
+  const int index_type = sparse.indices.componentType;
+  if (index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+      index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
     return file_error(path, label + ": its sparse indices are not unsigned integers");
+  const int index_bytes = component_bytes(index_type);
   const uint64_t count = static_cast<uint64_t>(sparse.count);
   auto indices = view_bytes(model, sparse.indices.bufferView, label + " (sparse indices)", path);
   if (!indices.is_ok()) return indices.status();
@@ -153,13 +151,15 @@ Status check_sparse(const tinygltf::Model& model, const tinygltf::Accessor& a, i
     return file_error(path, label + ": its sparse indices or values reach past the end of their buffer view");
   double last = -1.0;
   for (uint64_t i = 0; i < count; ++i) {
-    const double at = read_component(indices->data + index_offset + i * index_bytes, sparse.indices.componentType, false);
+    const double at = read_component(indices->data + index_offset + i * index_bytes, index_type, false);
     if (at <= last || at >= static_cast<double>(a.count))
       return file_error(path, label + ": its sparse indices are not increasing below " + std::to_string(a.count));
     last = at;
   }
   return Status::ok();
 }
+
+}  // namespace
 
 StatusOr<AccessorLayout> check_accessor(const tinygltf::Model& model, int index, const AccessorSpec& spec,
                                         const std::string& path, const std::string& what) {
@@ -168,7 +168,8 @@ StatusOr<AccessorLayout> check_accessor(const tinygltf::Model& model, int index,
     return file_error(path, label + " does not exist (the file has " + std::to_string(model.accessors.size()) +
                                 " accessors)");
   const tinygltf::Accessor& a = model.accessors[index];
-  if (a.sparse.isSparse && !spec.allow_sparse) return file_error(path, label + " is sparse, which Untangle does not read");
+  if (a.sparse.isSparse && !spec.allow_sparse)
+    return file_error(path, label + " is sparse, which Untangle does not read");
   AccessorLayout out;
   out.components = type_components(a.type);
   out.component_bytes = component_bytes(a.componentType);

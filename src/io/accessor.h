@@ -99,8 +99,9 @@ StatusOr<AccessorData> read_accessor(const tinygltf::Model& model, int index, co
 
 // Every accessor the document uses (mesh attributes, morph targets and indices, inverse bind
 // matrices, animation samplers) checked against its use with check_accessor, and counts that must
-// agree (attributes of one primitive, matrices per joint, values per key). Untangle reads only some of them, but
-// writes all of them back: a broken one is refused here, naming the accessor, not carried over.
+// agree (attributes of one primitive, matrices per joint, values per key). Untangle reads only some
+// of them, but writes all of them back: a broken one is refused here, naming the accessor, not
+// carried over.
 Status check_accessor_uses(const tinygltf::Model& model, const std::string& path);
 
 // Number of components of a TINYGLTF_TYPE_* (0 when unknown) and bytes of a component type (0 when unknown).

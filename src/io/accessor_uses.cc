@@ -79,7 +79,8 @@ Status check_primitive(const tinygltf::Model& m, const tinygltf::Primitive& prim
   const auto position = prim.attributes.find("POSITION");
   // An accessor (checked to exist) with as many elements as POSITION has vertices.
   auto one_per_vertex = [&](int accessor, const std::string& what) {
-    if (position == prim.attributes.end() || position->second < 0 || position->second >= static_cast<int>(m.accessors.size()) ||
+    if (position == prim.attributes.end() || position->second < 0 ||
+        position->second >= static_cast<int>(m.accessors.size()) ||
         m.accessors[accessor].count == m.accessors[position->second].count)
       return Status::ok();
     return file_error(path, "accessor " + std::to_string(accessor) + " (" + what + ") has " +

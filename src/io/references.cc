@@ -16,12 +16,15 @@ constexpr int kLastPrimitiveMode = 6;
 // one of the `count` objects.
 Status check_index(int index, size_t count, const std::string& who, const char* kind, const std::string& path) {
   if (index == -1 || (index >= 0 && static_cast<size_t>(index) < count)) return Status::ok();
-  return file_error(path, who + " uses " + kind + " " + std::to_string(index) + ", which does not exist (the file has " +
-                              std::to_string(count) + " " + kind + (count == 1 ? "" : "s") + ")");
+  return file_error(path, who + " uses " + kind + " " + std::to_string(index) +
+                              ", which does not exist (the file has " + std::to_string(count) + " " + kind +
+                              (count == 1 ? "" : "s") + ")");
 }
 
 // The morph targets of a mesh (its first primitive's: all have as many).
-size_t target_count(const tinygltf::Mesh& mesh) { return mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size(); }
+size_t target_count(const tinygltf::Mesh& mesh) {
+  return mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size();
+}
 
 // A mesh's or a node's default morph weights: none, or one per morph target.
 Status check_weights(size_t weights, const tinygltf::Mesh& mesh, const std::string& who, const std::string& path) {
@@ -36,7 +39,8 @@ Status check_scenes(const tinygltf::Model& m, const std::string& path) {
     if (Status s = check_index(m.defaultScene, m.scenes.size(), "the document", "scene", path); !s.is_ok()) return s;
   for (size_t i = 0; i < m.scenes.size(); ++i)
     for (const int node : m.scenes[i].nodes)
-      if (Status s = check_index(node, m.nodes.size(), "scene " + std::to_string(i), "node", path); !s.is_ok()) return s;
+      if (Status s = check_index(node, m.nodes.size(), "scene " + std::to_string(i), "node", path); !s.is_ok())
+        return s;
   return Status::ok();
 }
 
@@ -54,8 +58,8 @@ Status check_nodes(const tinygltf::Model& m, const std::string& path) {
     }
   }
   for (size_t i = 0; i < m.skins.size(); ++i)
-    if (Status s = check_index(m.skins[i].skeleton, m.nodes.size(), "skin " + std::to_string(i) + " (its skeleton root)",
-                               "node", path);
+    if (Status s = check_index(m.skins[i].skeleton, m.nodes.size(),
+                               "skin " + std::to_string(i) + " (its skeleton root)", "node", path);
         !s.is_ok())
       return s;
   return Status::ok();
@@ -72,8 +76,9 @@ Status check_meshes(const tinygltf::Model& m, const std::string& path) {
         return file_error(path, who + " has mode " + std::to_string(prim.mode) + ", which glTF does not define (0 to " +
                                     std::to_string(kLastPrimitiveMode) + ")");
       if (prim.targets.size() != target_count(m.meshes[i]))
-        return file_error(path, who + " has " + std::to_string(prim.targets.size()) + " morph targets where primitive 0 has " +
-                                    std::to_string(target_count(m.meshes[i])) + ": a mesh's primitives have the same ones");
+        return file_error(
+            path, who + " has " + std::to_string(prim.targets.size()) + " morph targets where primitive 0 has " +
+                      std::to_string(target_count(m.meshes[i])) + ": a mesh's primitives have the same ones");
     }
   }
   return Status::ok();

@@ -22,8 +22,9 @@ StatusOr<JointExtras> read_joint_extras(const tinygltf::Model& m, int n, rig::Jo
   JointExtras out;
   const tinygltf::Value& extras = m.nodes[n].extras;
   auto bad = [&] {
-    return file_error(path, node_label(m, n) +
-                                ": extras.limits_deg must be [[xlo, xhi], [ylo, yhi], [zlo, zhi]] in degrees with lo <= hi");
+    return file_error(
+        path,
+        node_label(m, n) + ": extras.limits_deg must be [[xlo, xhi], [ylo, yhi], [zlo, zhi]] in degrees with lo <= hi");
   };
   // Judged as written: tinygltf's Value drops null, [] and {} (a joint would lose its limits).
   if (extras_number_table(m.nodes[n], "limits_deg", 3, 2) == WrittenMember::kOther) return bad();
@@ -33,7 +34,8 @@ StatusOr<JointExtras> read_joint_extras(const tinygltf::Model& m, int n, rig::Jo
     if (!v.IsArray() || v.ArrayLen() != 3) return bad();
     for (int a = 0; a < 3; ++a) {
       const tinygltf::Value& range = v.Get(a);
-      if (!range.IsArray() || range.ArrayLen() != 2 || !range.Get(0).IsNumber() || !range.Get(1).IsNumber()) return bad();
+      if (!range.IsArray() || range.ArrayLen() != 2 || !range.Get(0).IsNumber() || !range.Get(1).IsNumber())
+        return bad();
       const double lo = range.Get(0).GetNumberAsDouble(), hi = range.Get(1).GetNumberAsDouble();
       if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi) return bad();
       joint.limits[a].lo = lo * kDegToRad;

@@ -78,9 +78,13 @@ TEST_F(LoadErrors, MorphTargetsAreCheckedWhenTheFileIsRead) {
       p.json["meshes"][0]["weights"] = {0.0};
     };
   };
-  expect_variant_error(with_target([](GltfParts&) { return 99; }), {"accessor 99 (POSITION of " + target, "does not exist"});
-  expect_variant_error(with_target([](GltfParts&) { return 5; }), {"accessor 5 (POSITION of " + target, "MAT4 of float"});
-  expect_variant_error(with_target([](GltfParts& p) { return p.add_float_accessor({0, 0, 0, 0, 0, 0}, "VEC3", true); }),
+  expect_variant_error(with_target([](GltfParts&) { return 99; }),
+                       {"accessor 99 (POSITION of " + target, "does not exist"});
+  expect_variant_error(with_target([](GltfParts&) { return 5; }),
+                       {"accessor 5 (POSITION of " + target, "MAT4 of float"});
+  expect_variant_error(with_target([](GltfParts& p) {
+                         return p.add_float_accessor({0, 0, 0, 0, 0, 0}, "VEC3", true);
+                       }),
                        {"(POSITION of " + target + ") has 2 elements for 2100 vertices"});
 
   // A sound one (no displacement) loads, and a pose written from it keeps it.
@@ -129,7 +133,9 @@ TEST_F(LoadErrors, SparseMorphTargetsLoadAndBrokenOnesAreRefused) {
   ASSERT_EQ(sparse["count"], 2);
   const auto& view = written->json["bufferViews"][sparse["indices"]["bufferView"].get<int>()];
   uint32_t at[2];
-  std::memcpy(at, written->bin.data() + view.value("byteOffset", size_t(0)) + sparse["indices"].value("byteOffset", size_t(0)), 8);
+  std::memcpy(
+      at, written->bin.data() + view.value("byteOffset", size_t(0)) + sparse["indices"].value("byteOffset", size_t(0)),
+      8);
   EXPECT_EQ(at[0], 5u);
   EXPECT_EQ(at[1], 9u);
 }

@@ -209,9 +209,7 @@ TEST_F(LoadErrors, BrokenReferencesAreRefusedNamingThem) {
 // Morph weights and targets that do not agree, and a glTF version other than 2: the validator's
 // errors in every file Untangle would write from them.
 TEST_F(LoadErrors, MorphWeightsOffTheirTargetsAndOtherVersionsAreRefused) {
-  auto one_target = [](GltfParts& p) {
-    p.json["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", 0}}};
-  };
+  auto one_target = [](GltfParts& p) { p.json["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", 0}}}; };
   expect_variant_error(
       [&](GltfParts& p) {
         one_target(p);
@@ -236,7 +234,8 @@ TEST_F(LoadErrors, MorphWeightsOffTheirTargetsAndOtherVersionsAreRefused) {
 // another way is refused by name, where before the file loaded and its skin read as zeros; one of
 // materials or textures, which Untangle carries over untouched, is not.
 TEST_F(LoadErrors, RequiredExtensionsUntangleDoesNotReadAreRefused) {
-  for (const char* extension : {"KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization", "EXT_unknown"}) {
+  for (const char* extension :
+       {"KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization", "EXT_unknown"}) {
     SCOPED_TRACE(extension);
     expect_variant_error(
         [&](GltfParts& p) {
