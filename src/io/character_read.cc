@@ -156,6 +156,7 @@ StatusOr<Character> load_character(const std::string& path, const std::vector<Li
   ch.path = path;
   ch.notes = doc->notes;
 
+  if (Status s = check_declarations(m, path); !s.is_ok()) return s;
   if (Status s = check_node_values(m, path); !s.is_ok()) return s;
   if (Status s = check_references(m, path); !s.is_ok()) return s;
   if (Status s = check_accessor_uses(m, path); !s.is_ok()) return s;

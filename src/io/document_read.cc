@@ -316,28 +316,6 @@ Status check_json_text(const char* text, size_t size, int max_joints, const std:
   return Status::ok();
 }
 
-// An extension a file requires changes what its data means; a reader that does not know it must
-// refuse the file (glTF 2.0, 3.12). Untangle carries materials, textures and lights over untouched,
-// so extensions of those alone may be required; any other (compressed or quantized geometry,
-// compressed buffers, one Untangle has never heard of) would have it read the skin or the keys
-// wrong, or write a file that claims what it no longer holds.
-bool carried_untouched(const std::string& extension) {
-  for (const char* prefix : {"KHR_materials_", "KHR_texture_", "EXT_texture_", "KHR_lights_punctual"})
-    if (extension.rfind(prefix, 0) == 0) return true;
-  return false;
-}
-
-Status check_required_extensions(const tinygltf::Model& m, const std::string& path) {
-  for (const std::string& extension : m.extensionsRequired) {
-    if (std::find(m.extensionsUsed.begin(), m.extensionsUsed.end(), extension) == m.extensionsUsed.end())
-      return file_error(path, "requires the extension " + extension + " without listing it in extensionsUsed");
-    if (!carried_untouched(extension))
-      return file_error(path, "requires the glTF extension " + extension +
-                                  ", which Untangle does not read (export the file without it)");
-  }
-  return Status::ok();
-}
-
 }  // namespace
 
 StatusOr<std::shared_ptr<Document>> read_document(const std::string& path, int max_joints) {
@@ -390,11 +368,6 @@ StatusOr<std::shared_ptr<Document>> read_document(const std::string& path, int m
   }
   if (!files.refusal.empty()) return file_error(path, files.refusal);
   if (!ok) return file_error(path, "not a valid glTF file: " + trim(err.empty() ? warn : err));
-  // A glTF 2 file says so in asset.version ("2.0"); another major version is a format this reader
-  // does not know, and writing it back would keep the claim.
-  if (doc->model.asset.version.rfind("2.", 0) != 0)
-    return file_error(path, "asset.version is \"" + doc->model.asset.version + "\": Untangle reads glTF 2.0");
-  if (Status s = check_required_extensions(doc->model, path); !s.is_ok()) return s;
   if (!warn.empty()) doc->notes.push_back("glTF parser: " + trim(warn));
   return doc;
 }

@@ -1,5 +1,6 @@
 #include "io/references.h"
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -106,7 +107,37 @@ Status check_materials(const tinygltf::Model& m, const std::string& path) {
   return Status::ok();
 }
 
+// An extension a file requires changes what its data means; a reader that does not know it must
+// refuse the file (glTF 2.0, 3.12). Untangle carries materials, textures and lights over untouched,
+// so extensions of those alone may be required; any other (compressed or quantized geometry,
+// compressed buffers, one Untangle has never heard of) would have it read the skin or the keys
+// wrong, or write a file that claims what it no longer holds.
+bool carried_untouched(const std::string& extension) {
+  for (const char* prefix : {"KHR_materials_", "KHR_texture_", "EXT_texture_", "KHR_lights_punctual"})
+    if (extension.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+Status check_required_extensions(const tinygltf::Model& m, const std::string& path) {
+  for (const std::string& extension : m.extensionsRequired) {
+    if (std::find(m.extensionsUsed.begin(), m.extensionsUsed.end(), extension) == m.extensionsUsed.end())
+      return file_error(path, "requires the extension " + extension + " without listing it in extensionsUsed");
+    if (!carried_untouched(extension))
+      return file_error(path, "requires the glTF extension " + extension +
+                                  ", which Untangle does not read (export the file without it)");
+  }
+  return Status::ok();
+}
+
 }  // namespace
+
+Status check_declarations(const tinygltf::Model& model, const std::string& path) {
+  // A glTF 2 file says so in asset.version ("2.0"); another major version is a format this reader
+  // does not know, and writing it back would keep the claim.
+  if (model.asset.version.rfind("2.", 0) != 0)
+    return file_error(path, "asset.version is \"" + model.asset.version + "\": Untangle reads glTF 2.0");
+  return check_required_extensions(model, path);
+}
 
 Status check_references(const tinygltf::Model& model, const std::string& path) {
   for (auto check : {check_scenes, check_nodes, check_meshes, check_materials})
