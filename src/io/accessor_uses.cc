@@ -142,17 +142,31 @@ Status check_animations(const tinygltf::Model& m, const std::string& path) {
       if (sampler < 0 || sampler >= static_cast<int>(anim.samplers.size())) continue;  // read_animations names it
       const tinygltf::AnimationSampler& s = anim.samplers[sampler];
       const std::string label = "animation " + std::to_string(a) + " sampler " + std::to_string(sampler);
+      const std::string& target = anim.channels[c].target_path;
+      // A path glTF does not define (or an extension's) is carried over as it is, its values of any type.
+      const bool known = target == "translation" || target == "rotation" || target == "scale" || target == "weights";
       if (auto in = check_accessor(m, s.input, time_spec, path, "key times of " + label); !in.is_ok()) return in.status();
-      auto out = check_accessor(m, s.output, output_spec(anim.channels[c].target_path), path, "values of " + label);
+      auto out = check_accessor(m, s.output, known ? output_spec(target) : AccessorSpec{}, path, "values of " + label);
       if (!out.is_ok()) return out.status();
       const size_t keys = m.accessors[s.input].count, values = m.accessors[s.output].count;
-      const size_t per_key = s.interpolation == "CUBICSPLINE" ? 3 : 1;
-      // A weights channel holds one value per morph target per key: a multiple of the keys.
-      const bool fits = anim.channels[c].target_path == "weights" ? keys > 0 && values % (per_key * keys) == 0
-                                                                  : values == per_key * keys;
-      if (!fits)
+      size_t per_key = s.interpolation == "CUBICSPLINE" ? 3 : 1;
+      std::string of_what = " keys";
+      if (target == "weights") {
+        // One value per morph target per key, of a node that has them.
+        const int node = anim.channels[c].target_node;
+        if (node < 0 || node >= static_cast<int>(m.nodes.size())) continue;  // read_animations names it
+        const int mesh = m.nodes[node].mesh;
+        const size_t morphs = mesh >= 0 && mesh < static_cast<int>(m.meshes.size()) ? morph_target_count(m.meshes[mesh]) : 0;
+        if (morphs == 0)
+          return file_error(path, "animation " + std::to_string(a) + " channel " + std::to_string(c) +
+                                      " animates the morph weights of " + node_label(m, node) +
+                                      ", which has no morph targets");
+        per_key *= morphs;
+        of_what = " keys of " + std::to_string(morphs) + " morph targets";
+      }
+      if (values != per_key * keys)
         return file_error(path, "accessor " + std::to_string(s.output) + " (values of " + label + ") has " +
-                                    std::to_string(values) + " elements for " + std::to_string(keys) + " keys");
+                                    std::to_string(values) + " elements for " + std::to_string(keys) + of_what);
     }
   }
   return Status::ok();

@@ -50,4 +50,9 @@ inline std::string mesh_label(const tinygltf::Model& model, size_t mesh) {
   return "mesh " + std::to_string(mesh) + (name.empty() ? "" : " '" + name + "'");
 }
 
+// The morph targets of a mesh: its first primitive's (all of a mesh's primitives have as many).
+inline size_t morph_target_count(const tinygltf::Mesh& mesh) {
+  return mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size();
+}
+
 }  // namespace untangle::io

@@ -22,14 +22,9 @@ Status check_index(int index, size_t count, const std::string& who, const char* 
                               (count == 1 ? "" : "s") + ")");
 }
 
-// The morph targets of a mesh (its first primitive's: all have as many).
-size_t target_count(const tinygltf::Mesh& mesh) {
-  return mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size();
-}
-
 // A mesh's or a node's default morph weights: none, or one per morph target.
 Status check_weights(size_t weights, const tinygltf::Mesh& mesh, const std::string& who, const std::string& path) {
-  const size_t targets = target_count(mesh);
+  const size_t targets = morph_target_count(mesh);
   if (weights == 0 || weights == targets) return Status::ok();
   return file_error(path, who + " has " + std::to_string(weights) + " morph weights for " + std::to_string(targets) +
                               (targets == 1 ? " morph target" : " morph targets"));
@@ -76,10 +71,10 @@ Status check_meshes(const tinygltf::Model& m, const std::string& path) {
       if (prim.mode < -1 || prim.mode > kLastPrimitiveMode)
         return file_error(path, who + " has mode " + std::to_string(prim.mode) + ", which glTF does not define (0 to " +
                                     std::to_string(kLastPrimitiveMode) + ")");
-      if (prim.targets.size() != target_count(m.meshes[i]))
+      if (prim.targets.size() != morph_target_count(m.meshes[i]))
         return file_error(
             path, who + " has " + std::to_string(prim.targets.size()) + " morph targets where primitive 0 has " +
-                      std::to_string(target_count(m.meshes[i])) + ": a mesh's primitives have the same ones");
+                      std::to_string(morph_target_count(m.meshes[i])) + ": a mesh's primitives have the same ones");
     }
   }
   return Status::ok();

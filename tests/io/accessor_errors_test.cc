@@ -140,6 +140,42 @@ TEST_F(LoadErrors, SparseMorphTargetsLoadAndBrokenOnesAreRefused) {
   EXPECT_EQ(at[1], 9u);
 }
 
+// Animation channels Untangle does not read but writes back: morph weights need a node whose mesh
+// has morph targets, one value per target per key; a path glTF does not define is carried over
+// (the validator warns about it), where before its values were judged as a translation's and the
+// file refused with a message about the accessor's type.
+TEST_F(LoadErrors, WeightChannelsMatchTheirTargetsAndUnknownPathsAreCarried) {
+  auto channel = [](const std::string& target_path, int node, std::vector<float> values) {
+    return [=](GltfParts& p) {
+      const int times = p.add_float_accessor({0.f, 1.f}, "SCALAR", true);
+      const int out = p.add_float_accessor(values, "SCALAR");
+      p.json["animations"] = {{{"samplers", {{{"input", times}, {"output", out}}}},
+                               {"channels", {{{"sampler", 0}, {"target", {{"node", node}, {"path", target_path}}}}}}}};
+    };
+  };
+  auto with_target = [](GltfParts& p) {
+    p.json["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", 0}}};
+    p.json["meshes"][0]["weights"] = {0.0};
+  };
+  expect_variant_error(channel("weights", 0, {0.f, 1.f}),
+                       {"animation 0 channel 0 animates the morph weights of node 0 'Hips', which has no morph targets"});
+  expect_variant_error(
+      [&](GltfParts& p) {
+        with_target(p);
+        channel("weights", 22, {0.f, 1.f, 0.f, 1.f})(p);  // node 22 holds the mesh
+      },
+      {"has 4 elements for 2 keys of 1 morph targets"});
+  const std::optional<GltfParts> weights = written_back([&](GltfParts& p) {
+    with_target(p);
+    channel("weights", 22, {0.f, 1.f})(p);
+  });
+  ASSERT_TRUE(weights);
+  EXPECT_EQ(weights->json["animations"][0]["channels"][0]["target"]["path"], "weights");
+  const std::optional<GltfParts> unknown = written_back(channel("wiggle", 3, {0.f, 1.f}));
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(unknown->json["animations"][0]["channels"][0]["target"]["path"], "wiggle");
+}
+
 TEST_F(LoadErrors, BufferViewPastItsBuffer) {
   expect_variant_error([](GltfParts& p) { p.json["bufferViews"][3]["byteOffset"] = 140000; }, {"buffer view 3"});
 }
