@@ -291,7 +291,13 @@ Status build_character_gltf(const mesh::CharacterModel& model, const std::string
       m.bufferViews[m.accessors[id].bufferView].target = TINYGLTF_TARGET_ARRAY_BUFFER;
     m.bufferViews[m.accessors[prim.indices].bufferView].target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
     prim.material = 0;
-    skin.skeleton = control ? control_node : first_joint_node;
+    // The skin's common root (glTF: an ancestor of all its joints): the control bone or the first
+    // joint, unless a helper of the skin hangs beside them (a parentless IK target), which only the
+    // armature holds too (none without one).
+    bool loose_helper = false;
+    for (const int o : order)
+      if (o <= -2 && style.helpers[-2 - o].parent.empty()) loose_helper = true;
+    skin.skeleton = loose_helper ? top_node : control ? control_node : first_joint_node;
     skin.inverseBindMatrices = add_accessor(m, append_view(m, ibm.data(), ibm.size() * 4), TINYGLTF_COMPONENT_TYPE_FLOAT,
                                             TINYGLTF_TYPE_MAT4, order.size());
     m.skins.push_back(skin);

@@ -15,6 +15,7 @@
 #include "io/character_write.h"
 #include "mesh/default_character.h"
 #include "rig/body.h"
+#include "validator_run.h"
 
 namespace untangle {
 namespace {
@@ -114,22 +115,9 @@ TEST(DefaultCharacter, SkinIsAClosedOutwardSurfaceWithValidWeights) {
 }
 
 TEST(DefaultCharacter, PassesTheKhronosValidator) {
-  const std::string node = NODE_PROGRAM;
-  const bool required = std::getenv("CI") != nullptr;
-  if (node.empty() || node.find("NOTFOUND") != std::string::npos ||
-      !fs::exists(fs::path(UNTANGLE_TOOLS_DIR) / "node_modules" / "gltf-validator")) {
-    if (required) FAIL() << "node or gltf-validator missing: run third_party/install-deps.sh";
-    GTEST_SKIP() << "node or gltf-validator missing: run third_party/install-deps.sh";
-  }
-  const std::string log = temp_file("validate.log");
-  const std::string command = "'" + node + "' '" + UNTANGLE_TOOLS_DIR + "/validate.mjs' '" + kAsset + "' > '" + log + "' 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text.str();
-  EXPECT_NE(text.str().find(" 0 errors, 0 warnings"), std::string::npos) << text.str();
-  fs::remove_all(fs::path(log).parent_path());
+  if (!test::validator_ready()) GTEST_SKIP() << "node or gltf-validator missing: run third_party/install-deps.sh";
+  const std::string report = test::validator_report(kAsset);
+  EXPECT_NE(report.find(" 0 errors, 0 warnings"), std::string::npos) << report;
 }
 
 }  // namespace

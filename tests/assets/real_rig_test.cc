@@ -11,6 +11,7 @@
 #include "rig/skin_coverage.h"
 #include "solver/energy.h"
 #include "support/real_rigs.h"
+#include "validator_run.h"
 
 namespace untangle {
 namespace {
@@ -69,6 +70,26 @@ namespace {
 
 // The same character read from a pose file whose root has turned and moved (as every frame of an
 // animation has it): its capsules are a property of the character, not of the pose.
+// Every layout as written is valid glTF: no validator error (its warnings are the layouts' own,
+// such as a skinned mesh under the armature). The IK rig's skin named its control bone as its
+// skeleton root while its IK targets hung beside it, which the validator calls an error.
+class RealRigFiles : public ::testing::TestWithParam<int> {};
+
+TEST_P(RealRigFiles, PassTheKhronosValidator) {
+  if (!test::validator_ready()) GTEST_SKIP() << "node or gltf-validator missing: run third_party/install-deps.sh";
+  const testing::ExporterStyle e = testing::exporter_styles()[GetParam()];
+  test::TempDir dir("real_rig_valid");
+  const std::string file = testing::write_rig(testing::fingered_rig_model(), e.style, dir.path, e.name);
+  const std::string report = test::validator_report(file);
+  EXPECT_NE(report.find(" 0 errors,"), std::string::npos) << e.name << ": " << report;
+}
+
+INSTANTIATE_TEST_SUITE_P(Exporters, RealRigFiles,
+                         ::testing::Range(0, static_cast<int>(testing::exporter_styles().size())),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return testing::exporter_styles()[info.param].name;
+                         });
+
 class RealRigCapsules : public ::testing::TestWithParam<int> {};
 
 TEST_P(RealRigCapsules, DoNotDependOnWhereTheRootIs) {
