@@ -8,7 +8,9 @@ Skeleton::Skeleton(std::vector<Joint> joints, const Eigen::Isometry3d& root_fram
     : joints_(std::move(joints)), root_frame_(root_frame) {
   const int n = joint_count();
   children_.assign(n, {});
-  free_.assign(3 * n, false);
+  free_.assign(3 * n, 0);
+  lower_.resize(3 * n);
+  upper_.resize(3 * n);
   turned_axes_.assign(n, false);
   for (int j = 0; j < n; ++j) {
     const int p = joints_[j].parent;
@@ -16,9 +18,13 @@ Skeleton::Skeleton(std::vector<Joint> joints, const Eigen::Isometry3d& root_fram
     assert(p < j && "joints must be in topological order");
     if (p >= 0) children_[p].push_back(j);
     turned_axes_[j] = !has_identity_axes(joints_[j]);
+    for (int a = 0; a < 3; ++a) {
+      lower_[3 * j + a] = joints_[j].limits[a].lo;
+      upper_[3 * j + a] = joints_[j].limits[a].hi;
+    }
     for (int a = 0; a < 3 && j > 0; ++a) {
       const bool moves = !joints_[j].fixed && !joints_[j].limits[a].locked();
-      free_[3 * j + a] = moves;
+      free_[3 * j + a] = moves ? 1 : 0;
       free_count_ += moves ? 1 : 0;
     }
   }

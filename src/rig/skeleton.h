@@ -62,10 +62,10 @@ class Skeleton {
   bool has_turned_axes(int j) const { return turned_axes_[j]; }
 
   // Whether coordinate k of q may move (root and locked axes may not).
-  bool is_free(int k) const { return free_[k]; }
+  bool is_free(int k) const { return free_[k] != 0; }
   // Box limits of coordinate k (infinite when free of limits).
-  double lower(int k) const { return joints_[k / 3].limits[k % 3].lo; }
-  double upper(int k) const { return joints_[k / 3].limits[k % 3].hi; }
+  double lower(int k) const { return lower_[k]; }
+  double upper(int k) const { return upper_[k]; }
   int free_count() const { return free_count_; }
 
   // True when `ancestor` lies on the path from `j` to the root (j itself included).
@@ -74,7 +74,11 @@ class Skeleton {
  private:
   std::vector<Joint> joints_;
   std::vector<std::vector<int>> children_;
-  std::vector<bool> free_;
+  // Per coordinate, laid out flat: the solver reads them for every coordinate of every step
+  // (the projection's active set, the step's room to the limits), where a bit vector and the
+  // joint's limits behind a division by 3 were a tenth of an interpolation step's own work.
+  std::vector<char> free_;
+  std::vector<double> lower_, upper_;
   std::vector<bool> turned_axes_;
   int free_count_ = 0;
   Eigen::Isometry3d root_frame_ = Eigen::Isometry3d::Identity();

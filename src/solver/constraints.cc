@@ -8,11 +8,18 @@ namespace untangle::solver {
 
 namespace {
 
+// Radians within which a coordinate counts as at its limit.
+constexpr double kAtBound = 1e-9;
+bool at_lower_bound(const rig::Skeleton& skeleton, const VecX& q, int k) {
+  return q[k] <= skeleton.lower(k) + kAtBound;
+}
+bool at_upper_bound(const rig::Skeleton& skeleton, const VecX& q, int k) {
+  return q[k] >= skeleton.upper(k) - kAtBound;
+}
+
 // True when coordinate k sits at (or beyond) a limit and `direction` pushes it further out.
 bool pushes_past_limit(const rig::Skeleton& skeleton, const VecX& q, int k, double direction) {
-  constexpr double kAtBound = 1e-9;
-  return (direction < 0.0 && q[k] <= skeleton.lower(k) + kAtBound) ||
-         (direction > 0.0 && q[k] >= skeleton.upper(k) - kAtBound);
+  return (direction < 0.0 && at_lower_bound(skeleton, q, k)) || (direction > 0.0 && at_upper_bound(skeleton, q, k));
 }
 
 // Minimum-norm change of x (restricted to `active` columns) so that A x = b: x - A^T (A A^T)^+ (A x - b).
@@ -52,24 +59,39 @@ Projection project_step(const rig::Skeleton& skeleton, const rig::JointFrames& f
     c.segment<3>(3 * i) = -options.alpha * (frames.position[pins[i].joint] - pins[i].target);
   }
   // Chars, set in plain loops without a branch: a vector<bool> set bit by bit behind `||` was most
-  // of this function's time.
+  // of this function's time. `held_list` names the same coordinates, so that zeroing them walks the
+  // few held instead of all.
   std::vector<char> held(n);
   for (int k = 0; k < n; ++k) held[k] = !skeleton.is_free(k);
   if (!options.movable.empty())
     for (int k = 0; k < n; ++k) held[k] |= !options.movable[k];
+  std::vector<int> held_list;
+  held_list.reserve(n);
+  for (int k = 0; k < n; ++k)
+    if (held[k]) held_list.push_back(k);
+  // Only a coordinate at a bound can be pushed past it, and steps stop at the limits
+  // (limit_fraction), so few are: the active set's rounds look at those alone.
+  std::vector<int> at_bound;
+  at_bound.reserve(n);
+  for (int k = 0; k < n; ++k)
+    if (!held[k] && (at_lower_bound(skeleton, q, k) || at_upper_bound(skeleton, q, k))) at_bound.push_back(k);
 
   Projection out;
   // Active set: holds every coordinate the step x pushes past a limit; true if any was added.
   auto hold_new_limits = [&](const VecX& x) {
     bool changed = false;
-    for (int k = 0; k < n; ++k) {
+    for (int k : at_bound) {
       if (!held[k] && pushes_past_limit(skeleton, q, k, x[k])) {
         held[k] = true;
+        held_list.push_back(k);
         changed = true;
         ++out.active_limits;
       }
     }
     return changed;
+  };
+  auto zero_held = [&](VecX& x) {
+    for (int k : held_list) x[k] = 0.0;
   };
   // Without pins the projection is one row at most: closed form, no matrices (the interpolation's
   // hot path).
@@ -77,12 +99,10 @@ Projection project_step(const rig::Skeleton& skeleton, const rig::JointFrames& f
   auto solve_unpinned = [&](const VecX& start, bool with_energy_row) {
     VecX x = start;
     for (int round = 0; round < 8; ++round) {
-      for (int k = 0; k < n; ++k)
-        if (held[k]) x[k] = 0.0;
+      zero_held(x);
       if (with_energy_row) {
         g = *gradient;
-        for (int k = 0; k < n; ++k)
-          if (held[k]) g[k] = 0.0;
+        zero_held(g);
         const double gg = g.squaredNorm();
         if (gg < 1e-20) {
           out.energy_row_singular = true;
@@ -94,8 +114,7 @@ Projection project_step(const rig::Skeleton& skeleton, const rig::JointFrames& f
       if (!hold_new_limits(x)) break;
       x = start;
     }
-    for (int k = 0; k < n; ++k)
-      if (held[k]) x[k] = 0.0;
+    zero_held(x);
     return x;
   };
   auto solve = [&](const VecX& start, bool with_energy_row) {
