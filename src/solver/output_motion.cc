@@ -21,6 +21,7 @@ OutputMotion shape_output_motion(const rig::Skeleton& skeleton, const rig::Body&
   out.smoothed = options.smooth;
   SmoothOptions smoothing;
   smoothing.pins = options.pins;
+  smoothing.corner_threshold_deg = options.corner_threshold_deg;
   out.motion.frames = out.smoothed ? smooth_path(skeleton, body, raw_path, spacing, smoothing) : plain;
   out.keys = rig::keyed_from_motion(skeleton, out.motion);
   // Smoothing that leaves a corner sharper than the unsmoothed motion's (pins can hold a shortcut's

@@ -12,6 +12,7 @@
 #include "rig/skeleton.h"
 #include "solver/certify.h"
 #include "solver/path_metrics.h"
+#include "solver/smooth.h"
 
 namespace untangle::solver {
 
@@ -19,6 +20,7 @@ struct OutputMotionOptions {
   double fps = 30.0;
   double speed = 1.5;    // joint-coordinate radians per second
   bool smooth = true;
+  double corner_threshold_deg = SmoothOptions{}.corner_threshold_deg;  // frames turning more are relaxed
   std::vector<rig::Pin> pins;  // the run's pins: smoothing holds them (see SmoothOptions::pins)
 };
 

@@ -18,6 +18,15 @@ namespace {
 
 // Capsule growth tried for the route, in margins (each capsule grows by this, a pair by twice it).
 constexpr double kGrowths[] = {0.5, 0.25, 0.0};
+// The route's frames are relaxed until none turns by more than this (degrees), where a motion
+// written by the CLI may turn by 5. Keyed into a clip and slerped, a frame turning by theta at
+// speed v changes the velocity by v theta at its key, and the five-degree kinks of the slerp
+// repairs' fast limbs (up to 8.5 rad/s) read as jitter of their own, their directions alternating:
+// the six bench slerps' jitter went 16 -> 18, 0 -> 6, 16 -> 20, 16 -> 31, 16 -> 17 and 16 -> 15,
+// back-and-forth up to 0.25 rad/s. At one degree: 16, 1, 14, 13, 14 and 13 (slerp 1's one reversal
+// is 0.04 rad/s), back-and-forth 0.002-0.067 rad/s, no corner sharper, and each repair 0.87-1.40
+// times as long (2.2-3.6 s against 1.4-4.1 s).
+constexpr double kRouteCornerDeg = 1.0;
 // Interpolation step lengths tried for a route (radians; the first is the solver's default).
 constexpr double kRouteSteps[] = {0.05, 0.035, 0.07};
 
@@ -227,6 +236,7 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
   // (repair_smooth.cc).
   OutputMotionOptions shape;
   shape.smooth = pins.empty();
+  shape.corner_threshold_deg = kRouteCornerDeg;
   const OutputMotion shaped = make_output_motion(skeleton, grown, route.path, shape);
   if (!shaped.ok || shaped.motion.frames.size() < 2) return out;
   std::vector<VecX> path = shaped.motion.frames;

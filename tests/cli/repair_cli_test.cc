@@ -88,6 +88,10 @@ TEST_P(RepairBench, RepairsTheSlerpOfAPairWithLessChangeThanInterpolate) {
                                                 std::to_string(span["sharpest_corner_after"].get<double>()));
     RecordProperty("jitter", std::to_string(span["jitter_before"].get<int>()) + " -> " +
                                  std::to_string(span["jitter_after"].get<int>()));
+    // No jitter of its own: no more reversals than the slerp has, but for one (slerp 1's repair
+    // reverses once, by 0.04 rad/s, where the slerp never does). With its route relaxed to the
+    // output motion's five-degree corners four of the six repairs reversed 2-15 times more.
+    EXPECT_LE(span["jitter_after"].get<int>(), span["jitter_before"].get<int>() + 1);
     // No hitch: the slerp never strays (its back-and-forth is 0), and the repaired clip no more
     // than a tenth of the slerp's sharpest change of speed (a route timed into the slerp's second
     // checked limbs by 0.5-4 rad/s within a twelfth of a second before moves were held to it).
