@@ -25,7 +25,7 @@ constexpr double kGrowths[] = {0.5, 0.25, 0.0};
 // the six bench slerps' jitter went 16 -> 18, 0 -> 6, 16 -> 20, 16 -> 31, 16 -> 17 and 16 -> 15,
 // back-and-forth up to 0.25 rad/s. At one degree: 16, 1, 14, 13, 14 and 13 (slerp 1's one reversal
 // is 0.04 rad/s), back-and-forth 0.002-0.067 rad/s, no corner sharper, and each repair 0.87-1.40
-// times as long (2.2-3.6 s against 1.4-4.1 s).
+// times as long (1.7-3.6 s against 1.4-4.1 s).
 constexpr double kRouteCornerDeg = 1.0;
 // Interpolation step lengths tried for a route (radians; the first is the solver's default).
 constexpr double kRouteSteps[] = {0.05, 0.035, 0.07};
