@@ -18,8 +18,11 @@ namespace {
 constexpr int kSmoothPasses = 100;
 constexpr double kSmoothFractions[] = {1.0, 0.5, 0.25, 0.125, 0.0625};
 // Then blocks of this many neighbouring keys move together, for at most kBlockRounds rounds (see
-// ChangeSmoother::block_rounds).
-constexpr size_t kBlockWidths[] = {2, 3, 5, 8};
+// ChangeSmoother::block_rounds). The widest spans half a second of a 30 fps clip: on the crossed
+// legs the change wobbled over more keys than 8, and blocks up to 8 wide left it 11 reversals where
+// the clip has 4; with 16, 4 (13 wide: 5), for a change 7% larger (0.71 -> 0.75 rad at most) and
+// no corner sharper. The bench slerps' repairs read the same, slerp 3's a hair smoother.
+constexpr size_t kBlockWidths[] = {2, 3, 5, 8, 16};
 constexpr int kBlockRounds = 20;
 // A separation target no pair falls below: separation then only brings pins back.
 constexpr double kNoClearanceAsked = -1e9;
@@ -240,7 +243,8 @@ void ChangeSmoother::key_passes() {
 // 2.0 against the clip's 1.6. A block moved together toward the straight change between the keys
 // on either side takes such a kink out in one move. Jitter is counted here, since a block removes
 // a wobble whole: on the crossed legs the blocks left 26 reversals uncounted (25 key by key
-// alone), 15 held to the whole span's count, 8 held to their window's own (move_block).
+// alone), 15 held to the whole span's count, 8 held to their window's own (move_block), then 11,
+// and 4 once blocks could be 16 keys wide (kBlockWidths).
 void ChangeSmoother::block_rounds() {
   const size_t keys = motion_.times.size();
   // A block is tried again only once one of its keys or the keys either side has moved.
