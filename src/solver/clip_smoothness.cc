@@ -70,31 +70,43 @@ double back_and_forth_of(const Phase& v, int reach) {
   return most;
 }
 
-// The worst corner and back-and-forth of the grid's phases, the jitter of its own (clip_smoothness.h):
-// v[i][j] is joint j's velocity over one sample h from the i-th of kGridPhases instants a sample.
-ClipSmoothness measure_velocities(const std::vector<std::vector<Vec3>>& v, double h, double floor) {
-  ClipSmoothness out;
-  if (v.empty()) return out;
+// Joint j's worst corner (squared) and back-and-forth over the grid's phases and the jitter of its
+// own (clip_smoothness.h): v[i][j] is joint j's velocity over one sample h from the i-th of
+// kGridPhases instants a sample. `joint` is scratch.
+JointSmoothness measure_joint(const std::vector<std::vector<Vec3>>& v, size_t j, double h, double floor,
+                              std::vector<Vec3>& joint) {
+  JointSmoothness out;
   const int reach = back_and_forth_reach(h);
-  std::vector<Vec3> joint(v.size());  // one joint's velocities, contiguous
+  joint.resize(v.size());  // one joint's velocities, contiguous
+  for (size_t i = 0; i < v.size(); ++i) joint[i] = v[i][j];
+  for (size_t phase = 0; phase < static_cast<size_t>(kGridPhases) && phase < v.size(); ++phase) {
+    const Phase samples{joint.data() + phase, (v.size() - phase + kGridPhases - 1) / kGridPhases};
+    if (samples.size < 2) continue;
+    out.corner_squared = std::max(out.corner_squared, corner_squared(samples));
+    if (phase == 0) out.jitter += jitter_of(samples, floor);
+    out.back_and_forth = std::max(out.back_and_forth, back_and_forth_of(samples, reach));
+  }
+  return out;
+}
+
+ClipSmoothness combine(const std::vector<JointSmoothness>& joints) {
+  ClipSmoothness out;
   double corner2 = 0.0;
-  for (size_t j = 0; j < v.front().size(); ++j) {
-    for (size_t i = 0; i < v.size(); ++i) joint[i] = v[i][j];
-    for (size_t phase = 0; phase < static_cast<size_t>(kGridPhases) && phase < v.size(); ++phase) {
-      const Phase samples{joint.data() + phase, (v.size() - phase + kGridPhases - 1) / kGridPhases};
-      if (samples.size < 2) continue;
-      corner2 = std::max(corner2, corner_squared(samples));
-      if (phase == 0) out.jitter += jitter_of(samples, floor);
-      out.back_and_forth = std::max(out.back_and_forth, back_and_forth_of(samples, reach));
-    }
+  for (const JointSmoothness& s : joints) {
+    corner2 = std::max(corner2, s.corner_squared);
+    out.jitter += s.jitter;
+    out.back_and_forth = std::max(out.back_and_forth, s.back_and_forth);
   }
   out.sharpest_corner = std::sqrt(corner2);
   return out;
 }
 
+// A joint's angular velocity from rotation a to b over h seconds, in a's frame.
+Vec3 velocity_over(const Quat& a, const Quat& b, double h) { return rig::rotation_vector(a.conjugate() * b) / h; }
+
 std::vector<Vec3> velocities_between(const std::vector<Quat>& a, const std::vector<Quat>& b, double h) {
   std::vector<Vec3> v(a.size());
-  for (size_t j = 0; j < a.size(); ++j) v[j] = rig::rotation_vector(a[j].conjugate() * b[j]) / h;  // in a's frame
+  for (size_t j = 0; j < a.size(); ++j) v[j] = velocity_over(a[j], b[j], h);
   return v;
 }
 
@@ -129,24 +141,40 @@ ClipSmoothness NearSmoothness::measure(const rig::KeyedMotion& motion) {
   velocity_.clear();
   for (size_t i = 0; i + kGridPhases < at_.size(); ++i)
     velocity_.push_back(velocities_between(at_[i], at_[i + kGridPhases], grid_.h));
-  return measure_velocities(velocity_, grid_.h, floor_);
+  const size_t joints = at_.front().size();
+  joints_.assign(joints, {});
+  if (!velocity_.empty())
+    for (size_t j = 0; j < joints; ++j) joints_[j] = measure_joint(velocity_, j, grid_.h, floor_, scratch_);
+  return combine(joints_);
 }
 
 ClipSmoothness NearSmoothness::remeasure(const rig::KeyedMotion& motion) {
   if (at_.empty()) return measure(motion);
   // Keys strictly inside (t0, t1) change the motion there only: the instants outside, and the
   // velocities between two of them, are as measure() read them.
-  std::vector<bool> moved(at_.size(), false);
+  // A move turns only some joints: a joint whose rotation at every instant sampled again is the
+  // same to the bit keeps its velocities and its figures. Measuring smoothness is most of a
+  // repair's time (85% of bench slerp 4's, by perf); there a remeasure finds 15 of 22 joints
+  // turned on average, and the repair takes 4.0 s instead of 4.2 (the same clip to the byte).
+  const size_t joints = at_.front().size();
+  std::vector<char> moved(at_.size(), 0), changed(joints, 0);
   for (size_t i = 0; i < at_.size(); ++i) {
     const double t = instant(i);
     if (t > t0_ && t < t1_) {
-      at_[i] = sample_clip(motion, t);
-      moved[i] = true;
+      std::vector<Quat> now = sample_clip(motion, t);
+      for (size_t j = 0; j < joints; ++j)
+        if (now[j].coeffs() != at_[i][j].coeffs()) changed[j] = moved[i] = 1;
+      at_[i].swap(now);
     }
   }
-  for (size_t i = 0; i + kGridPhases < at_.size(); ++i)
-    if (moved[i] || moved[i + kGridPhases]) velocity_[i] = velocities_between(at_[i], at_[i + kGridPhases], grid_.h);
-  return measure_velocities(velocity_, grid_.h, floor_);
+  for (size_t i = 0; i + kGridPhases < at_.size(); ++i) {
+    if (!moved[i] && !moved[i + kGridPhases]) continue;
+    for (size_t j = 0; j < joints; ++j)
+      if (changed[j]) velocity_[i][j] = velocity_over(at_[i][j], at_[i + kGridPhases][j], grid_.h);
+  }
+  for (size_t j = 0; j < joints; ++j)
+    if (changed[j]) joints_[j] = measure_joint(velocity_, j, grid_.h, floor_, scratch_);
+  return combine(joints_);
 }
 
 ClipSmoothness measure_smoothness(const rig::KeyedMotion& clip, double ta, double tb, double floor) {

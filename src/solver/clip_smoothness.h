@@ -53,6 +53,14 @@ constexpr double kJitterComparable = 0.1;
 // 6 Hz below which biomechanics keeps human motion when it filters motion capture.
 constexpr double kBackAndForthWindow = 1.0 / 12.0;
 
+// One joint's part of a ClipSmoothness: its sharpest corner squared (rad/s squared), its jitter
+// and its back-and-forth.
+struct JointSmoothness {
+  double corner_squared = 0.0;
+  int jitter = 0;
+  double back_and_forth = 0.0;
+};
+
 struct ClipSmoothness {
   double sharpest_corner = 0.0;  // rad/s: the largest change of one joint's angular velocity between samples
   int jitter = 0;                // reversals of joints' velocity changes (summed over joints)
@@ -92,6 +100,8 @@ class NearSmoothness {
   double instant(size_t i) const;             // the time of at_[i]
   std::vector<std::vector<Quat>> at_;         // per instant, kGridPhases a sample: every joint's rotation
   std::vector<std::vector<Vec3>> velocity_;   // per instant but the last sample's: every joint's velocity over a sample
+  std::vector<JointSmoothness> joints_;       // per joint, of at_
+  std::vector<Vec3> scratch_;                 // one joint's velocities
 };
 
 // The clip's local rotations at time t, as glTF plays it (slerp or hold between keys).
