@@ -60,6 +60,7 @@ untangle_test_module(io_tests
 target_compile_definitions(io_tests PRIVATE
   NODE_PROGRAM="${NODE_PROGRAM}"
   UNTANGLE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tests/tools")
+target_include_directories(io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/validator_run.h
 
 # End to end through the built untangle-cli on the real benchmark (../shared/bench).
 untangle_test_module(cli_tests

@@ -3,19 +3,14 @@
 // through the Khronos validator.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "io/character.h"
 #include "io/character_write.h"
 #include "mesh/default_character.h"
 #include "rig/body.h"
-#include "validator_run.h"
+#include "support/validator_run.h"
 
 namespace untangle {
 namespace {

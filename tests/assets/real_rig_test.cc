@@ -11,7 +11,7 @@
 #include "rig/skin_coverage.h"
 #include "solver/energy.h"
 #include "support/real_rigs.h"
-#include "validator_run.h"
+#include "support/validator_run.h"
 
 namespace untangle {
 namespace {
@@ -68,8 +68,6 @@ INSTANTIATE_TEST_SUITE_P(Exporters, RealRig, ::testing::Range(0, static_cast<int
 namespace untangle {
 namespace {
 
-// The same character read from a pose file whose root has turned and moved (as every frame of an
-// animation has it): its capsules are a property of the character, not of the pose.
 // Every layout as written is valid glTF: no validator error (its warnings are the layouts' own,
 // such as a skinned mesh under the armature). The IK rig's skin named its control bone as its
 // skeleton root while its IK targets hung beside it, which the validator calls an error.
@@ -90,6 +88,8 @@ INSTANTIATE_TEST_SUITE_P(Exporters, RealRigFiles,
                            return testing::exporter_styles()[info.param].name;
                          });
 
+// The same character read from a pose file whose root has turned and moved (as every frame of an
+// animation has it): its capsules are a property of the character, not of the pose.
 class RealRigCapsules : public ::testing::TestWithParam<int> {};
 
 TEST_P(RealRigCapsules, DoNotDependOnWhereTheRootIs) {

@@ -4,14 +4,13 @@
 #include "io/bvh_import.h"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 
 #include "glb_edit.h"
 #include "rig/forward_kinematics.h"
 #include "support/bvh_take.h"
+#include "support/validator_run.h"
 
 namespace untangle::io {
 namespace {
@@ -202,19 +201,11 @@ TEST(BvhImport, ASkeletonThatIsNoHumanGetsCapsulesByBoneLength) {
 class BvhValidator : public ::testing::Test {};
 
 TEST_F(BvhValidator, TheImportedCharacterHasNoErrorsWarningsOrInfos) {
-  const std::string node = NODE_PROGRAM;
-  if (node.empty() || node.find("NOTFOUND") != std::string::npos ||
-      !std::filesystem::exists(std::filesystem::path(UNTANGLE_TOOLS_DIR) / "node_modules" / "gltf-validator")) {
-    if (std::getenv("CI")) FAIL() << "the glTF validator is not installed: run third_party/install-deps.sh";
-    GTEST_SKIP() << "the glTF validator is not installed: run third_party/install-deps.sh";
-  }
+  if (!test::validator_ready()) GTEST_SKIP() << "node or gltf-validator missing: run third_party/install-deps.sh";
   const std::string dir = test::make_temp_dir("bvh-validate");
   const std::string file = dir + "/take.glb";
   ASSERT_TRUE(save_bvh_import(import_ok({}), "take", file).is_ok());
-  const std::string log = file + ".log";
-  const int status = std::system(("'" + node + "' '" + UNTANGLE_TOOLS_DIR + "/validate.mjs' '" + file + "' > '" + log + "' 2>&1").c_str());
-  const std::string out = test::read_text(log);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
+  const std::string out = test::validator_report(file);
   EXPECT_NE(out.find("0 errors, 0 warnings, 0 infos"), std::string::npos) << out;
   std::filesystem::remove_all(dir);
 }

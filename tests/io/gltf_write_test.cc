@@ -22,7 +22,6 @@ using test::GltfParts;
 using test::GltfWrite;
 using test::load_ok;
 
-
 TEST_F(GltfWrite, SavePoseRoundTripsBothFormats) {
   for (const char* name : {"/pose.glb", "/pose.gltf"}) {
     const std::string path = dir_ + name;

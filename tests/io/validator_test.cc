@@ -3,13 +3,11 @@
 // (third_party/install-deps.sh installs it).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 
 #include "glb_edit.h"
 #include "io/character.h"
+#include "support/validator_run.h"
 
 namespace untangle::io {
 namespace {
@@ -19,37 +17,15 @@ namespace fs = std::filesystem;
 class Validator : public ::testing::Test {
  protected:
   void SetUp() override {
-    // On CI the validator must be there (install-deps.sh installs it): a skip would hide a broken
-    // install. A developer without node gets a skip that says how to get it.
-    const bool required = std::getenv("CI") != nullptr;
-    const std::string node = NODE_PROGRAM;
-    if (node.empty() || node.find("NOTFOUND") != std::string::npos) {
-      if (required) FAIL() << "node was not found by CMake";
-      GTEST_SKIP() << "node was not found by CMake";
-    }
-    if (!fs::exists(fs::path(UNTANGLE_TOOLS_DIR) / "node_modules" / "gltf-validator")) {
-      if (required) FAIL() << "gltf-validator is not installed: run third_party/install-deps.sh";
-      GTEST_SKIP() << "gltf-validator is not installed: run third_party/install-deps.sh";
-    }
+    if (!test::validator_ready()) GTEST_SKIP() << "node or gltf-validator missing: run third_party/install-deps.sh";
     dir_ = test::make_temp_dir("validate");
   }
   void TearDown() override {
     if (!dir_.empty()) fs::remove_all(dir_);
   }
 
-  // Runs the validator; its exit code (0: no error) and, in `log`, what it printed.
-  int validate(const std::string& file, std::string* log) {
-    const std::string out = file + ".log";
-    const std::string command = "'" + std::string(NODE_PROGRAM) + "' '" + UNTANGLE_TOOLS_DIR + "/validate.mjs' '" +
-                                file + "' > '" + out + "' 2>&1";
-    const int status = std::system(command.c_str());
-    *log = fs::exists(out) ? test::read_text(out) : "";
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
   void expect_valid(const std::string& file) {
-    std::string log;
-    EXPECT_EQ(validate(file, &log), 0) << log;
+    const std::string log = test::validator_report(file);
     EXPECT_NE(log.find(" 0 errors"), std::string::npos) << log;
   }
 
@@ -131,7 +107,7 @@ TEST_F(Validator, CatchesABrokenFile) {
                                {"channels", {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "rotation"}}}}}}}};
   parts.write_glb(dir_ + "/broken.glb");
   std::string log;
-  EXPECT_EQ(validate(dir_ + "/broken.glb", &log), 1) << log;
+  EXPECT_EQ(test::run_validator(dir_ + "/broken.glb", log), 1) << log;
 }
 
 }  // namespace
