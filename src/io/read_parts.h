@@ -33,11 +33,10 @@ struct RawSkin {
   std::vector<std::array<int, 3>> triangles; // #triangles
 };
 
-// What the node's extras, as the file writes them, hold as the member `key` (null, [] and {}
-// included, which tinygltf's Value drops; extras_json.cc): nothing, `rows` arrays of `columns`
-// numbers each, or something else.
-enum class WrittenMember { kAbsent, kTable, kOther };
-WrittenMember extras_number_table(const tinygltf::Node& node, const char* key, size_t rows, size_t columns);
+// Whether tinygltf's Value lost part of the member `key` of the node's extras as the file writes
+// them: a null, [] or {} anywhere in it, which the Value drops (extras_json.cc). The Value holds
+// the rest of the member as written.
+bool extras_dropped_in(const tinygltf::Node& node, const char* key);
 
 // Refuses a character whose skins list more than `max_joints` distinct joints (LoadLimits), before
 // any work that grows with the joints.

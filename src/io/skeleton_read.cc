@@ -26,8 +26,9 @@ StatusOr<JointExtras> read_joint_extras(const tinygltf::Model& m, int n, rig::Jo
         path,
         node_label(m, n) + ": extras.limits_deg must be [[xlo, xhi], [ylo, yhi], [zlo, zhi]] in degrees with lo <= hi");
   };
-  // Judged as written: tinygltf's Value drops null, [] and {} (a joint would lose its limits).
-  if (extras_number_table(m.nodes[n], "limits_deg", 3, 2) == WrittenMember::kOther) return bad();
+  // tinygltf's Value drops null, [] and {} (a joint would lose its limits, or its ranges shift to
+  // other axes): a member that held one is refused; the Value holds any other as written.
+  if (extras_dropped_in(m.nodes[n], "limits_deg")) return bad();
   if (!extras.IsObject()) return out;
   if (extras.Has("limits_deg")) {
     const tinygltf::Value& v = extras.Get("limits_deg");
