@@ -122,10 +122,13 @@ target_compile_definitions(app_flow_tests PRIVATE UNTANGLE_EDITOR="$<TARGET_FILE
 add_dependencies(app_flow_tests untangle)
 
 
-# --- the benchmark's peer planner (src/bench/rrt_peer.*, OMPL's RRT-Connect) on one real pair ---
+# --- the benchmark's peer planner (src/bench/rrt_peer.*, OMPL's RRT-Connect) on one real pair,
+# in process and as the command untangle-bench --peers times (untangle-bench-rrt) ---
 untangle_test_module(bench_tests
   SOURCES bench/rrt_peer_test.cc
   LIBS untangle_rrt_peer untangle_io)
+target_compile_definitions(bench_tests PRIVATE UNTANGLE_BENCH_RRT="$<TARGET_FILE:untangle-bench-rrt>")
+add_dependencies(bench_tests untangle-bench-rrt)
 
 # --- the module map: includes that would point up or leak heavy headers fail this test ---
 add_test(NAME ModuleMap.IncludesFollowTheMap

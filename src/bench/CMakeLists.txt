@@ -1,13 +1,18 @@
-# The peer planner (OMPL's RRT-Connect) in one library of one translation unit: OMPL and its Boost
-# headers are compiled there only, and only untangle-bench and its test link it.
+# The peer planner (OMPL's RRT-Connect) in one library, where rrt_peer.cc is the one translation
+# unit that compiles OMPL and its Boost headers; only the benchmarks and their test link it.
 find_package(ompl REQUIRED)
 # libompl itself only: OMPL_LIBRARIES also names Boost's development links (libboost_serialization.so,
 # ...), which Debian's libompl-dev does not install. libompl.so pulls in its Boost and ODE at load time.
 find_library(UNTANGLE_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
-add_library(untangle_rrt_peer STATIC rrt_peer.cc)
+add_library(untangle_rrt_peer STATIC rrt_peer.cc rrt_problem.cc)
 target_include_directories(untangle_rrt_peer SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(untangle_rrt_peer PUBLIC untangle_solver PRIVATE ${UNTANGLE_OMPL_LIBRARY})
+target_link_libraries(untangle_rrt_peer PUBLIC untangle_solver untangle_io PRIVATE ${UNTANGLE_OMPL_LIBRARY})
 target_compile_options(untangle_rrt_peer PRIVATE ${UNTANGLE_WARNINGS})
+# The peer as a command (rrt_command.cc), timed by --peers beside untangle-cli.
+add_executable(untangle-bench-rrt rrt_command.cc)
+target_link_libraries(untangle-bench-rrt PRIVATE untangle_rrt_peer)
+target_compile_options(untangle-bench-rrt PRIVATE ${UNTANGLE_WARNINGS})
+set_target_properties(untangle-bench-rrt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # --peers times untangle-cli's own interpolate pipeline (cli/interpolate_run.h), in process and as
 # the built executable.
@@ -15,7 +20,7 @@ add_executable(untangle-bench untangle_bench.cc bench_util.cc peers_bench.cc run
 target_link_libraries(untangle-bench PRIVATE untangle_io untangle_solver untangle_rrt_peer untangle_cli_commands)
 target_compile_options(untangle-bench PRIVATE ${UNTANGLE_WARNINGS})
 set_target_properties(untangle-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-add_dependencies(untangle-bench untangle-bench-plain untangle-bench-plain-sized untangle-cli)
+add_dependencies(untangle-bench untangle-bench-plain untangle-bench-plain-sized untangle-bench-rrt untangle-cli)
 # The start-up figures time untangle-cli (and untangle-cli-mesh) against a plain Eigen program
 # (startup_figures.h), all next to untangle-bench. The plain program comes twice, both built as a
 # plain program is (the shared C++ runtime): as it is (the solver only) and with every object of

@@ -9,6 +9,7 @@
 
 #include "bench/bench_util.h"
 #include "bench/rrt_peer.h"
+#include "bench/rrt_problem.h"
 #include "bench/run_command.h"
 #include "cli/interpolate_run.h"
 #include "rig/body.h"
@@ -37,7 +38,7 @@ struct OursRow {
 
 struct PeerRow {
   bool ok = false;
-  double ms = 0.0, plan_ms = 0.0, simplify_ms = 0.0;
+  double ms = 0.0, command_ms = 0.0, plan_ms = 0.0, simplify_ms = 0.0;
   double length = 0.0, corner = 0.0, clearance = 0.0;  // clearance: smallest over the path's states
   std::string status;
   bool repeatable = true;  // every run gave the same path
@@ -115,10 +116,12 @@ class OursTiming {
   std::vector<std::array<double, 5>> stages_;
 };
 
-// The peer's side: load both poses + plan + simplify, in process; the peer writes nothing.
+// The peer's side: load both poses + plan + simplify, in process and as untangle-bench-rrt (start-up
+// included); the peer writes nothing.
 class PeerTiming {
  public:
-  PeerTiming(std::string a, std::string b, const PeersOptions& options) : a_(std::move(a)), b_(std::move(b)) {
+  PeerTiming(std::string rrt_path, std::string a, std::string b, const PeersOptions& options)
+      : rrt_path_(std::move(rrt_path)), a_(std::move(a)), b_(std::move(b)) {
     rrt_.seed = options.seed;
     rrt_.time_limit = options.time_limit;
   }
@@ -126,16 +129,15 @@ class PeerTiming {
   // One run; `last` also measures the path (outside the timing). False when it found no path.
   bool run(bool last) {
     const auto start = Clock::now();
-    const io::Character a = load_or_die(a_);
-    const io::Character b = load_or_die(b_);
-    const StatusOr<VecX> qb = io::match_pose(a, b);
-    if (!qb.is_ok()) {
-      row_.status = qb.status().message();
+    const StatusOr<PeerProblem> problem = load_peer_problem(a_, b_);
+    if (!problem.is_ok()) {
+      row_.status = problem.status().message();
       failed_ = true;
       return false;
     }
-    const rig::Body body = rig::build_body(a.skeleton);
-    const RrtPeerResult r = plan_rrt_connect(a.skeleton, body, a.pose, *qb, rrt_);
+    const io::Character& a = problem->a;
+    const rig::Body& body = problem->body;
+    const RrtPeerResult r = plan_rrt_connect(a.skeleton, body, a.pose, problem->qb, rrt_);
     total_.push_back(ms_since(start));
     row_.status = r.status;
     if (!r.solved) {
@@ -158,21 +160,35 @@ class PeerTiming {
     return true;
   }
 
+  // The same as the built command, start-up included.
+  bool run_as_command() {
+    const CommandRun c = run_command(
+        {rrt_path_, a_, b_, "--seed", std::to_string(rrt_.seed), "--time-limit", std::to_string(rrt_.time_limit)});
+    if (!c.started || c.exit_code != 0) {
+      row_.status = c.started ? "untangle-bench-rrt exited with " + std::to_string(c.exit_code) : c.error;
+      failed_ = true;
+      return false;
+    }
+    command_.push_back(c.wall_ms);
+    return true;
+  }
+
   PeerRow finish() {
-    if (failed_ || total_.empty()) return row_;
+    if (failed_ || total_.empty() || command_.empty()) return row_;
     row_.ok = true;
     row_.ms = median(total_);
+    row_.command_ms = median(command_);
     row_.plan_ms = median(plan_);
     row_.simplify_ms = median(simplify_);
     return row_;
   }
 
  private:
-  std::string a_, b_;
+  std::string rrt_path_, a_, b_;
   RrtPeerOptions rrt_;
   PeerRow row_;
   bool failed_ = false;
-  std::vector<double> total_, plan_, simplify_;
+  std::vector<double> total_, command_, plan_, simplify_;
   std::vector<VecX> first_path_;
 };
 
@@ -196,17 +212,20 @@ void print_summary(const char* what, const std::vector<double>& ratios, int pair
 }
 
 void print_legend(const PeersOptions& options) {
-  std::printf("Ours: untangle-cli interpolate A.glb B.glb -o OUT.glb (load both, solve, smooth, check, write the .glb\n"
-              "to a temp folder), in process (the CLI's own pipeline) and as the built command (start-up included).\n"
-              "RRT: load both + OMPL RRT-Connect (default range, validity resolution 0.002, seed %u, %.0f s limit)\n"
-              "+ PathSimplifier::simplifyMax, in process, writes nothing (plan, simp: its two parts).\n"
-              "Times: median of %d runs, ms, ours and RRT's taken in turn. Clearances in mm.\n"
-              "Lengths (rad) and sharpest corners (deg) by solver::measure_path; ours on the written frames.\n"
-              "Clearance: ours certified along the motion; RRT smallest at its states. 'cert' = our MotionChecker\n"
-              "over the RRT path between its states.\n\n",
-              options.seed, options.time_limit, kRuns);
-  std::printf("%-7s %8s %8s %8s %6s %6s | %6s %6s | %6s %6s | %6s %6s | %6s %6s | %s\n", "pair", "ours", "cli",
-              "RRT", "o/RRT", "c/RRT", "len o", "len R", "cor o", "cor R", "clr o", "clr R", "plan", "simp", "RRT cert");
+  std::printf(
+      "Ours: untangle-cli interpolate A.glb B.glb -o OUT.glb (load both, solve, smooth, check, write the .glb\n"
+      "to a temp folder), in process (the CLI's own pipeline) and as the built command (start-up included).\n"
+      "RRT: load both + OMPL RRT-Connect (default range, validity resolution 0.002, seed %u, %.0f s limit)\n"
+      "+ PathSimplifier::simplifyMax, writes nothing (plan, simp: its two parts), in process and as a command\n"
+      "(untangle-bench-rrt, start-up included: RRTc).\n"
+      "Times: median of %d runs, ms, ours and RRT's taken in turn. Clearances in mm.\n"
+      "Lengths (rad) and sharpest corners (deg) by solver::measure_path; ours on the written frames.\n"
+      "Clearance: ours certified along the motion; RRT smallest at its states. 'cert' = our MotionChecker\n"
+      "over the RRT path between its states.\n\n",
+      options.seed, options.time_limit, kRuns);
+  std::printf("%-7s %8s %8s %8s %8s %6s %6s %6s | %6s %6s | %6s %6s | %6s %6s | %6s %6s | %s\n", "pair", "ours", "cli",
+              "RRT", "RRTc", "o/RRT", "c/RRT", "c/RRTc", "len o", "len R", "cor o", "cor R", "clr o", "clr R", "plan",
+              "simp", "RRT cert");
 }
 
 // Every file before the first row: a missing one would otherwise end the run halfway through the table.
@@ -230,6 +249,13 @@ int run_peers(const PeersOptions& options) {
                  cli_path.c_str());
     return 2;
   }
+  const std::string rrt_path = own_folder() + "/untangle-bench-rrt";
+  if (!std::filesystem::exists(rrt_path)) {
+    std::fprintf(stderr,
+                 "untangle-bench: %s: no untangle-bench-rrt there to time (it is built beside untangle-bench)\n",
+                 rrt_path.c_str());
+    return 2;
+  }
   if (!bench_files_exist(options.bench_dir)) return 2;
   char pattern[] = "/tmp/untangle-bench-peers-XXXXXX";
   if (!mkdtemp(pattern)) {
@@ -239,20 +265,21 @@ int run_peers(const PeersOptions& options) {
   const std::filesystem::path temp = pattern;
 
   print_legend(options);
-  std::vector<double> ratio, command_ratio;
+  std::vector<double> ratio, command_ratio, commands_ratio;
   std::vector<std::pair<std::string, OursRow>> stage_rows;
   for (int i = 0; i < kPairs; ++i) {
     const std::string a = pose_file(options.bench_dir, "pairs", 2 * i);
     const std::string b = pose_file(options.bench_dir, "pairs", 2 * i + 1);
     const std::string out = (temp / ("pair_" + std::to_string(i) + ".glb")).string();
-    // Runs in turn: ours in process, the peer, ours as a command.
+    // Runs in turn: ours in process, the peer, ours as a command, the peer as a command.
     OursTiming ours_timing(cli_path, a, b, out);
-    PeerTiming peer_timing(a, b, options);
+    PeerTiming peer_timing(rrt_path, a, b, options);
     bool ours_going = true, peer_going = true;
     for (int run = 0; run < kRuns && (ours_going || peer_going); ++run) {
       ours_going = ours_going && ours_timing.run_in_process();
       peer_going = peer_going && peer_timing.run(run == kRuns - 1);
       ours_going = ours_going && ours_timing.run_as_command();
+      peer_going = peer_going && peer_timing.run_as_command();
     }
     const OursRow ours = ours_timing.finish();
     const PeerRow peer = peer_timing.finish();
@@ -264,14 +291,19 @@ int run_peers(const PeersOptions& options) {
     if (!ours.ok || !peer.ok) continue;
     ratio.push_back(ours.in_process_ms / peer.ms);
     command_ratio.push_back(ours.command_ms / peer.ms);
-    std::printf("%-7s %8.1f %8.1f %8.1f %6.2f %6.2f | %6.2f %6.2f | %6.1f %6.1f | %6.1f %6.1f | %6.1f %6.1f | %s%s\n",
-                label, ours.in_process_ms, ours.command_ms, peer.ms, ratio.back(), command_ratio.back(), ours.length,
-                peer.length, ours.corner, peer.corner, ours.clearance * 1000.0, peer.clearance * 1000.0, peer.plan_ms,
-                peer.simplify_ms, verdict(peer.check).c_str(), peer.repeatable ? "" : " (paths differed between runs)");
+    commands_ratio.push_back(ours.command_ms / peer.command_ms);
+    std::printf(
+        "%-7s %8.1f %8.1f %8.1f %8.1f %6.2f %6.2f %6.2f | %6.2f %6.2f | %6.1f %6.1f | %6.1f %6.1f | %6.1f %6.1f | "
+        "%s%s\n",
+        label, ours.in_process_ms, ours.command_ms, peer.ms, peer.command_ms, ratio.back(), command_ratio.back(),
+        commands_ratio.back(), ours.length, peer.length, ours.corner, peer.corner, ours.clearance * 1000.0,
+        peer.clearance * 1000.0, peer.plan_ms, peer.simplify_ms, verdict(peer.check).c_str(),
+        peer.repeatable ? "" : " (paths differed between runs)");
   }
   std::printf("\n");
   print_summary("ours/RRT (in process)", ratio, kPairs);
-  print_summary("cli/RRT  (as a command)", command_ratio, kPairs);
+  print_summary("cli/RRT  (ours as a command, RRT in process)", command_ratio, kPairs);
+  print_summary("cli/RRTc (both as commands)", commands_ratio, kPairs);
   // Where our in-process time goes, so that the next change aims at the largest part.
   std::printf("\nours in process by stage (ms, the median run): load both poses, solve, smooth, check, write\n");
   std::printf("%-7s %6s %6s %6s %6s %6s\n", "pair", "load", "solve", "smooth", "check", "write");

@@ -1,31 +1,24 @@
 #include "bench/rrt_peer.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 
-#include "io/character.h"
+#include "bench/rrt_problem.h"
 #include "solver/energy.h"
 
 namespace untangle::bench {
 namespace {
 
-// The first benchmark pair, on the first pose's capsules (as untangle-bench --peers plans it).
-struct BenchPair {
-  io::Character a;
-  VecX qb;
-  rig::Body body;
-};
-
-BenchPair load_pair() {
-  StatusOr<io::Character> a = io::load_character(UNTANGLE_BENCH_DIR "/pairs/pose_000.glb");
-  StatusOr<io::Character> b = io::load_character(UNTANGLE_BENCH_DIR "/pairs/pose_001.glb");
-  EXPECT_TRUE(a.is_ok() && b.is_ok());
-  StatusOr<VecX> qb = io::match_pose(*a, *b);
-  EXPECT_TRUE(qb.is_ok());
-  BenchPair pair{std::move(*a), *qb, {}};
-  pair.body = rig::build_body(pair.a.skeleton);
-  return pair;
+// The first benchmark pair, on the first pose's capsules, as untangle-bench --peers plans it.
+PeerProblem load_pair() {
+  StatusOr<PeerProblem> pair =
+      load_peer_problem(UNTANGLE_BENCH_DIR "/pairs/pose_000.glb", UNTANGLE_BENCH_DIR "/pairs/pose_001.glb");
+  EXPECT_TRUE(pair.is_ok()) << pair.status().message();
+  return std::move(pair.value());
 }
 
 // Generous for a planner that solves this pair in well under a second, so that a loaded machine
@@ -37,7 +30,7 @@ RrtPeerOptions short_budget() {
 }
 
 TEST(RrtPeer, PlansAPathFromAToBWhoseStatesAreAllClearAndWithinTheLimits) {
-  const BenchPair pair = load_pair();
+  const PeerProblem pair = load_pair();
   const rig::Skeleton& s = pair.a.skeleton;
   const RrtPeerResult r = plan_rrt_connect(s, pair.body, pair.a.pose, pair.qb, short_budget());
   ASSERT_TRUE(r.solved) << r.status;
@@ -61,7 +54,7 @@ TEST(RrtPeer, PlansAPathFromAToBWhoseStatesAreAllClearAndWithinTheLimits) {
 }
 
 TEST(RrtPeer, TheSameSeedPlansTheSamePathAndSimplifyingShortensIt) {
-  const BenchPair pair = load_pair();
+  const PeerProblem pair = load_pair();
   RrtPeerOptions options = short_budget();
   const RrtPeerResult first = plan_rrt_connect(pair.a.skeleton, pair.body, pair.a.pose, pair.qb, options);
   const RrtPeerResult again = plan_rrt_connect(pair.a.skeleton, pair.body, pair.a.pose, pair.qb, options);
@@ -80,13 +73,58 @@ TEST(RrtPeer, TheSameSeedPlansTheSamePathAndSimplifyingShortensIt) {
 }
 
 TEST(RrtPeer, NoTimeToPlanIsAFailureWithOmplsReasonAndNoPath) {
-  const BenchPair pair = load_pair();
+  const PeerProblem pair = load_pair();
   RrtPeerOptions options;
   options.time_limit = 0.0;
   const RrtPeerResult r = plan_rrt_connect(pair.a.skeleton, pair.body, pair.a.pose, pair.qb, options);
   EXPECT_FALSE(r.solved);
   EXPECT_FALSE(r.status.empty());
   EXPECT_TRUE(r.path.empty());
+}
+
+// untangle-bench-rrt as --peers runs it: its exit code and everything it printed.
+struct Command {
+  int exit_code = -1;
+  std::string output;
+};
+
+Command run_rrt_command(const std::string& arguments) {
+  Command c;
+  FILE* pipe = popen((std::string(UNTANGLE_BENCH_RRT) + " " + arguments + " 2>&1").c_str(), "r");
+  if (!pipe) return c;
+  char buffer[256];
+  while (std::fgets(buffer, sizeof buffer, pipe)) c.output += buffer;
+  const int status = pclose(pipe);
+  c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return c;
+}
+
+TEST(RrtPeerCommand, PlansTheBenchPairAsTheInProcessPeerDoes) {
+  const std::string a = UNTANGLE_BENCH_DIR "/pairs/pose_000.glb", b = UNTANGLE_BENCH_DIR "/pairs/pose_001.glb";
+  const Command c = run_rrt_command(a + " " + b + " --seed 1 --time-limit 10");
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  // The same seed plans the same path in process: the command says how many states it has.
+  const PeerProblem pair = load_pair();
+  const RrtPeerResult r = plan_rrt_connect(pair.a.skeleton, pair.body, pair.a.pose, pair.qb, short_budget());
+  ASSERT_TRUE(r.solved);
+  EXPECT_NE(c.output.find(": " + std::to_string(r.path.size()) + " states (planned " +
+                          std::to_string(r.planned_states) + ")"),
+            std::string::npos)
+      << c.output;
+}
+
+TEST(RrtPeerCommand, BadWordsAndFilesAreExit2NamingThem) {
+  const std::string a = UNTANGLE_BENCH_DIR "/pairs/pose_000.glb";
+  const std::pair<std::string, std::string> cases[] = {{a + " /no/such/pose.glb", "/no/such/pose.glb"},
+                                                       {a, "usage: untangle-bench-rrt"},
+                                                       {a + " " + a + " --seed x", "--seed x"},
+                                                       {a + " " + a + " --time-limit 0", "--time-limit 0"},
+                                                       {a + " " + a + " --fast", "--fast: not understood"}};
+  for (const auto& [arguments, words] : cases) {
+    const Command c = run_rrt_command(arguments);
+    EXPECT_EQ(c.exit_code, 2) << arguments << ": " << c.output;
+    EXPECT_NE(c.output.find(words), std::string::npos) << arguments << ": " << c.output;
+  }
 }
 
 }  // namespace
