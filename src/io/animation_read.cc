@@ -94,7 +94,7 @@ StatusOr<std::vector<NamedAnimation>> read_animations(const Document& doc, const
     const std::string name = anim.name.empty() ? "animation " + std::to_string(a) : anim.name;
     std::vector<Channel> channels;
     std::set<double> grid;  // the union of the channels' key times, grown channel by channel
-    std::vector<bool> seen(joint_count, false);
+    std::vector<int> first_channel(joint_count, -1);  // per joint, its rotation channel read
     bool other_paths = false, cubic = false;
     for (int ci = 0; ci < static_cast<int>(anim.channels.size()); ++ci) {
       const tinygltf::AnimationChannel& ch = anim.channels[ci];
@@ -109,10 +109,13 @@ StatusOr<std::vector<NamedAnimation>> read_animations(const Document& doc, const
         other_paths = true;
         continue;
       }
-      if (seen[joint]) {
-        if (notes) notes->push_back(label + ": a second rotation channel of the same joint, ignored");
-        continue;
-      }
+      // glTF allows one channel per node and property. Of two, a player may play either: a clip
+      // checked on one could pass a limb through the body on the other.
+      if (first_channel[joint] >= 0)
+        return file_error(path, label + " animates the rotation of " + node_label(m, ch.target_node) + " as channel " +
+                                    std::to_string(first_channel[joint]) +
+                                    " does: glTF allows one channel per node and property, and a player may play "
+                                    "either (keep one of them)");
       const int input = anim.samplers[ch.sampler].input;
       if (input >= 0 && input < static_cast<int>(m.accessors.size()) &&
           keys_before + m.accessors[input].count > static_cast<size_t>(max_keys))
@@ -120,7 +123,7 @@ StatusOr<std::vector<NamedAnimation>> read_animations(const Document& doc, const
       auto c = read_channel(m, anim.samplers[ch.sampler], joint, path, label + " (" + node_label(m, ch.target_node) + ")");
       if (!c.is_ok()) return c.status();
       cubic = cubic || c->interp == Interp::kCubic;
-      seen[joint] = true;
+      first_channel[joint] = ci;
       grid.insert(c->times.begin(), c->times.end());
       if (keys_before + grid.size() > static_cast<size_t>(max_keys))
         return too_many_keys(path, keys_before + grid.size(), max_keys);

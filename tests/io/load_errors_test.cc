@@ -177,6 +177,29 @@ TEST_F(LoadErrors, LimitsGivenAsNothingAreRefused) {
   }
 }
 
+TEST_F(LoadErrors, TwoRotationChannelsOfOneJointAreRefused) {
+  // A player may play either: a clip checked on the first (the one read before) could pass a limb
+  // through the body on the second.
+  expect_variant_error(
+      [](GltfParts& p) {
+        const int t = p.add_float_accessor({0.f, 1.f}, "SCALAR", true);
+        const int first = p.add_float_accessor({0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f}, "VEC4");
+        const int second = p.add_float_accessor({0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.7071f, 0.7071f}, "VEC4");
+        const int moved = p.add_float_accessor({0.f, 0.f, 0.f, 0.f, 0.01f, 0.f}, "VEC3");
+        const int spine = p.node("Spine");
+        p.json["animations"] = {{{"name", "sway"},
+                                 {"samplers",
+                                  {{{"input", t}, {"output", first}},
+                                   {{"input", t}, {"output", moved}},
+                                   {{"input", t}, {"output", second}}}},
+                                 {"channels",
+                                  {{{"sampler", 0}, {"target", {{"node", spine}, {"path", "rotation"}}}},
+                                   {{"sampler", 1}, {"target", {{"node", p.node("Head")}, {"path", "translation"}}}},
+                                   {{"sampler", 2}, {"target", {{"node", spine}, {"path", "rotation"}}}}}}}};
+      },
+      {"animation 'sway' channel 2", "'Spine'", "as channel 0 does", "one channel per node and property"});
+}
+
 // References Untangle does not follow but writes back: each must name an object the file has, or
 // the file is refused naming it (they were carried into every file written, which the validator
 // then failed).
