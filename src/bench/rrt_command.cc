@@ -1,7 +1,8 @@
 // untangle-bench-rrt A.glb B.glb [--seed N] [--time-limit S]: the peer planner as a command, so
 // that untangle-bench --peers can time it start-up included, as it times untangle-cli. It loads
 // both poses, plans with RRT-Connect and simplifies (rrt_peer.h), as the in-process peer does,
-// and writes nothing. Exit 0: solved; 1: no path within the time limit; 2: bad words or files.
+// and writes nothing. Exit 0: solved (or --help); 1: no path within the time limit; 2: bad words
+// or files. Its --help is also the start-up table's Eigen + OMPL program (startup_figures.h).
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -12,7 +13,7 @@
 
 namespace {
 
-constexpr const char* kUsage = "usage: untangle-bench-rrt A.glb B.glb [--seed N] [--time-limit S]\n";
+constexpr const char* kUsage = "usage: untangle-bench-rrt A.glb B.glb [--seed N] [--time-limit S] | --help\n";
 
 // The whole word as a number in [lo, hi], or exit 2 naming the option.
 double number(const char* option, const char* word, double lo, double hi) {
@@ -35,6 +36,10 @@ int main(int argc, char** argv) {
   int given = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
+    if (word == "--help") {
+      std::printf("%s", kUsage);
+      return 0;
+    }
     if ((word == "--seed" || word == "--time-limit") && i + 1 < argc) {
       if (word == "--seed")
         options.seed = static_cast<unsigned>(number("--seed", argv[++i], 0, 4294967295.0));

@@ -19,7 +19,7 @@ namespace {
 
 // Enough runs for a stable median on a shared machine: at 100 the medians of the same programs
 // moved by 0.05 ms from run to run, more than the differences the table is for. 400 runs of the
-// four programs take about 10 s.
+// five programs take about 14 s.
 constexpr int kStartupRuns = 400;
 
 struct Program {
@@ -66,10 +66,12 @@ double median(std::vector<double> v) {
 void print_startup_figures() {
   std::error_code error;
   const std::filesystem::path here = std::filesystem::read_symlink("/proc/self/exe", error).parent_path();
-  std::vector<Program> programs = {{"plain Eigen program (untangle-bench-plain)", (here / "untangle-bench-plain").string(), {}},
-                                   {"the same with untangle-cli's code (-plain-sized)", (here / "untangle-bench-plain-sized").string(), {}},
-                                   {"untangle-cli", (here / "untangle-cli").string(), {}},
-                                   {"untangle-cli-mesh (all libraries)", (here / "untangle-cli-mesh").string(), {}}};
+  std::vector<Program> programs = {
+      {"plain Eigen program (untangle-bench-plain)", (here / "untangle-bench-plain").string(), {}},
+      {"the same with untangle-cli's code (-plain-sized)", (here / "untangle-bench-plain-sized").string(), {}},
+      {"untangle-cli", (here / "untangle-cli").string(), {}},
+      {"untangle-cli-mesh (all libraries)", (here / "untangle-cli-mesh").string(), {}},
+      {"Eigen + OMPL program (untangle-bench-rrt)", (here / "untangle-bench-rrt").string(), {}}};
   // Interleaved, so that a busy moment of the machine falls on every program alike.
   for (int run = 0; run < kStartupRuns; ++run)
     for (Program& p : programs) p.ms.push_back(time_help(p.path));

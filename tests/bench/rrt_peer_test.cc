@@ -113,6 +113,13 @@ TEST(RrtPeerCommand, PlansTheBenchPairAsTheInProcessPeerDoes) {
       << c.output;
 }
 
+TEST(RrtPeerCommand, HelpIsExit0AndSaysTheWords) {
+  // The start-up table times `--help` (startup_figures.cc), and a failing one leaves its row empty.
+  const Command c = run_rrt_command("--help");
+  EXPECT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_EQ(c.output.rfind("usage: untangle-bench-rrt A.glb B.glb", 0), 0u) << c.output;
+}
+
 TEST(RrtPeerCommand, BadWordsAndFilesAreExit2NamingThem) {
   const std::string a = UNTANGLE_BENCH_DIR "/pairs/pose_000.glb";
   const std::pair<std::string, std::string> cases[] = {{a + " /no/such/pose.glb", "/no/such/pose.glb"},
