@@ -170,6 +170,9 @@ StatusOr<Character> load_character(const std::string& path, const std::vector<Li
 
   auto nodes = skeleton_nodes(m, skins->skins, parents, raw->weighted, path, &ch.notes);
   if (!nodes.is_ok()) return nodes.status();
+  // After the skeleton's own tree is known, so that the character's skins are judged there (with
+  // the joints named); any other skin is written back, and judged here.
+  if (Status s = mend_skin_roots(doc->model, parents, path, ch.notes); !s.is_ok()) return s;
   const std::vector<Mat4> world = world_matrices(m, parents);
   auto bound = read_bind_skeleton(m, *skins, parents, world, raw->weighted, *nodes, path, &ch.notes);
   if (!bound.is_ok()) return bound.status();

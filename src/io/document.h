@@ -50,6 +50,12 @@ inline std::string mesh_label(const tinygltf::Model& model, size_t mesh) {
   return "mesh " + std::to_string(mesh) + (name.empty() ? "" : " '" + name + "'");
 }
 
+// "skin 0 'Armature'" (or "skin 0" when unnamed), for messages; `skin` must exist.
+inline std::string skin_label(const tinygltf::Model& model, size_t skin) {
+  const std::string& name = model.skins[skin].name;
+  return "skin " + std::to_string(skin) + (name.empty() ? "" : " '" + name + "'");
+}
+
 // The morph targets of a mesh: its first primitive's (all of a mesh's primitives have as many).
 inline size_t morph_target_count(const tinygltf::Mesh& mesh) {
   return mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size();

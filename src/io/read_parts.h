@@ -99,8 +99,6 @@ StatusOr<BindSkeleton> read_bind_skeleton(const tinygltf::Model& m, const Charac
 rig::SkinMesh place_skin(const RawSkin& raw, const CharacterSkins& skins, const BindSkeleton& skeleton,
                          const std::vector<int>& parents, const std::vector<Mat4>& world);
 
-std::string skin_label(const tinygltf::Model& m, int skin);
-
 inline std::string join_names(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;

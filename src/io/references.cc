@@ -53,11 +53,16 @@ Status check_nodes(const tinygltf::Model& m, const std::string& path) {
       if (Status s = check_weights(node.weights.size(), m.meshes[node.mesh], who, path); !s.is_ok()) return s;
     }
   }
-  for (size_t i = 0; i < m.skins.size(); ++i)
+  // Every later step indexes nodes by a skin's joints, with or without inverse bind matrices.
+  for (size_t i = 0; i < m.skins.size(); ++i) {
     if (Status s = check_index(m.skins[i].skeleton, m.nodes.size(),
                                "skin " + std::to_string(i) + " (its skeleton root)", "node", path);
         !s.is_ok())
       return s;
+    for (const int n : m.skins[i].joints)
+      if (n < 0 || n >= static_cast<int>(m.nodes.size()))
+        return file_error(path, skin_label(m, i) + " lists joint node " + std::to_string(n) + ", which does not exist");
+  }
   return Status::ok();
 }
 
@@ -132,6 +137,62 @@ Status check_declarations(const tinygltf::Model& model, const std::string& path)
   if (model.asset.version.rfind("2.", 0) != 0)
     return file_error(path, "asset.version is \"" + model.asset.version + "\": Untangle reads glTF 2.0");
   return check_required_extensions(model, path);
+}
+
+namespace {
+
+bool is_ancestor_or_self(const std::vector<int>& parents, int above, int node) {
+  for (int n = node; n >= 0; n = parents[n])
+    if (n == above) return true;
+  return false;
+}
+
+int depth_of(const std::vector<int>& parents, int node) {
+  int depth = 0;
+  for (int n = node; parents[n] >= 0; n = parents[n]) ++depth;
+  return depth;
+}
+
+// The deepest node above (or equal to) every joint; -1 when they hang under different roots (or
+// there are none). Pairwise, so that a chain of a thousand joints costs a million steps, not a
+// billion.
+int closest_common_root(const std::vector<int>& parents, const std::vector<int>& joints) {
+  if (joints.empty()) return -1;
+  int root = joints.front(), root_depth = depth_of(parents, root);
+  for (const int joint : joints) {
+    int n = joint, depth = depth_of(parents, joint);
+    for (; depth > root_depth; --depth) n = parents[n];
+    for (; root_depth > depth; --root_depth) root = parents[root];
+    while (n != root) {
+      n = parents[n];
+      root = parents[root];
+      --root_depth;
+    }
+    if (root < 0) return -1;
+  }
+  return root;
+}
+
+}  // namespace
+
+Status mend_skin_roots(tinygltf::Model& model, const std::vector<int>& parents, const std::string& path,
+                       std::vector<std::string>& notes) {
+  for (size_t i = 0; i < model.skins.size(); ++i) {
+    tinygltf::Skin& skin = model.skins[i];
+    const int root = closest_common_root(parents, skin.joints);
+    if (root < 0 && !skin.joints.empty())
+      return file_error(path, "the joints of " + skin_label(model, i) +
+                                  " share no root node (glTF asks that a skin's joints hang under one)");
+    if (skin.skeleton < 0) continue;
+    const auto below = [&](int joint) { return is_ancestor_or_self(parents, skin.skeleton, joint); };
+    const auto stray = std::find_if_not(skin.joints.begin(), skin.joints.end(), below);
+    if (stray == skin.joints.end()) continue;
+    notes.push_back(skin_label(model, i) + " named " + node_label(model, skin.skeleton) +
+                    " as its skeleton root, which is not above its joint " + node_label(model, *stray) +
+                    ": files written from it name " + node_label(model, root) + ", the joints' common root");
+    skin.skeleton = root;
+  }
+  return Status::ok();
 }
 
 Status check_references(const tinygltf::Model& model, const std::string& path) {

@@ -7,9 +7,10 @@
 // broken one is refused when the file is read, naming it, instead of being carried into the files
 // Untangle writes. (Accessors are checked by check_accessor_uses, the skeleton's nodes and joints
 // where the skeleton is read.)
-#include <string>
-
 #include <tiny_gltf.h>
+
+#include <string>
+#include <vector>
 
 #include "core/status.h"
 
@@ -17,5 +18,12 @@ namespace untangle::io {
 
 Status check_declarations(const tinygltf::Model& model, const std::string& path);
 Status check_references(const tinygltf::Model& model, const std::string& path);
+// A skin's joints must share a root node, and its `skeleton` must name their closest common root
+// or a node above it. Joints that share none are refused. Readers take `skeleton` as advice (the
+// joints' own hierarchy places them), so one that is not above every joint is mended rather than
+// refused: it becomes the joints' closest common root, and a note says so. Otherwise the validator
+// would fail every file written from it. `parents`: node_parents of the model.
+Status mend_skin_roots(tinygltf::Model& model, const std::vector<int>& parents, const std::string& path,
+                       std::vector<std::string>& notes);
 
 }  // namespace untangle::io

@@ -11,10 +11,6 @@
 
 namespace untangle::io {
 
-std::string skin_label(const tinygltf::Model& m, int skin) {
-  return "skin " + std::to_string(skin) + (m.skins[skin].name.empty() ? "" : " '" + m.skins[skin].name + "'");
-}
-
 namespace {
 
 // A joint node's extras: limits_deg, radius, tip and tip_radius (README.md, "What it reads").
@@ -136,7 +132,7 @@ StatusOr<std::map<int, Mat4>> inverse_binds_of(const tinygltf::Model& m, int ski
     return file_error(path, "accessor " + std::to_string(s.inverseBindMatrices) + " (" + what + ") has " +
                                 std::to_string(data->count) + " matrices for " + std::to_string(s.joints.size()) + " joints");
   for (size_t k = 0; k < s.joints.size(); ++k) {
-    const int n = s.joints[k];  // in range: read_character_skins checked
+    const int n = s.joints[k];  // in range: check_references checked
     if (out.count(n)) return file_error(path, skin_label(m, skin) + " lists " + node_label(m, n) + " twice");
     const Mat4 ibm = Eigen::Map<const Mat4>(data->values.data() + 16 * k);  // column-major, like Eigen
     if (std::abs(ibm.topLeftCorner<3, 3>().determinant()) < 1e-12)
@@ -150,11 +146,6 @@ StatusOr<CharacterSkins> read_character_skins(const tinygltf::Model& m, int max_
                                              std::vector<std::string>* notes) {
   auto list = character_skin_list(m, path, notes);
   if (!list.is_ok()) return list.status();
-  // Every later step indexes nodes by these, with or without inverse bind matrices.
-  for (const int s : *list)
-    for (const int n : m.skins[s].joints)
-      if (n < 0 || n >= static_cast<int>(m.nodes.size()))
-        return file_error(path, skin_label(m, s) + " lists joint node " + std::to_string(n) + ", which does not exist");
   // Before any per-joint work: a skeleton too large to solve is refused at once.
   if (Status s = check_joint_count(m, *list, max_joints, path); !s.is_ok()) return s;
   CharacterSkins out;

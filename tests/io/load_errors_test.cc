@@ -177,6 +177,15 @@ TEST_F(LoadErrors, LimitsGivenAsNothingAreRefused) {
   }
 }
 
+TEST_F(LoadErrors, SkinJointsWithoutACommonRootAreRefused) {
+  // A skin no mesh uses is written back too: glTF asks that its joints hang under one node.
+  expect_variant_error(
+      [](GltfParts& p) {
+        p.json["skins"].push_back({{"joints", {p.node("Hips"), p.node("Body")}}});
+      },
+      {"the joints of skin 1 share no root node"});
+}
+
 TEST_F(LoadErrors, TwoRotationChannelsOfOneJointAreRefused) {
   // A player may play either: a clip checked on the first (the one read before) could pass a limb
   // through the body on the second.

@@ -73,6 +73,29 @@ TEST_F(Validator, FilesKeepingTheirOwnAnimationHaveNoErrors) {
   }
 }
 
+// A skin's skeleton root must lie above all its joints; readers take it as advice, so the character
+// loads, and what is written from it names the joints' closest common root instead, where the
+// input's would fail the validator (SKIN_SKELETON_INVALID).
+TEST_F(Validator, ASkeletonRootBelowItsJointsIsWrittenAsTheirCommonRoot) {
+  test::GltfParts parts = test::GltfParts::read_glb(test::bench("rig.glb"));
+  const int hips = parts.node("Hips"), leg = parts.node("LeftLeg"), foot = parts.node("LeftFoot");
+  parts.json["skins"][0]["skeleton"] = foot;
+  // A second skin, used by no mesh, whose joints' common root is the knee, not the hips.
+  parts.json["skins"].push_back({{"joints", {foot, leg}}, {"skeleton", foot}});
+  parts.write_glb(dir_ + "/roots.glb");
+  const Character c = test::load_ok(dir_ + "/roots.glb");
+  int noted = 0;
+  for (const std::string& n : c.notes)
+    noted += n.find("as its skeleton root, which is not above its joint") != std::string::npos;
+  EXPECT_EQ(noted, 2);
+  const std::string out = dir_ + "/pose.glb";
+  ASSERT_TRUE(save_pose(c, c.pose, out).is_ok());
+  const test::GltfParts written = test::GltfParts::read_glb(out);
+  EXPECT_EQ(written.json["skins"][0]["skeleton"], hips);
+  EXPECT_EQ(written.json["skins"][1]["skeleton"], leg);
+  expect_valid(out);
+}
+
 // glTF allows a node, a scene or a texture with no member; tinygltf wrote each as null, which no
 // reader takes (the written motion did not load). They are written as {} again.
 TEST_F(Validator, EmptyObjectsOfTheInputStayObjectsInTheOutput) {
