@@ -91,9 +91,7 @@ StatusOr<std::vector<int>> character_skin_list(const tinygltf::Model& m, const s
   std::vector<int> used;
   for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n) {
     const tinygltf::Node& node = m.nodes[n];
-    if (node.mesh < 0 || node.skin < 0) continue;
-    if (node.skin >= static_cast<int>(m.skins.size()))
-      return file_error(path, node_label(m, n) + " uses skin " + std::to_string(node.skin) + ", which does not exist");
+    if (node.mesh < 0 || node.skin < 0) continue;  // node.skin in range: check_references
     if (std::find(used.begin(), used.end(), node.skin) == used.end()) used.push_back(node.skin);
   }
   if (m.skins.empty()) return file_error(path, "has no skin: Untangle needs a rigged character");

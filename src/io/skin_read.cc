@@ -54,9 +54,8 @@ StatusOr<RawSkin> read_raw_skin(const Document& doc, const std::vector<int>& ski
   bool merged_extra_influences = false;
   for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n) {
     const tinygltf::Node& node = m.nodes[n];
+    // node.mesh in range: check_references.
     if (node.mesh < 0 || std::find(skins.begin(), skins.end(), node.skin) == skins.end()) continue;
-    if (node.mesh >= static_cast<int>(m.meshes.size()))
-      return file_error(path, node_label(m, n) + " uses mesh " + std::to_string(node.mesh) + ", which does not exist");
     const tinygltf::Mesh& mesh = m.meshes[node.mesh];
     const std::vector<int>& skin_joints = m.skins[node.skin].joints;
     for (int p = 0; p < static_cast<int>(mesh.primitives.size()); ++p) {

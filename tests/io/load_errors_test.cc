@@ -236,6 +236,11 @@ TEST_F(LoadErrors, BrokenReferencesAreRefusedNamingThem) {
                        {"node", "'Neck' uses camera 0, which does not exist (the file has 0 cameras)"});
   expect_variant_error([](GltfParts& p) { p.json["meshes"][0]["primitives"][0]["mode"] = 9; },
                        {"mesh 0 'Body' primitive 0 has mode 9, which glTF does not define"});
+  // The skinned mesh's node, which the skin reader then reads on the strength of these checks.
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][p.node("Body")]["skin"] = 5; },
+                       {"'Body' uses skin 5, which does not exist (the file has 1 skin)"});
+  expect_variant_error([](GltfParts& p) { p.json["nodes"][p.node("Body")]["mesh"] = 9; },
+                       {"'Body' uses mesh 9, which does not exist (the file has 1 mesh)"});
 }
 
 // Morph weights and targets that do not agree, and a glTF version other than 2: the validator's
