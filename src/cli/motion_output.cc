@@ -104,7 +104,7 @@ StatusOr<WrittenMotion> write_motion(const LoadedPose& loaded, const std::vector
   solver::OutputMotion made = solver::shape_output_motion(loaded.character.skeleton, loaded.body, raw_path, output);
   const double smooth_seconds = seconds_from(smooth_start);
   const Clock::time_point check_start = Clock::now();
-  solver::check_output_motion(loaded.character.skeleton, loaded.body, raw_path, made);
+  solver::check_output_motion(loaded.character.skeleton, loaded.body, raw_path, output, made);
   const double check_seconds = seconds_from(check_start);
   // verify reads the file back under the same key limit, so a slow speed at a high frame rate is
   // refused here rather than written unreadable.

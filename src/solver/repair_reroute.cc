@@ -237,6 +237,7 @@ Reroute route_on_grown_capsules(const rig::Skeleton& skeleton, const rig::Body& 
   OutputMotionOptions shape;
   shape.smooth = pins.empty();
   shape.corner_threshold_deg = kRouteCornerDeg;
+  shape.certify_smoothing = true;
   const OutputMotion shaped = make_output_motion(skeleton, grown, route.path, shape);
   if (!shaped.ok || shaped.motion.frames.size() < 2) return out;
   std::vector<VecX> path = shaped.motion.frames;

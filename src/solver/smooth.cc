@@ -165,7 +165,7 @@ std::vector<VecX> smooth_path(const rig::Skeleton& skeleton, const rig::Body& bo
   rig::JointFrames frames;
   if (!options.pins.empty())
     for (const VecX& q : path) pin_tolerance = std::max(pin_tolerance, worst_pin_drift(skeleton, q, options.pins, frames));
-  Smoother smoother(skeleton, body, options.margin, options.pins, pin_tolerance);
+  Smoother smoother(skeleton, body, options.margin, options.pins, pin_tolerance, options.certify_steps);
 
   const std::vector<Pose> straightened = smoother.shortcut(path);
   smoother.hold_floor(straightened);

@@ -7,8 +7,9 @@
 //   3. resample at the output spacing (a chord that is not certified keeps the corner poses) and
 //      relax the sharp corners still left.
 // No stage after the shortcut comes closer than the shortcut came anywhere (or the margin).
-// The result's poses are the output frames: every step between them is certified, and poses stay
-// within the joint limits (each lies on a straight step between poses that are, or is clamped).
+// The result's poses are the output frames: every step between them is certified (or sampled, see
+// SmoothOptions::certify_steps), and poses stay within the joint limits (each lies on a straight
+// step between poses that are, or is clamped).
 #include <vector>
 
 #include "core/types.h"
@@ -28,6 +29,12 @@ struct SmoothOptions {
   // Pinned joints stay on their targets (within 1 mm, or as closely as the raw path held them):
   // every smoothed pose and sampled step is checked, and relaxed poses are corrected back onto them.
   std::vector<rig::Pin> pins;
+  // Off: a straight step is judged at its samples only (at most about two output frames apart, each
+  // kept above the margin), not certified between them, for a caller that certifies the whole
+  // result anyway and smooths again with this on when that fails (make_output_motion). On the
+  // bench's 78 cases not one of 7,255 step certifications refused a step its samples had passed,
+  // and they were 14-21% of the smoothing's instructions.
+  bool certify_steps = true;
 };
 
 // Poses about `spacing` radians apart (joint-coordinate norm); endpoints kept exactly.

@@ -19,7 +19,8 @@ constexpr int kPinnedPieces = 6;
 }  // namespace
 
 // A straight step that keeps `margin` at its samples (kSampleSpacing apart, kPinnedPieces at least
-// when pinned), is certified above kCertifiedShare of it, and keeps the pins at its samples. Each
+// when pinned), is certified above kCertifiedShare of it (when certify_steps_), and keeps the pins
+// at its samples. Each
 // sample is judged from the one before (moved_clear: exact only for the pairs the motion bound
 // leaves within the margin), which decides exactly as evaluating it whole would.
 bool Smoother::straight(Pose& a, Pose& b, double margin) const {
@@ -38,7 +39,7 @@ bool Smoother::straight(Pose& a, Pose& b, double margin) const {
     if (!holds_pins(sample.q) || !moved_clear(*from, sample, margin, straight_bounds_, piece)) return false;
     from = &sample;
   }
-  return checker_.step_clear(a.q, a.c, b.q, b.c, kCertifiedShare * margin, straight_bounds_, 1.0);
+  return !certify_steps_ || checker_.step_clear(a.q, a.c, b.q, b.c, kCertifiedShare * margin, straight_bounds_, 1.0);
 }
 
 // Whether `to` (moved from `from`) is clear above `margin`, filling to.c with lower bounds on its

@@ -32,10 +32,15 @@ inline double least_of(const std::vector<double>& c) {
 class Smoother {
  public:
   // margin: the clearance a smoothed step keeps where the raw path had more than that.
+  // certify_steps: SmoothOptions::certify_steps.
   Smoother(const rig::Skeleton& skeleton, const rig::Body& body, double margin, std::vector<rig::Pin> pins,
-           double pin_tolerance)
-      : skeleton_(skeleton), checker_(skeleton, body), margin_(margin), pins_(std::move(pins)),
-        pin_tolerance_(pin_tolerance) {}
+           double pin_tolerance, bool certify_steps = true)
+      : skeleton_(skeleton),
+        checker_(skeleton, body),
+        margin_(margin),
+        pins_(std::move(pins)),
+        pin_tolerance_(pin_tolerance),
+        certify_steps_(certify_steps) {}
 
   // The margin a stage keeps where `local` is what it may give up to: never above the smoothing's
   // margin, never below the floor.
@@ -88,6 +93,7 @@ class Smoother {
   double floor_ = 0.0;
   std::vector<rig::Pin> pins_;
   double pin_tolerance_;
+  bool certify_steps_;
   mutable rig::JointFrames pin_frames_;
   mutable std::vector<int> open_;  // scratch of bound_from
   mutable std::vector<double> bounds_;           // scratch of bound_from

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "solver/certify.h"
 #include "solver/interpolate.h"
 #include "solver/smooth.h"
 #include "support/test_rig.h"
@@ -48,6 +49,45 @@ TEST(OutputMotion, FramesAreCheckedAndCarryTheirOwnMetrics) {
   }
   EXPECT_GT(kept_smoothed, 0);
   EXPECT_GT(gave_up, 0);
+}
+
+// The check is what certifies the written motion, so the smoothing only samples its steps. Frames
+// that fail the check (here a straight slerp through the body, standing in for a sampled step that
+// came too close between its samples) are replaced by the path smoothed again with every step
+// certified; when the smoothing certified its steps already, by the raw states.
+TEST(OutputMotion, FramesFailingTheirCheckAreSmoothedAgainCertifyingEveryStep) {
+  const rig::Skeleton skeleton = testing::make_humanoid();
+  const rig::Body body = rig::build_body(skeleton);
+  const MotionChecker checker(skeleton, body);
+  std::mt19937 rng(3);
+  VecX a, b;
+  bool through = false;
+  for (int tries = 0; tries < 50 && !through; ++tries) {
+    a = testing::random_clear_pose(skeleton, body, rng);
+    b = testing::random_clear_pose(skeleton, body, rng);
+    rig::Motion straight;
+    straight.frames = {a, b};
+    through = !checker.check_keyed(rig::keyed_from_motion(skeleton, straight)).intersection_free;
+  }
+  ASSERT_TRUE(through) << "no random pair whose straight slerp passes through the body";
+  const InterpolateResult raw = interpolate(skeleton, body, a, b);
+  ASSERT_TRUE(raw.success);
+  for (const bool certified_first : {false, true}) {
+    OutputMotionOptions options;
+    options.certify_smoothing = certified_first;
+    OutputMotion out = shape_output_motion(skeleton, body, raw.path, options);
+    ASSERT_TRUE(out.smoothed);
+    out.motion.frames = {a, b};
+    check_output_motion(skeleton, body, raw.path, options, out);
+    ASSERT_TRUE(out.ok);
+    EXPECT_TRUE(out.check.intersection_free);
+    EXPECT_EQ(out.resmoothed, !certified_first);
+    EXPECT_EQ(out.smoothed, !certified_first);
+    if (certified_first) EXPECT_EQ(out.motion.frames, raw.path);
+    EXPECT_GT(out.motion.frames.size(), 2u);
+    EXPECT_TRUE((out.motion.frames.front().array() == a.array()).all());
+    EXPECT_TRUE((out.motion.frames.back().array() == b.array()).all());
+  }
 }
 
 }  // namespace
