@@ -44,11 +44,15 @@ struct Row {
   bool verified = false;
 };
 
-// Smooths like the CLI (30 fps at 1.5 rad/s) and checks the motion as glTF plays it.
+// Smooths like the CLI (30 fps at 1.5 rad/s, steps judged at their samples: solver/output_motion.h)
+// and checks the motion as glTF plays it. A motion failing this check is one the CLI would smooth
+// again with every step certified: the table would show it as not verified.
 Row finish(const rig::Skeleton& s, const rig::Body& body, const std::vector<VecX>& path, Row row) {
   const auto t = Clock::now();
   rig::Motion motion;
-  motion.frames = solver::smooth_path(s, body, path, 1.5 / 30.0);
+  solver::SmoothOptions sampled;
+  sampled.certify_steps = false;
+  motion.frames = solver::smooth_path(s, body, path, 1.5 / 30.0, sampled);
   row.smooth_ms = ms_since(t);
   const solver::MotionCheck check = solver::check_keyed_motion(s, body, rig::keyed_from_motion(s, motion));
   const solver::PathMetrics m = solver::measure_path(s, motion.frames);
