@@ -33,7 +33,7 @@ struct SmoothOptions {
   // kept above the margin), not certified between them, for a caller that certifies the whole
   // result anyway and smooths again with this on when that fails (make_output_motion). On the
   // bench's 78 cases not one of 7,255 step certifications refused a step its samples had passed,
-  // and they were 14-21% of the smoothing's instructions.
+  // and they were 15-43% of the smoothing's instructions on the six bench pairs.
   bool certify_steps = true;
 };
 
