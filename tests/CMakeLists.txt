@@ -52,7 +52,7 @@ untangle_test_module(mesh_tests
 
 # nlohmann-json only for the test helper that edits glTF files (glb_edit.cc); io's own use stays private.
 untangle_test_module(io_tests
-  SOURCES io/glb_edit.cc io/accessor_errors_test.cc io/animation_read_test.cc io/atomic_file_test.cc io/character_read_test.cc io/document_read_test.cc io/json_scan_test.cc io/load_errors_test.cc
+  SOURCES io/glb_edit.cc io/accessor_errors_test.cc io/animation_read_test.cc io/atomic_file_test.cc io/character_read_test.cc io/document_read_test.cc io/json_scan_test.cc io/load_errors_test.cc io/carried_parts_test.cc
           io/gltf_write_test.cc io/animation_write_test.cc io/match_pose_test.cc io/validator_test.cc
   LIBS untangle_io nlohmann_json::nlohmann_json)
 # The export tests run the Khronos validator (tests/tools, installed by third_party/install-deps.sh);
