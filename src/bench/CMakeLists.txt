@@ -9,7 +9,7 @@ target_include_directories(untangle_rrt_peer SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS}
 target_link_libraries(untangle_rrt_peer PUBLIC untangle_solver untangle_io PRIVATE ${UNTANGLE_OMPL_LIBRARY})
 target_compile_options(untangle_rrt_peer PRIVATE ${UNTANGLE_WARNINGS})
 # The peer as a command (rrt_command.cc), timed by --peers beside untangle-cli.
-add_executable(untangle-bench-rrt rrt_command.cc)
+add_executable(untangle-bench-rrt rrt_command.cc bench_util.cc)
 target_link_libraries(untangle-bench-rrt PRIVATE untangle_rrt_peer)
 target_compile_options(untangle-bench-rrt PRIVATE ${UNTANGLE_WARNINGS})
 set_target_properties(untangle-bench-rrt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -29,4 +29,24 @@ std::string pose_file(const std::string& dir, const char* folder, int i) {
   return dir + name;
 }
 
+const char* value_of(const char* program, const char* usage, int argc, char** argv, int& i) {
+  if (i + 1 >= argc) {
+    std::fprintf(stderr, "%s: %s needs a value\n%s", program, argv[i], usage);
+    std::exit(2);
+  }
+  return argv[++i];
+}
+
+double number_of(const char* program, const char* usage, int argc, char** argv, int& i, double lo, double hi) {
+  const char* flag = argv[i];
+  const char* word = value_of(program, usage, argc, argv, i);
+  char* end = nullptr;
+  const double x = std::strtod(word, &end);
+  if (end == word || *end != '\0' || !(x >= lo && x <= hi)) {
+    std::fprintf(stderr, "%s: %s takes a number in [%.10g, %.10g], not '%s'\n", program, flag, lo, hi, word);
+    std::exit(2);
+  }
+  return x;
+}
+
 }  // namespace untangle::bench

@@ -21,4 +21,10 @@ io::Character load_or_die(const std::string& path);
 // DIR/FOLDER/pose_00I.glb
 std::string pose_file(const std::string& dir, const char* folder, int i);
 
+// The benchmark programs' words. The value after the flag argv[i] (i moves onto it), or exit 2
+// with "PROGRAM: FLAG needs a value" and the usage.
+const char* value_of(const char* program, const char* usage, int argc, char** argv, int& i);
+// The same as a number in [lo, hi], or exit 2 naming the flag, the range and the word.
+double number_of(const char* program, const char* usage, int argc, char** argv, int& i, double lo, double hi);
+
 }  // namespace untangle::bench

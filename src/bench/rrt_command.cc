@@ -3,29 +3,19 @@
 // both poses, plans with RRT-Connect and simplifies (rrt_peer.h), as the in-process peer does,
 // and writes nothing. Exit 0: solved (or --help); 1: no path within the time limit; 2: bad words
 // or files. Its --help is also the start-up table's Eigen + OMPL program (startup_figures.h).
-#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "bench/bench_util.h"
 #include "bench/rrt_peer.h"
 #include "bench/rrt_problem.h"
+#include "core/process_memory.h"
 
 namespace {
 
+constexpr const char* kProgram = "untangle-bench-rrt";
 constexpr const char* kUsage = "usage: untangle-bench-rrt A.glb B.glb [--seed N] [--time-limit S] | --help\n";
-
-// The whole word as a number in [lo, hi], or exit 2 naming the option.
-double number(const char* option, const char* word, double lo, double hi) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(word, &end);
-  if (end == word || *end != '\0' || errno != 0 || !(v >= lo && v <= hi)) {
-    std::fprintf(stderr, "untangle-bench-rrt: %s %s: not a number in [%g, %g]\n", option, word, lo, hi);
-    std::exit(2);
-  }
-  return v;
-}
 
 }  // namespace
 
@@ -40,15 +30,14 @@ int main(int argc, char** argv) {
       std::printf("%s", kUsage);
       return 0;
     }
-    if ((word == "--seed" || word == "--time-limit") && i + 1 < argc) {
-      if (word == "--seed")
-        options.seed = static_cast<unsigned>(number("--seed", argv[++i], 0, 4294967295.0));
-      else
-        options.time_limit = number("--time-limit", argv[++i], 0.001, 3600.0);
+    if (word == "--seed") {
+      options.seed = static_cast<unsigned>(number_of(kProgram, kUsage, argc, argv, i, kMinSeed, kMaxSeed));
+    } else if (word == "--time-limit") {
+      options.time_limit = number_of(kProgram, kUsage, argc, argv, i, kMinPlanSeconds, kMaxPlanSeconds);
     } else if (word.rfind("--", 0) != 0 && given < 2) {
       files[given++] = word;
     } else {
-      std::fprintf(stderr, "untangle-bench-rrt: %s: not understood\n%s", word.c_str(), kUsage);
+      std::fprintf(stderr, "%s: %s: not understood\n%s", kProgram, word.c_str(), kUsage);
       return 2;
     }
   }
@@ -56,14 +45,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s", kUsage);
     return 2;
   }
+  // As untangle-cli does, after its words (its --help answers before it too), so that the peer runs
+  // under the allocator policy ours runs under.
+  untangle::keep_freed_memory();
   const untangle::StatusOr<PeerProblem> problem = load_peer_problem(files[0], files[1]);
   if (!problem.is_ok()) {
-    std::fprintf(stderr, "untangle-bench-rrt: %s\n", problem.status().message().c_str());
+    std::fprintf(stderr, "%s: %s\n", kProgram, problem.status().message().c_str());
     return 2;
   }
   const RrtPeerResult r = plan_rrt_connect(problem->a.skeleton, problem->body, problem->a.pose, problem->qb, options);
   if (!r.solved) {
-    std::fprintf(stderr, "untangle-bench-rrt: %s -> %s: %s\n", files[0].c_str(), files[1].c_str(), r.status.c_str());
+    std::fprintf(stderr, "%s: %s -> %s: %s\n", kProgram, files[0].c_str(), files[1].c_str(), r.status.c_str());
     return 1;
   }
   std::printf("%s -> %s: %zu states (planned %d), plan %.1f ms, simplify %.1f ms\n", files[0].c_str(), files[1].c_str(),

@@ -16,6 +16,12 @@
 
 namespace untangle::bench {
 
+// What the benchmark programs take for RrtPeerOptions' seed and time limit: the largest seed OMPL's
+// generators take (std::uint_fast32_t holds at least 32 bits), and a planner that needs an hour
+// for one pair has failed it.
+constexpr double kMinSeed = 1.0, kMaxSeed = 4294967295.0;
+constexpr double kMinPlanSeconds = 0.001, kMaxPlanSeconds = 3600.0;
+
 struct RrtPeerOptions {
   double time_limit = 5.0;             // seconds RRT-Connect may plan before the problem counts as failed
   double validity_resolution = 0.002;  // OMPL's motion check step, a fraction of the space's extent

@@ -8,6 +8,7 @@
 
 #include "bench/bench_util.h"
 #include "bench/peers_bench.h"
+#include "bench/rrt_peer.h"
 #include "bench/scaling_bench.h"
 #include "bench/startup_figures.h"
 #include "core/process_memory.h"
@@ -178,33 +179,6 @@ int run_solver_table(const std::string& dir) {
   return 0;
 }
 
-// The value after argv[i], or exit 2 naming the flag.
-const char* value_of(int argc, char** argv, int& i) {
-  if (i + 1 >= argc) {
-    std::fprintf(stderr, "untangle-bench: %s needs a value\n%s", argv[i], kUsage);
-    std::exit(2);
-  }
-  return argv[++i];
-}
-
-// A number for the flag argv[i] in [lo, hi], or exit 2 naming the flag and the word.
-double number_of(int argc, char** argv, int& i, double lo, double hi) {
-  const char* flag = argv[i];
-  const char* word = value_of(argc, argv, i);
-  char* end = nullptr;
-  const double x = std::strtod(word, &end);
-  if (end == word || *end != '\0' || !(x >= lo && x <= hi)) {
-    std::fprintf(stderr, "untangle-bench: %s takes a number in [%.10g, %.10g], not '%s'\n", flag, lo, hi, word);
-    std::exit(2);
-  }
-  return x;
-}
-
-// Largest seed OMPL's generators take (std::uint_fast32_t holds at least 32 bits).
-constexpr double kMaxSeed = 4294967295.0;
-// Longest --time-limit: a planner that needs an hour for one pair has failed it.
-constexpr double kMaxPlanSeconds = 3600.0;
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -221,11 +195,11 @@ int main(int argc, char** argv) {
     } else if (word == "--peers") {
       peers = true;
     } else if (word == "--seed") {
-      options.seed = static_cast<unsigned>(number_of(argc, argv, i, 1, kMaxSeed));
+      options.seed = static_cast<unsigned>(number_of("untangle-bench", kUsage, argc, argv, i, kMinSeed, kMaxSeed));
     } else if (word == "--time-limit") {
-      options.time_limit = number_of(argc, argv, i, 0.001, kMaxPlanSeconds);
+      options.time_limit = number_of("untangle-bench", kUsage, argc, argv, i, kMinPlanSeconds, kMaxPlanSeconds);
     } else if (word == "--cli") {
-      options.cli = value_of(argc, argv, i);
+      options.cli = value_of("untangle-bench", kUsage, argc, argv, i);
     } else if (word.rfind("-", 0) == 0) {
       std::fprintf(stderr, "untangle-bench: unknown option '%s'\n%s", word.c_str(), kUsage);
       return 2;

@@ -122,11 +122,12 @@ TEST(RrtPeerCommand, HelpIsExit0AndSaysTheWords) {
 
 TEST(RrtPeerCommand, BadWordsAndFilesAreExit2NamingThem) {
   const std::string a = UNTANGLE_BENCH_DIR "/pairs/pose_000.glb";
-  const std::pair<std::string, std::string> cases[] = {{a + " /no/such/pose.glb", "/no/such/pose.glb"},
-                                                       {a, "usage: untangle-bench-rrt"},
-                                                       {a + " " + a + " --seed x", "--seed x"},
-                                                       {a + " " + a + " --time-limit 0", "--time-limit 0"},
-                                                       {a + " " + a + " --fast", "--fast: not understood"}};
+  const std::pair<std::string, std::string> cases[] = {
+      {a + " /no/such/pose.glb", "/no/such/pose.glb"},
+      {a, "usage: untangle-bench-rrt"},
+      {a + " " + a + " --seed x", "--seed takes a number in [1, 4294967295], not 'x'"},
+      {a + " " + a + " --time-limit 0", "--time-limit takes a number in [0.001, 3600], not '0'"},
+      {a + " " + a + " --fast", "--fast: not understood"}};
   for (const auto& [arguments, words] : cases) {
     const Command c = run_rrt_command(arguments);
     EXPECT_EQ(c.exit_code, 2) << arguments << ": " << c.output;
